@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(homogen VERSION 0.1 DESCRIPTION "Headless OpenGL lessons on transformations"
+        LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "homogen: build out of the source tree, e.g. cmake --preset default")
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 even where OpenCV is not
+# installed; CMake rejects a missing include directory, so keep only the ones that exist.
+foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(dirs OpenImageIO::OpenImageIO ${property})
+  if(dirs)
+    set(existing "")
+    foreach(dir IN LISTS dirs)
+      if(EXISTS "${dir}")
+        list(APPEND existing "${dir}")
+      endif()
+    endforeach()
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${property} "${existing}")
+  endif()
+endforeach()
+find_package(Freetype REQUIRED)  # captions: OIIO 2.4 garbles UTF-8 text (captions.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# OSMesa left Mesa in 25.1: the backend is built only where the library is found.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+option(HOMOGEN_TESTS "Build the tests (needs doctest)" ON)
+
+# Every homogen target compiles with the same warnings.
+add_library(homogen_warnings INTERFACE)
+target_compile_options(homogen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wconversion -Wno-sign-conversion)
+
+set(HOMOGEN_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+set(HOMOGEN_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/golden")
+set(HOMOGEN_OUT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/out")
+
+add_subdirectory(common)
+add_subdirectory(lessons)
+if(HOMOGEN_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

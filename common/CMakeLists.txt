@@ -1,0 +1,22 @@
+# homogen_common: the one shared library of the lessons (context, GL, target, images,
+# captions, command line, scene). homogen_math: the slides' formulas, no GL.
+add_library(homogen_math STATIC slides.cpp)
+target_include_directories(homogen_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(homogen_math PUBLIC glm::glm PRIVATE homogen_warnings)
+
+add_library(homogen_common STATIC
+  captions.cpp cli.cpp context.cpp context_osmesa.cpp gl.cpp json.cpp lesson.cpp
+  offscreen.cpp output.cpp scene.cpp)
+target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(homogen_common
+  PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>
+  PRIVATE HOMOGEN_SHADER_DIR="${HOMOGEN_SHADER_DIR}")
+# EGL is linked; GL itself never is: every GL function comes from the backend (gl.hpp).
+target_link_libraries(homogen_common
+  PUBLIC homogen_math OpenImageIO::OpenImageIO
+  PRIVATE PkgConfig::EGL Freetype::Freetype homogen_warnings)
+if(OSMESA_FOUND)
+  target_compile_definitions(homogen_common PRIVATE HOMOGEN_HAVE_OSMESA)
+  target_link_libraries(homogen_common PRIVATE PkgConfig::OSMESA)
+endif()

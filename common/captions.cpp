@@ -1,0 +1,178 @@
+#include "captions.hpp"
+
+#include "error.hpp"
+#include "scene.hpp"
+
+#include <OpenImageIO/imagebufalgo.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+namespace hg {
+
+namespace {
+
+namespace IBA = OIIO::ImageBufAlgo;
+
+// fonts-dejavu-core: has the Hungarian letters (ő, ű) and a monospace face for numbers.
+constexpr const char* font_dir = "/usr/share/fonts/truetype/dejavu/";
+const std::string sans = std::string(font_dir) + "DejaVuSans.ttf";
+const std::string bold = std::string(font_dir) + "DejaVuSans-Bold.ttf";
+const std::string mono = std::string(font_dir) + "DejaVuSansMono.ttf";
+
+// Decodes UTF-8 (captions are Hungarian too: á, ő, ű, ⁻¹, −). OIIO 2.4's render_text
+// cannot be used for this: its UTF-8 decoder keeps only the last byte of a sequence, so
+// "á" comes out as "!". FreeType, which OIIO draws with, is called directly instead.
+std::u32string decode_utf8(const std::string& text) {
+  std::u32string out;
+  for (size_t i = 0; i < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    const int length = byte < 0x80 ? 1 : byte < 0xE0 ? 2 : byte < 0xF0 ? 3 : 4;
+    char32_t code = length == 1 ? byte : byte & (0x7F >> length);
+    for (int k = 1; k < length && i + size_t(k) < text.size(); ++k)
+      code = (code << 6) | (static_cast<unsigned char>(text[i + size_t(k)]) & 0x3F);
+    out += code;
+    i += size_t(length);
+  }
+  return out;
+}
+
+// The FreeType faces, loaded once per process.
+class Fonts {
+ public:
+  Fonts() {
+    if (FT_Init_FreeType(&library_)) throw ResourceError("cannot initialise FreeType");
+  }
+  ~Fonts() {
+    for (auto& [path, face] : faces_) FT_Done_Face(face);
+    FT_Done_FreeType(library_);
+  }
+  FT_Face face(const std::string& path, int pixels) {
+    FT_Face& face = faces_[path];
+    if (!face && FT_New_Face(library_, path.c_str(), 0, &face))
+      throw ResourceError("font " + path + " is missing (Debian package fonts-dejavu-core)");
+    FT_Set_Pixel_Sizes(face, 0, FT_UInt(pixels));
+    return face;
+  }
+
+ private:
+  FT_Library library_ = nullptr;
+  std::map<std::string, FT_Face> faces_;
+};
+
+Fonts& fonts() {
+  static Fonts instance;
+  return instance;
+}
+
+struct Painter {
+  OIIO::ImageBuf& image;
+  double scale;  // 1 at 720 pixels high
+
+  int px(double size) const { return int(std::lround(size * scale)); }
+
+  // Pen advance of `s` in pixels, to right-align numbers.
+  int width(const std::string& s, const std::string& font, double size) {
+    FT_Face face = fonts().face(font, px(size));
+    long advance = 0;
+    for (char32_t c : decode_utf8(s))
+      if (!FT_Load_Char(face, c, FT_LOAD_DEFAULT)) advance += face->glyph->advance.x;
+    return int(advance >> 6);
+  }
+
+  // Draws `s` with its baseline at row y, starting at column x (right-aligned: ending).
+  void text(int x, int y, const std::string& s, const std::string& font, double size,
+            glm::vec3 colour, bool right_aligned = false) {
+    if (right_aligned) x -= width(s, font, size);
+    FT_Face face = fonts().face(font, px(size));
+    const OIIO::ImageSpec& spec = image.spec();
+    auto* pixels = static_cast<unsigned char*>(image.localpixels());
+    long pen = long(x) << 6;  // 26.6 fixed point
+    for (char32_t c : decode_utf8(s)) {
+      if (FT_Load_Char(face, c, FT_LOAD_RENDER)) continue;
+      const FT_GlyphSlot g = face->glyph;
+      const int left = int(pen >> 6) + g->bitmap_left, top = y - g->bitmap_top;
+      for (unsigned row = 0; row < g->bitmap.rows; ++row)
+        for (unsigned col = 0; col < g->bitmap.width; ++col) {
+          const int px_x = left + int(col), px_y = top + int(row);
+          if (px_x < 0 || px_y < 0 || px_x >= spec.width || px_y >= spec.height) continue;
+          const float a = g->bitmap.buffer[row * unsigned(g->bitmap.pitch) + col] / 255.0f;
+          unsigned char* p = pixels + (size_t(px_y) * size_t(spec.width) + size_t(px_x)) * 3;
+          for (int ch = 0; ch < 3; ++ch)
+            p[ch] = static_cast<unsigned char>(
+                std::lround(p[ch] * (1 - a) + 255.0f * colour[ch] * a));
+        }
+      pen += g->advance.x;
+    }
+  }
+
+  void box(int x0, int y0, int x1, int y1, glm::vec3 colour) {
+    const float rgb[3] = {colour.r, colour.g, colour.b};
+    IBA::fill(image, rgb, OIIO::ROI(x0, x1, y0, y1, 0, 1, 0, 3));
+  }
+
+  // "[ ... ]" brackets around a block of rows, drawn as thin bars.
+  void brackets(int x0, int x1, int top, int bottom, glm::vec3 colour) {
+    const int w = std::max(1, px(2)), tick = px(7);
+    box(x0, top, x0 + w, bottom, colour);
+    box(x0, top, x0 + tick, top + w, colour);
+    box(x0, bottom - w, x0 + tick, bottom, colour);
+    box(x1 - w, top, x1, bottom, colour);
+    box(x1 - tick, top, x1, top + w, colour);
+    box(x1 - tick, bottom - w, x1, bottom, colour);
+  }
+};
+
+}  // namespace
+
+int panel_width(int width, int height) {
+  return std::min(width / 3, int(std::lround(420.0 * height / 720.0)));
+}
+
+std::string format_entry(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", std::abs(value) < 0.005 ? 0.0 : value);
+  return text;
+}
+
+void draw_caption(OIIO::ImageBuf& image, const Caption& caption) {
+  const int width = image.spec().width, height = image.spec().height;
+  Painter paint{image, height / 720.0};
+
+  for (const Label& label : caption.labels)
+    paint.text(int(label.pixel.x), int(label.pixel.y), label.text, bold, 20, label.colour);
+
+  const int margin = paint.px(26);
+  paint.text(margin, paint.px(54), caption.title, bold, 34, color::text);
+  paint.text(margin, paint.px(92), caption.formula, sans, 22, color::muted);
+
+  const int panel_x = width - panel_width(width, height);
+  paint.box(panel_x, 0, width, height, color::panel);
+  const int left = panel_x + paint.px(22);
+  const double line = 30;  // panel line height at 720p
+  int y = paint.px(48);
+  for (const PanelItem& item : caption.panel) {
+    const glm::vec3 colour = item.colour == glm::vec3(0.0f) ? color::text : item.colour;
+    paint.text(left, y, item.label, sans, 21, colour);
+    y += paint.px(line);
+    if (!item.is_matrix) continue;
+    const int top = y - paint.px(22), column = paint.px(84);
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) {
+        // Right-aligned numbers: m_ij is row i, column j (GLM stores it at [j][i]).
+        const int right = left + paint.px(4) + (j + 1) * column;
+        paint.text(right, y, format_entry(item.matrix[j][i]), mono, 21, color::text, true);
+      }
+      y += paint.px(line);
+    }
+    paint.brackets(left, left + paint.px(18) + 4 * column, top, y - paint.px(20), color::text);
+    y += paint.px(22);
+  }
+}
+
+}  // namespace hg

@@ -1,0 +1,251 @@
+#include "cli.hpp"
+
+#include "error.hpp"
+
+#include <OpenImageIO/argparse.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace hg {
+
+namespace {
+
+std::string in_quotes(std::string_view text) { return "\"" + std::string(text) + "\""; }
+
+std::string number_text(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+std::string range_text(Range range) {
+  return "[" + number_text(range.lo) + ", " + number_text(range.hi) + "]";
+}
+
+std::vector<std::string_view> split(std::string_view text, char separator) {
+  std::vector<std::string_view> parts;
+  for (size_t start = 0;;) {
+    const size_t end = text.find(separator, start);
+    parts.push_back(text.substr(start, end - start));
+    if (end == std::string_view::npos) return parts;
+    start = end + 1;
+  }
+}
+
+}  // namespace
+
+double parse_number(std::string_view text, std::string_view option, Range range) {
+  double value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not a number");
+  if (!std::isfinite(value))
+    throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not a finite number");
+  if (value < range.lo || value > range.hi)
+    throw UsageError(std::string(option) + ": " + in_quotes(text) + " is outside " +
+                     range_text(range));
+  return value;
+}
+
+int parse_int(std::string_view text, std::string_view option, Range range) {
+  long long value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not a whole number");
+  if (double(value) < range.lo || double(value) > range.hi)
+    throw UsageError(std::string(option) + ": " + in_quotes(text) + " is outside " +
+                     range_text(range));
+  return int(value);
+}
+
+std::vector<double> parse_list(std::string_view text, std::string_view option, size_t count,
+                               Range range) {
+  const auto parts = split(text, ',');
+  if (parts.size() != count)
+    throw UsageError(std::string(option) + ": " + in_quotes(text) + " needs " +
+                     std::to_string(count) + " comma-separated numbers");
+  std::vector<double> values;
+  for (std::string_view part : parts) values.push_back(parse_number(part, option, range));
+  return values;
+}
+
+glm::dvec3 parse_vec3(std::string_view text, std::string_view option, Range range) {
+  const auto v = parse_list(text, option, 3, range);
+  return {v[0], v[1], v[2]};
+}
+
+glm::ivec2 parse_size(std::string_view text, std::string_view option) {
+  const size_t x = text.find('x');
+  if (x == std::string_view::npos)
+    throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not WIDTHxHEIGHT");
+  const Range pixels{16, 16384};  // llvmpipe's largest surface is 16384^2
+  return {parse_int(text.substr(0, x), option, pixels),
+          parse_int(text.substr(x + 1), option, pixels)};
+}
+
+std::string parse_choice(std::string_view text, std::string_view option,
+                         const std::vector<std::string>& choices) {
+  std::string list;
+  for (const std::string& choice : choices) {
+    if (choice == text) return choice;
+    list += (list.empty() ? "" : "|") + choice;
+  }
+  throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not one of " + list);
+}
+
+CommandLine::CommandLine(std::string program, std::string summary)
+    : program_(std::move(program)), summary_(std::move(summary)) {}
+
+void CommandLine::add(const char* name, const char* metavar, std::string help,
+                      std::function<void(std::string_view)> assign, bool is_flag) {
+  bindings_.push_back(std::make_unique<Binding>(Binding{
+      std::string(name) + (is_flag ? "" : std::string(" ") + metavar), std::move(help),
+      std::move(assign), std::nullopt}));
+}
+
+void CommandLine::option(const char* name, const char* metavar, const char* help,
+                         double& value, Range range) {
+  add(name, metavar,
+      std::string(help) + " (default " + number_text(value) + ", range " +
+          range_text(range) + ")",
+      [&value, name, range](std::string_view text) {
+        value = parse_number(text, name, range);
+      });
+}
+
+void CommandLine::option(const char* name, const char* metavar, const char* help, int& value,
+                         Range range) {
+  add(name, metavar,
+      std::string(help) + " (default " + std::to_string(value) + ", range " +
+          range_text(range) + ")",
+      [&value, name, range](std::string_view text) { value = parse_int(text, name, range); });
+}
+
+void CommandLine::option(const char* name, const char* metavar, const char* help,
+                         glm::dvec3& value, Range range) {
+  add(name, metavar,
+      std::string(help) + " (default " + number_text(value.x) + "," + number_text(value.y) +
+          "," + number_text(value.z) + ", each in " + range_text(range) + ")",
+      [&value, name, range](std::string_view text) {
+        value = parse_vec3(text, name, range);
+      });
+}
+
+void CommandLine::option(const char* name, const char* metavar, const char* help,
+                         std::vector<double>& value, Range range) {
+  std::string defaults;
+  for (double x : value) defaults += (defaults.empty() ? "" : ",") + number_text(x);
+  add(name, metavar,
+      std::string(help) + " (default " + defaults + ", each in " + range_text(range) + ")",
+      [&value, name, range](std::string_view text) {
+        value = parse_list(text, name, value.size(), range);
+      });
+}
+
+void CommandLine::option(const char* name, const char* help, std::string& value,
+                         std::vector<std::string> choices) {
+  std::string metavar;
+  for (const std::string& choice : choices) metavar += (metavar.empty() ? "" : "|") + choice;
+  add(name, metavar.c_str(), std::string(help) + " (default " + value + ")",
+      [&value, name, choices](std::string_view text) {
+        value = parse_choice(text, name, choices);
+      });
+}
+
+void CommandLine::flag(const char* name, const char* help, bool& value) {
+  add(name, "", help, [&value](std::string_view) { value = true; }, true);
+}
+
+CommonOptions CommandLine::parse(int argc, const char* const* argv) {
+  CommonOptions common;
+  std::string size = "1280x720", backend = "auto", out, json;
+  int device = -1;
+  // The common options, declared like a lesson's own, then the lesson's after them.
+  std::vector<std::unique_ptr<Binding>> lesson_bindings = std::move(bindings_);
+  bindings_.clear();
+  add("--out", "FILE.png", "the still image; animations write STEM.gif and STEM/frame_NNNN.png "
+      "beside it (default out/" + program_ + ".png; out/ is made if missing, any other "
+      "directory must exist)",
+      [&out](std::string_view text) { out = text; });
+  add("--size", "WxH", "image size in pixels (default 1280x720, each in [16, 16384])",
+      [&size](std::string_view text) { size = text; });
+  add("--samples", "N", "MSAA samples, 0 = off (default 4, or GL_MAX_SAMPLES if lower; an "
+      "explicit N above GL_MAX_SAMPLES is an error)",
+      [&common](std::string_view text) {
+        common.samples = parse_int(text, "--samples", {0, 64});
+        common.samples_given = true;
+      });
+  add("--backend", "auto|egl|egl-device|egl-surfaceless|osmesa",
+      "GL context backend; auto tries EGL device, EGL surfaceless, then OSMesa (default auto)",
+      [&backend](std::string_view text) {
+        backend = parse_choice(text, "--backend",
+                               {"auto", "egl", "egl-device", "egl-surfaceless", "osmesa"});
+      });
+  add("--device", "N", "EGL device index (default: the first that initialises)",
+      [&device](std::string_view text) { device = parse_int(text, "--device", {0, 15}); });
+  add("--frames", "N", "1 = a still; N >= 2 = an animation, frame k at t = k/(N-1) "
+      "(default 1, range [1, 600])",
+      [&common](std::string_view text) {
+        common.frames = parse_int(text, "--frames", {1, 600});
+      });
+  add("--fps", "F", "GIF frame rate (default 30, range [1, 100])",
+      [&common](std::string_view text) { common.fps = parse_number(text, "--fps", {1, 100}); });
+  add("--json", "FILE", "write the numbers behind every frame as JSON",
+      [&json](std::string_view text) { json = text; });
+  add("--plain", "", "only the lesson's objects: no grid, axes, captions or panel",
+      [&common](std::string_view) { common.plain = true; }, true);
+  add("--lang", "en|hu", "caption language (default en)", [&common](std::string_view text) {
+    common.lang = parse_choice(text, "--lang", {"en", "hu"});
+  });
+  for (auto& binding : lesson_bindings) bindings_.push_back(std::move(binding));
+
+  OIIO::ArgParse ap;
+  ap.prog(program_).intro(program_ + " -- " + summary_).usage(program_ + " [options]");
+  ap.exit_on_error(false);
+  for (const auto& owned : bindings_) {
+    Binding* binding = owned.get();
+    const bool is_flag = binding->declaration.find(' ') == std::string::npos;
+    ap.add_argument(binding->declaration.c_str())
+        .help(binding->help)
+        .action([binding, is_flag](OIIO::cspan<const char*> args) {
+          binding->given = is_flag ? std::string() : std::string(args[1]);
+        });
+  }
+  if (ap.parse_args(argc, const_cast<const char**>(argv)) < 0) {
+    std::string why = ap.geterror();
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    throw UsageError(why.substr(0, why.find('\n')));
+  }
+  if (ap["help"].get<int>()) {  // ArgParse printed the usage already
+    common.help = true;
+    return common;
+  }
+  for (auto& binding : bindings_)
+    if (binding->given) binding->assign(*binding->given);
+
+  const glm::ivec2 pixels = parse_size(size, "--size");
+  common.width = pixels.x;
+  common.height = pixels.y;
+  common.backend = *parse_backend(backend);
+  if (device >= 0) {
+    if (backend == "egl-surfaceless" || backend == "osmesa")
+      throw UsageError("--device selects an EGL device; --backend " + backend + " has none");
+    common.device = device;
+  }
+  if (out.empty()) {
+    std::error_code ignored;  // a failure to create it is reported when writing
+    std::filesystem::create_directory("out", ignored);
+    common.out = std::filesystem::path("out") / (program_ + ".png");
+  } else {
+    common.out = out;
+  }
+  if (common.out.extension() != ".png")
+    throw UsageError("--out: " + in_quotes(common.out.string()) + " must end in .png");
+  if (!json.empty()) common.json = json;
+  return common;
+}
+
+}  // namespace hg

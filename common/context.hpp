@@ -1,0 +1,50 @@
+// A headless OpenGL 3.3 core context: EGL device, EGL surfaceless, or OSMesa.
+//
+// There is no window and no default framebuffer: lessons render into an Offscreen
+// target. `Backend::automatic` walks EGL device -> EGL surfaceless -> OSMesa and keeps
+// the first that gives a current 3.3 core context; a named backend never falls back.
+#pragma once
+
+#include "error.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace hg {
+
+enum class Backend { automatic, egl, egl_device, egl_surfaceless, osmesa };
+
+// Parses "auto", "egl", "egl-device", "egl-surfaceless", "osmesa"; nullopt otherwise.
+std::optional<Backend> parse_backend(std::string_view name);
+
+// Every failure to make a context: names the backend, the call and the cause.
+struct ContextError : Error {
+  explicit ContextError(const std::string& what) : Error(Exit::no_context, what) {}
+};
+
+bool osmesa_available();  // whether the OSMesa backend was found at build time
+
+class GLContext {
+ public:
+  // device: the EGL device index; nullopt = the first that initialises. Backends without
+  // devices (egl-surfaceless, osmesa) ignore it: the command line rejects that pairing.
+  explicit GLContext(Backend backend = Backend::automatic,
+                     std::optional<int> device = std::nullopt);
+  ~GLContext();
+  GLContext(GLContext&&) noexcept;
+  GLContext& operator=(GLContext&&) noexcept;
+  GLContext(const GLContext&) = delete;
+  GLContext& operator=(const GLContext&) = delete;
+
+  const std::string& backend_name() const;  // "egl-device", "egl-surfaceless", "osmesa"
+  std::string gl_renderer() const;          // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, ...)"
+  std::string gl_version() const;           // GL_VERSION
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hg

@@ -1,0 +1,70 @@
+#include "gl.hpp"
+
+#include "error.hpp"
+
+#include <cstring>
+
+namespace hg::gl {
+
+#define HG_GL_DEFINE(type, name) type name = nullptr;
+HG_GL_FUNCTIONS(HG_GL_DEFINE)
+#undef HG_GL_DEFINE
+
+void load(ProcResolver resolve) {
+#define HG_GL_RESOLVE(type, name) name = reinterpret_cast<type>(resolve(#name));
+  HG_GL_FUNCTIONS(HG_GL_RESOLVE)
+#undef HG_GL_RESOLVE
+}
+
+bool has_extension(const char* name) {
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const auto* ext = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i)));
+    if (ext && std::strcmp(ext, name) == 0) return true;
+  }
+  return false;
+}
+
+namespace {
+
+std::string last_debug_message;  // the newest KHR_debug error, reported by check_site
+
+const char* error_name(GLenum error) {
+  switch (error) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "unknown GL error";
+  }
+}
+
+[[maybe_unused]] void APIENTRY on_debug_message(GLenum, GLenum type, GLuint, GLenum, GLsizei length,
+                               const GLchar* message, const void*) {
+  if (type == GL_DEBUG_TYPE_ERROR) last_debug_message.assign(message, size_t(length));
+}
+
+}  // namespace
+
+void check_site(const char* file, int line) {
+  const GLenum error = glGetError();
+  if (error == GL_NO_ERROR) return;
+  std::string what = std::string("GL error ") + error_name(error) + " at " + file + ":" +
+                     std::to_string(line);
+  if (!last_debug_message.empty()) what += " (" + last_debug_message + ")";
+  last_debug_message.clear();
+  throw ResourceError(what);
+}
+
+void enable_debug_output() {
+#ifdef HOMOGEN_GL_CHECKS
+  if (!has_extension("GL_KHR_debug")) return;
+  glEnable(GL_DEBUG_OUTPUT);
+  glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+  glDebugMessageCallback(on_debug_message, nullptr);
+#endif
+}
+
+}  // namespace hg::gl

@@ -1,0 +1,243 @@
+#include "lesson.hpp"
+
+#include "context.hpp"
+#include "error.hpp"
+#include "gl.hpp"
+#include "offscreen.hpp"
+#include "output.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+namespace hg {
+
+namespace {
+
+// Maps the unit +y arrow mesh onto the segment from -> to: its columns are a unit u
+// perpendicular to v = to - from, v itself (the arrow's +y) and u x v/|v|.
+glm::dmat4 arrow_model(glm::dvec3 from, glm::dvec3 to) {
+  const glm::dvec3 v = to - from, d = glm::normalize(v);
+  const glm::dvec3 helper = std::abs(d.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+  const glm::dvec3 u = glm::normalize(glm::cross(helper, d));
+  return {glm::dvec4(u, 0), glm::dvec4(v, 0), glm::dvec4(glm::cross(u, d), 0),
+          glm::dvec4(from, 1)};
+}
+
+}  // namespace
+
+Frame::Frame(const CommonOptions& common, Viewport scene_area, Renderer& renderer)
+    : options(common), scene_(scene_area), renderer_(renderer) {
+  camera = look_at({5.6, 3.9, 7.6}, {1.0, 0.55, 0.0}, scene_);
+}
+
+const std::string& Frame::tr(const Text& text) const {
+  return options.lang == "hu" ? text.hu : text.en;
+}
+
+void Frame::grid(double half_extent) {
+  if (options.plain) return;
+  std::vector<glm::vec3> points;
+  const float e = float(half_extent);
+  for (int i = -int(half_extent); i <= int(half_extent); ++i) {
+    const float k = float(i);
+    points.insert(points.end(), {{k, 0, -e}, {k, 0, e}, {-e, 0, k}, {e, 0, k}});
+  }
+  lines(std::move(points), glm::vec4(color::grid, 1.0f));
+}
+
+void Frame::axes(double length) {
+  if (options.plain) return;
+  const glm::dvec3 tips[3] = {{length, 0, 0}, {0, length, 0}, {0, 0, length}};
+  const glm::vec3 colours[3] = {color::x, color::y, color::z};
+  const char* names[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    // No name: the reference frame is drawn but is not a lesson object in the JSON.
+    draws.push_back({"", &mesh::arrow(), arrow_model({0, 0, 0}, tips[i]),
+                     glm::vec4(colours[i], 1.0f), nullptr, {}, camera});
+    label(tips[i] * 1.1, names[i], colours[i]);
+  }
+}
+
+void Frame::draw(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
+                 glm::vec3 colour) {
+  draws.push_back({name, &mesh, model, glm::vec4(colour, 1.0f), nullptr, {}, camera});
+}
+
+void Frame::draw(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
+                 glm::vec3 colour, const Program& program,
+                 std::function<void(const Program&)> uniforms) {
+  draws.push_back(
+      {name, &mesh, model, glm::vec4(colour, 1.0f), &program, std::move(uniforms), camera});
+}
+
+const Program& Frame::program(const std::string& vertex_file,
+                              const std::string& fragment_file) {
+  return renderer_.program(vertex_file, fragment_file);
+}
+
+void Frame::ghost(const std::string& name, const Mesh& mesh, const glm::dmat4& model) {
+  draws.push_back({name, &mesh, model, glm::vec4(color::ghost, 0.28f), nullptr, {}, camera});
+}
+
+void Frame::arrow(const std::string& name, glm::dvec3 from, glm::dvec3 to, glm::vec3 colour) {
+  if (glm::length(to - from) < 1e-9) return;  // a zero vector has no arrow
+  draw(name, mesh::arrow(), arrow_model(from, to), colour);
+}
+
+void Frame::lines(std::vector<glm::vec3> points, glm::vec4 colour) {
+  line_sets.push_back({std::move(points), colour, camera});
+}
+
+void Frame::matrix(const std::string& key, const Text& label, const glm::dmat4& m) {
+  panel.push_back({tr(label), true, m, glm::vec3(0.0f)});
+  value(key, json::rows(m));
+}
+
+void Frame::value(const std::string& key, json::Value v) { values.emplace_back(key, std::move(v)); }
+
+void Frame::note(const std::string& text, glm::vec3 colour) {
+  panel.push_back({text, false, glm::dmat4(1.0), colour});
+}
+
+void Frame::label(glm::dvec3 world, const std::string& text, glm::vec3 colour) {
+  const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(world, 1.0);
+  if (clip.w <= 0) return;  // behind the camera
+  const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+  const Viewport& v = camera.viewport;
+  // Window coordinates (slide: viewport mapping), then flipped to image rows.
+  const double x = v.x + (ndc.x + 1) * 0.5 * v.width;
+  const double y_up = v.y + (ndc.y + 1) * 0.5 * v.height;
+  labels.push_back({{x, y_up}, text, colour});  // y flipped when the image height is known
+}
+
+Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std::move(info)) {}
+
+namespace {
+
+json::Value viewport_json(const Viewport& v) {
+  return json::Array{v.x, v.y, v.width, v.height};
+}
+
+json::Value frame_json(const Frame& frame) {
+  json::Array objects;
+  for (const Frame::Draw& d : frame.draws) {
+    if (d.name.empty()) continue;
+    objects.push_back(json::Object{{"name", d.name},
+                                   {"model", json::rows(d.model)},
+                                   {"view", json::rows(d.camera.view)},
+                                   {"projection", json::rows(d.camera.projection)},
+                                   {"viewport", viewport_json(d.camera.viewport)},
+                                   {"aabb", json::Array{json::vec(d.mesh->aabb_min),
+                                                        json::vec(d.mesh->aabb_max)}}});
+  }
+  return json::Object{{"index", frame.index},
+                      {"t", frame.t},
+                      {"objects", std::move(objects)},
+                      {"values", frame.values}};
+}
+
+void render(Renderer& renderer, const Frame& frame) {
+  glClearColor(color::background.r, color::background.g, color::background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  for (const Frame::Lines& l : frame.line_sets) renderer.lines(l.points, l.camera, l.colour);
+  // Opaque objects first; ghosts after them, so what is behind a ghost shows through.
+  for (bool translucent : {false, true})
+    for (const Frame::Draw& d : frame.draws)
+      if ((d.tint.a < 1.0f) == translucent)
+        renderer.draw(*d.mesh, d.model, d.camera, d.tint, d.program, d.uniforms);
+}
+
+std::string two_digit_title(const LessonInfo& info, const Text& title, const std::string& lang) {
+  return info.id.substr(0, 2) + "  " + (lang == "hu" ? title.hu : title.en);
+}
+
+}  // namespace
+
+int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) {
+  try {
+    const CommonOptions options = parse(argc, argv);
+    if (options.help) return 0;
+
+    // Reserve every output before any work, so a bad path fails fast and touches nothing.
+    Outputs outputs;
+    const bool animated = options.frames >= 2;
+    const std::filesystem::path stem = options.out.parent_path() / options.out.stem();
+    std::filesystem::path still, gif, frames_dir, json_file;
+    if (animated) {
+      gif = outputs.file(stem.string() + ".gif");
+      frames_dir = outputs.directory(stem);
+    } else {
+      still = outputs.file(options.out);
+    }
+    if (options.json) json_file = outputs.file(*options.json);
+
+    GLContext context(options.backend, options.device);
+    int samples = options.samples;
+    if (!options.samples_given) samples = std::min(samples, max_samples());
+    Offscreen target(options.width, options.height, samples);
+    Renderer renderer;
+
+    const int panel = options.plain ? 0 : panel_width(options.width, options.height);
+    const Viewport scene{0, 0, options.width - panel, options.height};
+    std::optional<GifWriter> gif_writer;
+    if (animated) gif_writer.emplace(gif, options.fps);
+    json::Array frames_json;
+    for (int k = 0; k < options.frames; ++k) {
+      Frame frame(options, scene, renderer);
+      frame.index = k;
+      frame.animated = animated;
+      frame.t = animated ? double(k) / (options.frames - 1) : 1.0;
+      draw(frame);
+
+      target.bind();
+      render(renderer, frame);
+      OIIO::ImageBuf image = target.read_rgb();
+      if (!options.plain) {
+        Caption caption{two_digit_title(info_, info_.title, options.lang),
+                        frame.tr(info_.formula), frame.panel, frame.labels};
+        for (Label& l : caption.labels) l.pixel.y = options.height - l.pixel.y;
+        draw_caption(image, caption);
+      }
+      if (animated) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", k);
+        write_png(image, frames_dir / name);
+        gif_writer->add(image);
+      } else {
+        write_png(image, still);
+      }
+      frames_json.push_back(frame_json(frame));
+    }
+    if (gif_writer) gif_writer->close();
+
+    if (options.json) {
+      const json::Value document = json::Object{
+          {"lesson", info_.id},
+          {"renderer", json::Object{{"backend", context.backend_name()},
+                                    {"gl_renderer", context.gl_renderer()},
+                                    {"gl_version", context.gl_version()}}},
+          {"size", json::Array{options.width, options.height}},
+          {"samples", samples},
+          {"frames", std::move(frames_json)}};
+      write_text(json::dump(document), json_file);
+    }
+    outputs.commit();
+    return 0;
+  } catch (const Error& e) {
+    std::cerr << info_.id << ": " << e.what() << "\n";
+    return int(e.code);
+  } catch (const std::invalid_argument& e) {  // the slide math rejects these values
+    std::cerr << info_.id << ": " << e.what() << "\n";
+    return int(Exit::usage);
+  } catch (const std::domain_error& e) {
+    std::cerr << info_.id << ": " << e.what() << "\n";
+    return int(Exit::usage);
+  } catch (const std::exception& e) {
+    std::cerr << info_.id << ": " << e.what() << "\n";
+    return int(Exit::resource);
+  }
+}
+
+}  // namespace hg

@@ -1,0 +1,334 @@
+#include "scene.hpp"
+
+#include "error.hpp"
+#include "gl.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace hg {
+
+void Mesh::add_triangle(Vertex a, Vertex b, Vertex c) {
+  if (a.normal == glm::vec3(0.0f)) {
+    const glm::vec3 n = glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
+    a.normal = b.normal = c.normal = n;
+  }
+  vertices.insert(vertices.end(), {a, b, c});
+}
+
+void Mesh::add_box(glm::vec3 center, glm::vec3 half, glm::vec3 colour) {
+  // Each face: its normal axis n and two in-plane axes u, v with u x v = n.
+  const glm::vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float side : {-1.0f, 1.0f}) {
+      const glm::vec3 n = side * axes[axis];
+      const glm::vec3 u = axes[(axis + 1) % 3] * side, v = axes[(axis + 2) % 3];
+      auto corner = [&](float a, float b) {
+        return Vertex{center + half * (n + a * u + b * v), n, colour};
+      };
+      add_triangle(corner(-1, -1), corner(1, -1), corner(1, 1));
+      add_triangle(corner(-1, -1), corner(1, 1), corner(-1, 1));
+    }
+  }
+}
+
+void Mesh::add_tube(float y0, float y1, float r0, float r1, glm::vec3 colour, int sides) {
+  const float slope = (r0 - r1) / (y1 - y0);  // the side normal tilts up for a cone
+  for (int i = 0; i < sides; ++i) {
+    const float a0 = 2.0f * glm::pi<float>() * float(i) / float(sides);
+    const float a1 = 2.0f * glm::pi<float>() * float(i + 1) / float(sides);
+    auto ring = [](float a, float r, float y) { return glm::vec3(r * std::cos(a), y, -r * std::sin(a)); };
+    auto normal = [&](float a) {
+      return glm::normalize(glm::vec3(std::cos(a), slope, -std::sin(a)));
+    };
+    const Vertex p00{ring(a0, r0, y0), normal(a0), colour}, p01{ring(a1, r0, y0), normal(a1), colour};
+    const Vertex p10{ring(a0, r1, y1), normal(a0), colour}, p11{ring(a1, r1, y1), normal(a1), colour};
+    add_triangle(p00, p01, p11);
+    if (r1 > 0) add_triangle(p00, p11, p10);  // a cone's apex needs one triangle only
+    const glm::vec3 down{0, -1, 0}, up{0, 1, 0};
+    if (r0 > 0) add_triangle({{0, y0, 0}, down, colour}, {p01.position, down, colour}, {p00.position, down, colour});
+    if (r1 > 0) add_triangle({{0, y1, 0}, up, colour}, {p10.position, up, colour}, {p11.position, up, colour});
+  }
+}
+
+void Mesh::finish() {
+  aabb_min = glm::dvec3(vertices.front().position);
+  aabb_max = aabb_min;
+  for (const Vertex& v : vertices) {
+    aabb_min = glm::min(aabb_min, glm::dvec3(v.position));
+    aabb_max = glm::max(aabb_max, glm::dvec3(v.position));
+  }
+}
+
+namespace mesh {
+
+const Mesh& cube() {
+  static const Mesh m = [] {
+    Mesh cube;
+    cube.add_box({0, 0, 0}, glm::vec3(0.5f), glm::vec3(1.0f));
+    cube.finish();
+    return cube;
+  }();
+  return m;
+}
+
+const Mesh& arrow() {
+  static const Mesh m = [] {
+    Mesh arrow;
+    arrow.add_tube(0.0f, 0.78f, 0.035f, 0.035f, glm::vec3(1.0f), 16);
+    arrow.add_tube(0.78f, 1.0f, 0.085f, 0.0f, glm::vec3(1.0f), 24);
+    arrow.finish();
+    return arrow;
+  }();
+  return m;
+}
+
+const Mesh& airplane() {
+  static const Mesh m = [] {
+    const glm::vec3 body{0.33f, 0.55f, 0.78f}, wing{0.92f, 0.92f, 0.90f};
+    const glm::vec3 fin = color::accent, nose{0.84f, 0.23f, 0.20f};
+    Mesh plane;
+    plane.add_box({0, 0, 0.05f}, {0.14f, 0.14f, 0.75f}, body);      // fuselage along z
+    plane.add_box({0, 0, -0.82f}, {0.09f, 0.09f, 0.08f}, nose);     // red nose at -z
+    plane.add_box({0, 0.0f, -0.05f}, {0.95f, 0.035f, 0.22f}, wing); // wings along x
+    plane.add_box({0, 0.0f, 0.68f}, {0.38f, 0.03f, 0.11f}, wing);   // tail plane
+    plane.add_box({0, 0.30f, 0.70f}, {0.03f, 0.18f, 0.11f}, fin);   // fin up +y
+    plane.finish();
+    return plane;
+  }();
+  return m;
+}
+
+const Mesh& sphere() {
+  static const Mesh m = [] {
+    Mesh s;
+    const int rings = 24, segments = 48;
+    auto point = [&](int i, int j) {
+      const double theta = glm::pi<double>() * i / rings, phi = 2 * glm::pi<double>() * j / segments;
+      const glm::vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+      return Vertex{p, p, glm::vec3(1.0f)};
+    };
+    for (int i = 0; i < rings; ++i)
+      for (int j = 0; j < segments; ++j) {
+        if (i > 0) s.add_triangle(point(i, j), point(i + 1, j), point(i, j + 1));
+        if (i < rings - 1) s.add_triangle(point(i, j + 1), point(i + 1, j), point(i + 1, j + 1));
+      }
+    s.finish();
+    return s;
+  }();
+  return m;
+}
+
+}  // namespace mesh
+
+namespace {
+
+std::string read_shader(const std::string& file) {
+  const std::string path = std::string(HOMOGEN_SHADER_DIR) + "/" + file;
+  std::ifstream in(path);
+  if (!in) throw ResourceError("cannot read shader " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+GLuint compile(GLenum stage, const std::string& file) {
+  const std::string source = read_shader(file);
+  const char* text = source.c_str();
+  const GLuint shader = glCreateShader(stage);
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = "";
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    glDeleteShader(shader);
+    std::string first_line(log);
+    first_line = first_line.substr(0, first_line.find('\n'));
+    throw ResourceError("shader " + file + " does not compile: " + first_line);
+  }
+  return shader;
+}
+
+}  // namespace
+
+Program::Program(const std::string& vertex_file, const std::string& fragment_file) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_file);
+  GLuint fs = 0;
+  try {
+    fs = compile(GL_FRAGMENT_SHADER, fragment_file);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  id_ = glCreateProgram();
+  glAttachShader(id_, vs);
+  glAttachShader(id_, fs);
+  glLinkProgram(id_);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = "";
+    glGetProgramInfoLog(id_, sizeof log, nullptr, log);
+    glDeleteProgram(id_);
+    std::string first_line(log);
+    throw ResourceError("shaders " + vertex_file + " + " + fragment_file +
+                        " do not link: " + first_line.substr(0, first_line.find('\n')));
+  }
+  HG_GL_CHECK();
+}
+
+Program::~Program() {
+  if (id_) glDeleteProgram(id_);
+}
+
+Program::Program(Program&& other) noexcept : id_(other.id_) { other.id_ = 0; }
+
+void Program::use() const { glUseProgram(id_); }
+
+void Program::set(const char* name, const glm::mat4& value) const {
+  glUniformMatrix4fv(glGetUniformLocation(id_, name), 1, GL_FALSE, glm::value_ptr(value));
+}
+void Program::set(const char* name, const glm::mat3& value) const {
+  glUniformMatrix3fv(glGetUniformLocation(id_, name), 1, GL_FALSE, glm::value_ptr(value));
+}
+void Program::set(const char* name, const glm::vec4& value) const {
+  glUniform4fv(glGetUniformLocation(id_, name), 1, glm::value_ptr(value));
+}
+void Program::set(const char* name, const glm::vec3& value) const {
+  glUniform3fv(glGetUniformLocation(id_, name), 1, glm::value_ptr(value));
+}
+void Program::set(const char* name, float value) const {
+  glUniform1f(glGetUniformLocation(id_, name), value);
+}
+void Program::set(const char* name, std::span<const glm::mat4> values) const {
+  glUniformMatrix4fv(glGetUniformLocation(id_, name), GLsizei(values.size()), GL_FALSE,
+                     glm::value_ptr(values[0]));
+}
+
+glm::dvec3 Camera::eye() const { return glm::dvec3(glm::inverse(view)[3]); }
+
+Camera look_at(glm::dvec3 eye, glm::dvec3 center, Viewport viewport, double fovy_degrees) {
+  const double aspect = double(viewport.width) / double(viewport.height);
+  return {glm::lookAt(eye, center, glm::dvec3(0, 1, 0)),
+          glm::perspective(glm::radians(fovy_degrees), aspect, 0.1, 100.0), viewport};
+}
+
+glm::mat3 normal_matrix(const glm::dmat4& model) {
+  const glm::dvec3 a(model[0]), b(model[1]), c(model[2]);  // columns of the upper 3x3
+  const double det = glm::dot(a, glm::cross(b, c));
+  // adj(M)^T has the columns b x c, c x a, a x b.
+  const glm::dmat3 adjoint_transpose(glm::cross(b, c), glm::cross(c, a), glm::cross(a, b));
+  return glm::mat3(det < 0 ? -adjoint_transpose : adjoint_transpose);
+}
+
+Renderer::Renderer() : lit_("lit.vert", "lit.frag"), flat_("flat.vert", "flat.frag") {
+  glGenVertexArrays(1, &lines_.vao);
+  glGenBuffers(1, &lines_.vbo);
+  glBindVertexArray(lines_.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, lines_.vbo);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  glEnableVertexAttribArray(0);
+  glEnable(GL_DEPTH_TEST);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  HG_GL_CHECK();
+}
+
+Renderer::~Renderer() {
+  for (auto& [mesh, gpu] : meshes_) {
+    glDeleteVertexArrays(1, &gpu.vao);
+    glDeleteBuffers(1, &gpu.vbo);
+  }
+  glDeleteVertexArrays(1, &lines_.vao);
+  glDeleteBuffers(1, &lines_.vbo);
+}
+
+const Renderer::Gpu& Renderer::upload(const Mesh& mesh) {
+  auto [it, added] = meshes_.try_emplace(&mesh);
+  Gpu& gpu = it->second;
+  if (!added) return gpu;
+  glGenVertexArrays(1, &gpu.vao);
+  glGenBuffers(1, &gpu.vbo);
+  glBindVertexArray(gpu.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(Vertex)),
+               mesh.vertices.data(), GL_STATIC_DRAW);
+  auto attribute = [](GLuint location, int size, size_t offset) {
+    glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offset));
+    glEnableVertexAttribArray(location);
+  };
+  attribute(0, 3, offsetof(Vertex, position));
+  attribute(1, 3, offsetof(Vertex, normal));
+  attribute(2, 3, offsetof(Vertex, color));
+  attribute(3, 4, offsetof(Vertex, weights));
+  gpu.count = int(mesh.vertices.size());
+  HG_GL_CHECK();
+  return gpu;
+}
+
+namespace {
+
+void set_camera(const Program& program, const Camera& camera) {
+  const Viewport& v = camera.viewport;
+  glViewport(v.x, v.y, v.width, v.height);
+  program.set("u_view", glm::mat4(camera.view));
+  program.set("u_projection", glm::mat4(camera.projection));
+}
+
+}  // namespace
+
+const Program& Renderer::program(const std::string& vertex_file,
+                                 const std::string& fragment_file) {
+  const std::string key = vertex_file + "+" + fragment_file;
+  if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+  return programs_.emplace(key, Program(vertex_file, fragment_file)).first->second;
+}
+
+void Renderer::draw(const Mesh& mesh, const glm::dmat4& model, const Camera& camera,
+                    glm::vec4 tint, const Program* program,
+                    const std::function<void(const Program&)>& uniforms) {
+  const Program& p = program ? *program : lit_;
+  const Gpu& gpu = upload(mesh);
+  p.use();
+  set_camera(p, camera);
+  p.set("u_model", glm::mat4(model));
+  p.set("u_normal_matrix", normal_matrix(model));
+  p.set("u_tint", tint);
+  p.set("u_light", glm::normalize(glm::vec3(0.30f, 0.85f, 0.45f)));
+  p.set("u_eye", glm::vec3(camera.eye()));
+  if (uniforms) uniforms(p);
+  const bool translucent = tint.a < 1.0f;
+  if (translucent) {
+    glEnable(GL_BLEND);
+    glDepthMask(GL_FALSE);
+  }
+  glBindVertexArray(gpu.vao);
+  glDrawArrays(GL_TRIANGLES, 0, gpu.count);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  HG_GL_CHECK();
+}
+
+void Renderer::lines(std::span<const glm::vec3> points, const Camera& camera, glm::vec4 tint) {
+  flat_.use();
+  set_camera(flat_, camera);
+  flat_.set("u_model", glm::mat4(1.0f));
+  flat_.set("u_tint", tint);
+  glEnable(GL_BLEND);
+  glBindVertexArray(lines_.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, lines_.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(points.size_bytes()), points.data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_LINES, 0, GLsizei(points.size()));
+  glDisable(GL_BLEND);
+  HG_GL_CHECK();
+}
+
+}  // namespace hg

@@ -1,0 +1,38 @@
+// 01 Eltolás (Translation)
+//
+// Slide: T(t) = T(t_x, t_y, t_z) = | 1 0 0 t_x |      p' = T(t) p = (p_x + t_x,
+//                                  | 0 1 0 t_y |                    p_y + t_y,
+//                                  | 0 0 1 t_z |                    p_z + t_z, 1)
+//                                  | 0 0 0  1  |      T(t)^-1 = T(-t)
+// The picture: the grey ghost is the cube in object space, at the origin; the blue cube
+// is the same cube drawn with T(t); the orange arrow is t itself. The animation slides t
+// from 0 to --t, so the cube travels along the arrow while the matrix panel counts.
+// Left out on purpose: rotation and scaling (lessons 02 and 03); the inverse is only
+// printed, as T(-t), to be checked against the panel.
+#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "slides.hpp"  // slide::T, the slide's matrix built row by row
+
+int main(int argc, char** argv) {
+  glm::dvec3 t{2.0, 1.0, -1.5};  // translation vector t, scene units
+
+  hg::Lesson lesson({.id = "01_translation",
+                     .title = {"Translation", "Eltolás"},
+                     .formula = {"p′ = T(t) p = p + t,    T(t)⁻¹ = T(−t)",
+                                 "p′ = T(t) p = p + t,    T(t)⁻¹ = T(−t)"},
+                     .summary = "a cube moved by the translation matrix T(t)"});
+  lesson.option("--t", "X,Y,Z", "translation vector t", t, {-4, 4});
+
+  return lesson.run(argc, argv, [&](hg::Frame& f) {
+    const glm::dvec3 t_now = f.t * t;  // the animation runs t from 0 to --t
+    const glm::dmat4 T = slide::T(t_now);  // POI slide: T(t)
+
+    f.grid();
+    f.axes();
+    f.ghost("cube (object space)", hg::mesh::cube(), glm::dmat4(1.0));
+    f.draw("cube", hg::mesh::cube(), T);
+    f.arrow("t", {0, 0, 0}, t_now, hg::color::accent);
+
+    f.matrix("T", {"T(t) =", "T(t) ="}, T);
+    f.matrix("T_inv", {"T(t)⁻¹ = T(−t) =", "T(t)⁻¹ = T(−t) ="}, slide::T(-t_now));
+  });
+}

@@ -1,0 +1,25 @@
+# The lessons, in the slides' order. This one list drives the executables, the `render`
+# target (every lesson into out/), the tests and the README's table.
+set(HOMOGEN_LESSONS
+  01_translation
+  CACHE INTERNAL "homogen lessons")
+
+# One lesson: lessons/NN_name/main.cpp -> executable NN_name, rendered by `render`.
+function(homogen_add_lesson name)
+  add_executable(${name} ${name}/main.cpp)
+  target_link_libraries(${name} PRIVATE homogen_common homogen_warnings)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lessons)
+  add_custom_command(OUTPUT ${HOMOGEN_OUT_DIR}/${name}.png
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${HOMOGEN_OUT_DIR}
+    COMMAND ${name} --out ${HOMOGEN_OUT_DIR}/${name}.png
+    DEPENDS ${name}
+    COMMENT "Rendering out/${name}.png")
+  set_property(GLOBAL APPEND PROPERTY HOMOGEN_RENDERS ${HOMOGEN_OUT_DIR}/${name}.png)
+endfunction()
+
+foreach(lesson IN LISTS HOMOGEN_LESSONS)
+  homogen_add_lesson(${lesson})
+endforeach()
+
+get_property(renders GLOBAL PROPERTY HOMOGEN_RENDERS)
+add_custom_target(render DEPENDS ${renders} COMMENT "Every lesson rendered into out/")

@@ -1,0 +1,28 @@
+#!/bin/sh
+# Installs the Debian 12 packages homogen needs (only those missing; as root or through
+# sudo), then builds every lesson and renders it into out/.
+#   ./setup.sh                 install, build, render
+#   ./setup.sh --install-only  install only (what CI runs before the tests)
+set -eu
+cd "$(dirname "$0")"
+
+packages="cmake ninja-build g++ pkg-config
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libosmesa6-dev
+  libglm-dev libopenimageio-dev libfreetype-dev fonts-dejavu-core doctest-dev"
+
+missing=""
+for p in $packages; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = installed ] || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  as_root=""
+  [ "$(id -u)" = 0 ] || as_root=sudo
+  echo "setup: installing$missing"
+  $as_root apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $as_root apt-get install -y -q --no-install-recommends $missing
+fi
+
+[ "${1:-}" = --install-only ] && exit 0
+cmake --workflow --preset render
+echo "setup: every lesson is in out/"

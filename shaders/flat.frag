@@ -1,0 +1,5 @@
+#version 330 core
+uniform vec4 u_tint;
+out vec4 frag_color;
+
+void main() { frag_color = u_tint; }

@@ -1,0 +1,64 @@
+find_package(doctest REQUIRED)
+add_subdirectory(math)
+
+# Helper pieces: parsing, atomic output, JSON, readback orientation (the last needs GL).
+add_executable(unit_tests unit/main.cpp unit/test_cli.cpp unit/test_json.cpp
+  unit/test_output.cpp unit/test_readback.cpp)
+target_link_libraries(unit_tests PRIVATE homogen_common doctest::doctest homogen_warnings)
+add_test(NAME unit COMMAND unit_tests)
+set_tests_properties(unit PROPERTIES LABELS "unit;gl")
+
+# The lessons as programs: the contract (options, exit codes, files, JSON) and each
+# lesson's own numbers against the slide math.
+list(JOIN HOMOGEN_LESSONS ";" lesson_names)
+set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp)
+foreach(lesson IN LISTS HOMOGEN_LESSONS)
+  list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
+endforeach()
+add_executable(lesson_tests ${lesson_test_sources})
+target_link_libraries(lesson_tests PRIVATE homogen_common doctest::doctest homogen_warnings)
+target_compile_definitions(lesson_tests PRIVATE
+  HOMOGEN_LESSON_DIR="${PROJECT_BINARY_DIR}/lessons"
+  HOMOGEN_LESSON_NAMES="${HOMOGEN_LESSONS}")
+add_dependencies(lesson_tests ${HOMOGEN_LESSONS})
+add_test(NAME lessons COMMAND lesson_tests)
+set_tests_properties(lessons PROPERTIES LABELS "lessons;gl")
+
+# Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
+add_executable(golden golden/golden.cpp)
+target_link_libraries(golden PRIVATE homogen_common homogen_warnings)
+set(golden_backends egl-device egl-surfaceless)
+if(OSMESA_FOUND)
+  list(APPEND golden_backends osmesa)
+endif()
+set(golden_work ${PROJECT_BINARY_DIR}/golden)
+set(golden_updates "")
+
+# homogen_golden(NAME LESSON [ARGS...]): the golden tests/golden/NAME.png of LESSON ARGS.
+function(homogen_golden name lesson)
+  foreach(backend IN LISTS golden_backends)
+    add_test(NAME golden.${name}.${backend}
+      COMMAND golden ${name} $<TARGET_FILE:${lesson}> ${backend} ${HOMOGEN_GOLDEN_DIR}
+              ${golden_work} -- ${ARGN})
+    set_tests_properties(golden.${name}.${backend} PROPERTIES
+      LABELS "golden;gl" SKIP_RETURN_CODE 77)
+  endforeach()
+  set(golden_updates ${golden_updates}
+    COMMAND golden ${name} $<TARGET_FILE:${lesson}> egl-device ${HOMOGEN_GOLDEN_DIR}
+            ${golden_work} --update -- ${ARGN}
+    PARENT_SCOPE)
+endfunction()
+
+foreach(lesson IN LISTS HOMOGEN_LESSONS)
+  homogen_golden(${lesson} ${lesson})
+endforeach()
+
+# Regenerates every golden from the egl-device backend. Look at each one before
+# committing it.
+add_custom_target(update-goldens ${golden_updates} DEPENDS golden ${HOMOGEN_LESSONS}
+  COMMENT "Rewriting tests/golden/*.png: open and check each before committing")
+
+# The README's lesson table names every lesson of the list.
+add_test(NAME readme COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+  "-DLESSONS=${lesson_names}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake)
+set_tests_properties(readme PROPERTIES LABELS docs)

@@ -1,0 +1,101 @@
+// The contract every lesson keeps (LESSON_CONTRACT.md): common options, exit codes,
+// one-line errors and untouched files. Run for each lesson of the list.
+#include "../support/lesson.hpp"
+
+using namespace hg::test;
+
+namespace {
+
+// HOMOGEN_LESSON_NAMES: "01_translation;04_shear;..." from the lesson list in CMake.
+std::vector<std::string> lessons() {
+  std::vector<std::string> names;
+  std::string list = HOMOGEN_LESSON_NAMES;
+  for (size_t start = 0; start < list.size();) {
+    const size_t end = std::min(list.find(';', start), list.size());
+    names.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("contract: bad common options exit 2 with one line and touch no file") {
+  const std::vector<std::vector<std::string>> cases = {
+      {"--bogus"},          {"--size", "100"},      {"--size", "10x10"},
+      {"--size", "1,5x9"},  {"--samples", "-1"},    {"--samples", "65"},
+      {"--samples", "12abc"}, {"--frames", "0"},    {"--frames", "nan"},
+      {"--fps", "inf"},     {"--fps", "0"},         {"--lang", "de"},
+      {"--backend", "vulkan"}, {"--backend", "osmesa", "--device", "0"},
+      {"--device", "-1"},   {"--out", "picture.jpg"}, {"positional"}};
+  for (const std::string& name : lessons())
+    for (const auto& args : cases) check_rejected(name, args, 2);
+}
+
+TEST_CASE("contract: --samples above GL_MAX_SAMPLES exits 2, never clamped") {
+  for (const std::string& name : lessons()) check_rejected(name, {"--samples", "64"}, 2);
+}
+
+TEST_CASE("contract: an output in a missing directory exits 3 and writes nothing") {
+  for (const std::string& name : lessons()) {
+    check_rejected(name, {"--out", "/nonexistent-homogen/x.png"}, 3);
+    check_rejected(name, {"--json", "/nonexistent-homogen/x.json"}, 3);
+    check_rejected(name, {"--frames", "3", "--out", "/nonexistent-homogen/x.png"}, 3);
+  }
+}
+
+TEST_CASE("contract: a missing EGL device exits 5 and writes nothing") {
+  for (const std::string& name : lessons())
+    check_rejected(name, {"--backend", "egl-device", "--device", "15"}, 5);
+}
+
+TEST_CASE("contract: --help lists every common option and exits 0") {
+  for (const std::string& name : lessons()) {
+    const Run r = run({lesson(name), "--help"});
+    CHECK(r.exit_code == 0);
+    for (const char* option : {"--out", "--size", "--samples", "--backend", "--device",
+                               "--frames", "--fps", "--json", "--plain", "--lang"})
+      CHECK_MESSAGE(r.out.find(option) != std::string::npos, name << " --help lacks " << option);
+  }
+}
+
+TEST_CASE("contract: the JSON names the lesson, the backend and one frame per image") {
+  for (const std::string& name : lessons()) {
+    TempDir dir;
+    const hg::json::Value doc = lesson_json(name, dir, {"--frames", "3"});
+    CHECK(doc["lesson"].string() == name);
+    const std::string backend = doc["renderer"]["backend"].string();
+    CHECK((backend == "egl-device" || backend == "egl-surfaceless" || backend == "osmesa"));
+    CHECK(doc["size"][0].number() == 160);
+    REQUIRE(doc["frames"].array().size() == 3);
+    for (size_t k = 0; k < 3; ++k) {
+      CHECK(doc["frames"][k]["index"].number() == double(k));
+      CHECK(doc["frames"][k]["t"].number() == doctest::Approx(double(k) / 2));  // k/(N-1)
+      CHECK_FALSE(doc["frames"][k]["objects"].array().empty());
+    }
+  }
+}
+
+TEST_CASE("contract: an animation writes its GIF and one PNG per frame, not the still") {
+  for (const std::string& name : lessons()) {
+    TempDir dir;
+    const Run r = run({lesson(name), "--size", "96x54", "--frames", "4", "--out",
+                       (dir.path / "anim.png").string()});
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    CHECK(gif_frames(dir.path / "anim.gif") == 4);
+    for (const char* frame : {"frame_0000.png", "frame_0003.png"})
+      CHECK(std::filesystem::exists(dir.path / "anim" / frame));
+    CHECK_FALSE(std::filesystem::exists(dir.path / "anim" / "frame_0004.png"));
+    CHECK_FALSE(std::filesystem::exists(dir.path / "anim.png"));
+  }
+}
+
+TEST_CASE("contract: the same command gives the same pixels") {
+  for (const std::string& name : lessons()) {
+    TempDir dir;
+    for (const char* out : {"a.png", "b.png"})
+      REQUIRE(run({lesson(name), "--size", "160x90", "--out", (dir.path / out).string()})
+                  .exit_code == 0);
+    CHECK(slurp(dir.path / "a.png") == slurp(dir.path / "b.png"));
+  }
+}

@@ -1,0 +1,17 @@
+# math_tests: the slides' formulas (common/slides.hpp) checked without GL, one behaviour
+# per test case; the errata of shared/SLIDE_ERRATA.md each have a regression test.
+find_package(doctest REQUIRED)  # 2.4.9 from Debian: doctest::doctest
+
+add_executable(math_tests
+  main.cpp
+  test_basic.cpp
+  test_rigid_normals.cpp
+  test_projection.cpp
+  test_euler.cpp
+  test_axis_decomposition.cpp
+  test_quaternion.cpp
+  test_blending.cpp
+  test_errata.cpp)
+target_link_libraries(math_tests PRIVATE homogen_math doctest::doctest homogen_warnings)
+add_test(NAME math COMMAND math_tests)
+set_tests_properties(math PROPERTIES LABELS math)

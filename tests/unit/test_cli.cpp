@@ -1,0 +1,116 @@
+// The strict value parsers behind every lesson's command line (LESSON_CONTRACT.md).
+#include "cli.hpp"
+#include "error.hpp"
+
+#include <doctest/doctest.h>
+
+using hg::Range;
+
+namespace {
+constexpr Range any{-1e9, 1e9};
+}
+
+TEST_CASE("cli: a plain decimal number parses") {
+  CHECK(hg::parse_number("1.5", "--s", any) == 1.5);
+  CHECK(hg::parse_number("-0.25", "--s", any) == -0.25);
+  CHECK(hg::parse_number("2e-3", "--s", any) == 0.002);
+}
+
+TEST_CASE("cli: a decimal comma is rejected, not read as 1") {
+  CHECK_THROWS_AS(hg::parse_number("1,5", "--s", any), hg::UsageError);
+}
+
+TEST_CASE("cli: trailing garbage is rejected") {
+  CHECK_THROWS_AS(hg::parse_number("12abc", "--s", any), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_number("1.5 ", "--s", any), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_int("3.0", "--frames", any), hg::UsageError);
+}
+
+TEST_CASE("cli: NaN and infinities are rejected") {
+  for (const char* text : {"nan", "NaN", "inf", "-inf", "infinity", "1e999"})
+    CHECK_THROWS_AS(hg::parse_number(text, "--s", any), hg::UsageError);
+}
+
+TEST_CASE("cli: empty text and a lone sign are rejected") {
+  CHECK_THROWS_AS(hg::parse_number("", "--s", any), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_number("-", "--s", any), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_number("+1", "--s", any), hg::UsageError);
+}
+
+TEST_CASE("cli: values outside the range are rejected, the bounds themselves accepted") {
+  CHECK(hg::parse_number("4", "--t", {-4, 4}) == 4);
+  CHECK(hg::parse_number("-4", "--t", {-4, 4}) == -4);
+  CHECK_THROWS_AS(hg::parse_number("4.001", "--t", {-4, 4}), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_int("0", "--frames", {1, 600}), hg::UsageError);
+}
+
+TEST_CASE("cli: the error names the option and the offending text") {
+  try {
+    hg::parse_number("12abc", "--fovy", any);
+    FAIL("no error");
+  } catch (const hg::UsageError& e) {
+    CHECK(std::string(e.what()) == "--fovy: \"12abc\" is not a number");
+    CHECK(e.code == hg::Exit::usage);
+  }
+}
+
+TEST_CASE("cli: a vector needs exactly three strict numbers") {
+  CHECK(hg::parse_vec3("1,-2,0.5", "--t", any) == glm::dvec3(1, -2, 0.5));
+  CHECK_THROWS_AS(hg::parse_vec3("1,2", "--t", any), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_vec3("1,2,3,4", "--t", any), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_vec3("1,,3", "--t", any), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_vec3("1,nan,3", "--t", any), hg::UsageError);
+}
+
+TEST_CASE("cli: sizes are WIDTHxHEIGHT within [16, 16384]") {
+  CHECK(hg::parse_size("320x180", "--size") == glm::ivec2(320, 180));
+  CHECK_THROWS_AS(hg::parse_size("320", "--size"), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_size("8x8", "--size"), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_size("320x180x2", "--size"), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_size("99999x10", "--size"), hg::UsageError);
+}
+
+TEST_CASE("cli: a choice must be one of the listed words") {
+  CHECK(hg::parse_choice("hu", "--lang", {"en", "hu"}) == "hu");
+  CHECK_THROWS_AS(hg::parse_choice("de", "--lang", {"en", "hu"}), hg::UsageError);
+  CHECK_THROWS_AS(hg::parse_choice("HU", "--lang", {"en", "hu"}), hg::UsageError);
+}
+
+TEST_CASE("cli: a lesson option keeps its default unless given") {
+  glm::dvec3 t{1, 2, 3};
+  hg::CommandLine cli("00_test", "test");
+  cli.option("--t", "X,Y,Z", "vector", t, {-5, 5});
+  const char* argv[] = {"00_test", "--size", "64x32"};
+  const hg::CommonOptions common = cli.parse(3, argv);
+  CHECK(t == glm::dvec3(1, 2, 3));
+  CHECK(common.width == 64);
+  CHECK(common.height == 32);
+  CHECK(common.out == "out/00_test.png");
+}
+
+TEST_CASE("cli: negative vector components are values, not options") {
+  glm::dvec3 t{0.0};
+  hg::CommandLine cli("00_test", "test");
+  cli.option("--t", "X,Y,Z", "vector", t, {-5, 5});
+  const char* argv[] = {"00_test", "--t", "-1,-2,-3"};
+  cli.parse(3, argv);
+  CHECK(t == glm::dvec3(-1, -2, -3));
+}
+
+TEST_CASE("cli: an unknown option is a usage error") {
+  hg::CommandLine cli("00_test", "test");
+  const char* argv[] = {"00_test", "--bogus"};
+  CHECK_THROWS_AS(cli.parse(2, argv), hg::UsageError);
+}
+
+TEST_CASE("cli: --device with a backend that has no devices is a usage error") {
+  hg::CommandLine cli("00_test", "test");
+  const char* argv[] = {"00_test", "--backend", "osmesa", "--device", "0"};
+  CHECK_THROWS_AS(cli.parse(5, argv), hg::UsageError);
+}
+
+TEST_CASE("cli: --out must name a .png") {
+  hg::CommandLine cli("00_test", "test");
+  const char* argv[] = {"00_test", "--out", "picture.jpg"};
+  CHECK_THROWS_AS(cli.parse(3, argv), hg::UsageError);
+}
