@@ -14,24 +14,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 find_package(glm REQUIRED)
-find_package(OpenImageIO REQUIRED)
-# Debian 12's OpenImageIO config lists /usr/include/opencv4 even where OpenCV is not
-# installed; CMake rejects a missing include directory, so keep only the ones that exist.
-foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-  get_target_property(dirs OpenImageIO::OpenImageIO ${property})
-  if(dirs)
-    set(existing "")
-    foreach(dir IN LISTS dirs)
-      if(EXISTS "${dir}")
-        list(APPEND existing "${dir}")
-      endif()
-    endforeach()
-    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${property} "${existing}")
-  endif()
-endforeach()
 find_package(Freetype REQUIRED)  # captions: OIIO 2.4 garbles UTF-8 text (captions.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# OpenImageIO through pkg-config: Debian 12's CMake config of it names files of packages
+# it does not depend on (/usr/include/opencv4, /usr/bin/iconvert) and fails without them.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO Imath)
 # OSMesa left Mesa in 25.1: the backend is built only where the library is found.
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 option(HOMOGEN_TESTS "Build the tests (needs doctest)" ON)
@@ -47,6 +35,7 @@ set(HOMOGEN_OUT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/out")
 
 add_subdirectory(common)
 add_subdirectory(lessons)
+add_subdirectory(bench)
 if(HOMOGEN_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -102,6 +102,7 @@ void Frame::note(const std::string& text, glm::vec3 colour) {
 }
 
 void Frame::label(glm::dvec3 world, const std::string& text, glm::vec3 colour) {
+  if (options.plain) return;
   const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(world, 1.0);
   if (clip.w <= 0) return;  // behind the camera
   const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
@@ -110,6 +111,12 @@ void Frame::label(glm::dvec3 world, const std::string& text, glm::vec3 colour) {
   const double x = v.x + (ndc.x + 1) * 0.5 * v.width;
   const double y_up = v.y + (ndc.y + 1) * 0.5 * v.height;
   labels.push_back({{x, y_up}, text, colour});  // y flipped when the image height is known
+}
+
+void Frame::heading(const Viewport& view, const std::string& text, glm::vec3 colour) {
+  if (options.plain) return;
+  const double scale = options.height / 720.0;  // as the captions scale
+  labels.push_back({{view.x + 26 * scale, view.y + view.height - 140 * scale}, text, colour});
 }
 
 Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std::move(info)) {}

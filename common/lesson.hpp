@@ -68,6 +68,9 @@ class Frame {
   void note(const std::string& text, glm::vec3 colour = glm::vec3(0.0f));
   // Text at a projected world point (skipped with --plain).
   void label(glm::dvec3 world, const std::string& text, glm::vec3 colour = color::text);
+  // A heading in the top-left corner of a view, e.g. "orthographic" over a side-by-side
+  // panel (skipped with --plain).
+  void heading(const Viewport& view, const std::string& text, glm::vec3 colour = color::text);
 
   struct Draw {
     std::string name;

@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 #include "gl.hpp"
+#include "slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -222,11 +223,13 @@ Camera look_at(glm::dvec3 eye, glm::dvec3 center, Viewport viewport, double fovy
 }
 
 glm::mat3 normal_matrix(const glm::dmat4& model) {
-  const glm::dvec3 a(model[0]), b(model[1]), c(model[2]);  // columns of the upper 3x3
-  const double det = glm::dot(a, glm::cross(b, c));
-  // adj(M)^T has the columns b x c, c x a, a x b.
-  const glm::dmat3 adjoint_transpose(glm::cross(b, c), glm::cross(c, a), glm::cross(a, b));
-  return glm::mat3(det < 0 ? -adjoint_transpose : adjoint_transpose);
+  try {
+    return glm::mat3(slide::normal_matrix_adjoint(model));
+  } catch (const std::domain_error&) {
+    // A flattened object (det 0, e.g. S(1, 0, 1)) has no inverse, but its adjoint still
+    // gives the normals of the surviving faces.
+    return glm::mat3(glm::transpose(slide::adjoint(slide::upper3x3(model))));
+  }
 }
 
 Renderer::Renderer() : lit_("lit.vert", "lit.frag"), flat_("flat.vert", "flat.frag") {

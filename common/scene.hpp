@@ -123,9 +123,9 @@ class Renderer {
   Gpu lines_;
 };
 
-// N = (M^-1)^T of the upper-left 3x3, in its adjoint form: adj(M)^T, times sign(det M)
-// so that mirrors keep outward normals (slide "normálvektorok"; SLIDE_ERRATA 20). The
-// adjoint exists for singular M too, so a flattened object still gets normals.
+// The normal matrix the renderer gives the shaders: slide::normal_matrix_adjoint, i.e.
+// adj(M)^T sign(det M) of the upper-left 3x3 (the shader normalises); for a singular M
+// (a flattened object) the plain adjoint, which still exists.
 glm::mat3 normal_matrix(const glm::dmat4& model);
 
 }  // namespace hg

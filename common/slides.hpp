@@ -267,11 +267,13 @@ mat4 P_o(double l, double r, double b, double t, double n, double f);
 // S(s) T(t), t = −c, so T(−t) = T(c); it is NOT the top plane t.
 mat4 P_o_inverse(double l, double r, double b, double t, double n, double f);
 
-// Perspective projection onto the plane z = −d (d > 0), eye at the origin:
-//   P_p = ( 1 0 0    0 )     P_p p = (p_x, p_y, p_z, −p_z/d)
-//         ( 0 1 0    0 )           → (−d p_x/p_z, −d p_y/p_z, −d, 1) after the divide
-//         ( 0 0 1    0 )
-//         ( 0 0 −1/d 0 )
+// Perspective projection onto the plane z = −d (d > 0), eye at the origin (the slide's
+// first P_p, "Perspektív vetítési mátrix"; named P_simple here to tell it from the
+// frustum matrix below):
+//   P_simple(d) = ( 1 0 0    0 )   P_simple p = (p_x, p_y, p_z, −p_z/d)
+//                 ( 0 1 0    0 )     → (−d p_x/p_z, −d p_y/p_z, −d, 1) after the divide
+//                 ( 0 0 1    0 )
+//                 ( 0 0 −1/d 0 )
 // Throws std::domain_error unless d > 0.
 mat4 P_simple(double d);
 

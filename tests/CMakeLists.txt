@@ -10,7 +10,7 @@ set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 
 # The lessons as programs: the contract (options, exit codes, files, JSON) and each
 # lesson's own numbers against the slide math.
-list(JOIN HOMOGEN_LESSONS ";" lesson_names)
+list(JOIN HOMOGEN_LESSONS "," lesson_names)  # a define cannot hold ";"
 set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp)
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
@@ -19,7 +19,7 @@ add_executable(lesson_tests ${lesson_test_sources})
 target_link_libraries(lesson_tests PRIVATE homogen_common doctest::doctest homogen_warnings)
 target_compile_definitions(lesson_tests PRIVATE
   HOMOGEN_LESSON_DIR="${PROJECT_BINARY_DIR}/lessons"
-  HOMOGEN_LESSON_NAMES="${HOMOGEN_LESSONS}")
+  HOMOGEN_LESSON_NAMES="${lesson_names}")
 add_dependencies(lesson_tests ${HOMOGEN_LESSONS})
 add_test(NAME lessons COMMAND lesson_tests)
 set_tests_properties(lessons PROPERTIES LABELS "lessons;gl")

@@ -6,12 +6,12 @@ using namespace hg::test;
 
 namespace {
 
-// HOMOGEN_LESSON_NAMES: "01_translation;04_shear;..." from the lesson list in CMake.
+// HOMOGEN_LESSON_NAMES: "01_translation,04_shear,..." from the lesson list in CMake.
 std::vector<std::string> lessons() {
   std::vector<std::string> names;
   std::string list = HOMOGEN_LESSON_NAMES;
   for (size_t start = 0; start < list.size();) {
-    const size_t end = std::min(list.find(';', start), list.size());
+    const size_t end = std::min(list.find(',', start), list.size());
     names.push_back(list.substr(start, end - start));
     start = end + 1;
   }

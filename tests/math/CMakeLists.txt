@@ -1,6 +1,5 @@
 # math_tests: the slides' formulas (common/slides.hpp) checked without GL, one behaviour
 # per test case; the errata of shared/SLIDE_ERRATA.md each have a regression test.
-find_package(doctest REQUIRED)  # 2.4.9 from Debian: doctest::doctest
 
 add_executable(math_tests
   main.cpp
