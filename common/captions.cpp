@@ -140,6 +140,10 @@ std::string format_entry(double value) {
   return text;
 }
 
+std::string format_point(const glm::dvec3& p) {
+  return "(" + format_entry(p.x) + ", " + format_entry(p.y) + ", " + format_entry(p.z) + ")";
+}
+
 void draw_caption(OIIO::ImageBuf& image, const Caption& caption) {
   const int width = image.spec().width, height = image.spec().height;
   Painter paint{image, height / 720.0};

@@ -42,5 +42,7 @@ void draw_caption(OIIO::ImageBuf& image, const Caption& caption);
 
 // A matrix entry as the panel prints it: fixed two decimals, no "-0.00".
 std::string format_entry(double value);
+// A point as the panel prints it: "(2.50, 1.50, -1.00)".
+std::string format_point(const glm::dvec3& p);
 
 }  // namespace hg

@@ -5,6 +5,7 @@
 #include "gl.hpp"
 #include "offscreen.hpp"
 #include "output.hpp"
+#include "slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -105,18 +106,18 @@ void Frame::label(glm::dvec3 world, const std::string& text, glm::vec3 colour) {
   if (options.plain) return;
   const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(world, 1.0);
   if (clip.w <= 0) return;  // behind the camera
-  const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
   const Viewport& v = camera.viewport;
-  // Window coordinates (slide: viewport mapping), then flipped to image rows.
-  const double x = v.x + (ndc.x + 1) * 0.5 * v.width;
-  const double y_up = v.y + (ndc.y + 1) * 0.5 * v.height;
-  labels.push_back({{x, y_up}, text, colour});  // y flipped when the image height is known
+  const glm::dvec3 window = slide::ndc_to_window(glm::dvec3(clip) / clip.w, v.x, v.y, v.width,
+                                                 v.height);  // slide: viewport mapping
+  labels.push_back({{window.x, options.height - window.y}, text, colour});  // image rows
 }
 
 void Frame::heading(const Viewport& view, const std::string& text, glm::vec3 colour) {
   if (options.plain) return;
   const double scale = options.height / 720.0;  // as the captions scale
-  labels.push_back({{view.x + 26 * scale, view.y + view.height - 140 * scale}, text, colour});
+  // Below the lesson title and formula, at the left edge of the view.
+  const double top = options.height - (view.y + view.height);
+  labels.push_back({{view.x + 26 * scale, top + 140 * scale}, text, colour});
 }
 
 Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std::move(info)) {}
@@ -204,7 +205,6 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
       if (!options.plain) {
         Caption caption{two_digit_title(info_, info_.title, options.lang),
                         frame.tr(info_.formula), frame.panel, frame.labels};
-        for (Label& l : caption.labels) l.pixel.y = options.height - l.pixel.y;
         draw_caption(image, caption);
       }
       if (animated) {

@@ -222,6 +222,21 @@ Camera look_at(glm::dvec3 eye, glm::dvec3 center, Viewport viewport, double fovy
           glm::perspective(glm::radians(fovy_degrees), aspect, 0.1, 100.0), viewport};
 }
 
+Camera look_at_points(const std::vector<glm::dvec3>& points, Viewport viewport,
+                      glm::dvec3 from, double fovy_degrees) {
+  glm::dvec3 lo = points.front(), hi = points.front();
+  for (const glm::dvec3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const glm::dvec3 center = (lo + hi) / 2.0;
+  double radius = 0;
+  for (const glm::dvec3& p : points) radius = std::max(radius, glm::length(p - center));
+  // The bounding sphere fits the narrower of the two fields of view, with a margin.
+  const double aspect = double(viewport.width) / double(viewport.height);
+  const double half = glm::radians(fovy_degrees) / 2;
+  const double narrow = std::min(half, std::atan(std::tan(half) * aspect));
+  const double distance = 1.1 * radius / std::sin(narrow);
+  return look_at(center + glm::normalize(from) * distance, center, viewport, fovy_degrees);
+}
+
 glm::mat3 normal_matrix(const glm::dmat4& model) {
   try {
     return glm::mat3(slide::normal_matrix_adjoint(model));

@@ -92,6 +92,11 @@ struct Camera {
 // A perspective camera at `eye` looking at `center`, +y up, vertical field of view fovy.
 Camera look_at(glm::dvec3 eye, glm::dvec3 center, Viewport viewport, double fovy_degrees = 32);
 
+// The lessons' three-quarter view (from +x, +y, +z), moved back until every point is in
+// the picture: for options that carry objects far from the origin.
+Camera look_at_points(const std::vector<glm::dvec3>& points, Viewport viewport,
+                      glm::dvec3 from = {4.6, 3.35, 7.6}, double fovy_degrees = 32);
+
 class Renderer {
  public:
   Renderer();

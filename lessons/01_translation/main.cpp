@@ -26,13 +26,23 @@ int main(int argc, char** argv) {
     const glm::dvec3 t_now = f.t * t;  // the animation runs t from 0 to --t
     const glm::dmat4 T = slide::T(t_now);  // POI slide: T(t)
 
+    // The whole way from the origin to --t stays in the picture, the same in every frame.
+    f.camera = hg::look_at_points({{-1.2, -0.2, -1.2}, {1.2, 1.6, 1.2}, t + 0.9, t - 0.9},
+                                  f.scene());
     f.grid();
     f.axes();
     f.ghost("cube (object space)", hg::mesh::cube(), glm::dmat4(1.0));
     f.draw("cube", hg::mesh::cube(), T);
     f.arrow("t", {0, 0, 0}, t_now, hg::color::accent);
 
+    // One corner of the cube, before and after: p' = T(t) p.
+    const glm::dvec3 p{0.5, 0.5, 0.5}, p_moved = slide::transform_point(T, p);
+    f.label(p, "p");
+    f.label(p_moved, "p′");
+
     f.matrix("T", {"T(t) =", "T(t) ="}, T);
     f.matrix("T_inv", {"T(t)⁻¹ = T(−t) =", "T(t)⁻¹ = T(−t) ="}, slide::T(-t_now));
+    f.note("p = " + hg::format_point(p));
+    f.note("p′ = T(t) p = " + hg::format_point(p_moved));
   });
 }

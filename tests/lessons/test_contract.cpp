@@ -99,3 +99,15 @@ TEST_CASE("contract: the same command gives the same pixels") {
     CHECK(slurp(dir.path / "a.png") == slurp(dir.path / "b.png"));
   }
 }
+
+TEST_CASE("contract: Mesa's softpipe rasterizer (GL 3.3 core, no MSAA) renders every lesson") {
+  setenv("GALLIUM_DRIVER", "softpipe", 1);  // inherited by the lessons run below
+  for (const std::string& name : lessons()) {
+    TempDir dir;
+    const hg::json::Value doc = lesson_json(name, dir, {});
+    CHECK(doc["renderer"]["gl_renderer"].string() == "softpipe");
+    CHECK(doc["renderer"]["gl_version"].string().rfind("3.3", 0) == 0);
+    CHECK(std::filesystem::file_size(dir.path / "x.png") > 0);
+  }
+  unsetenv("GALLIUM_DRIVER");
+}
