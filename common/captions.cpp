@@ -135,8 +135,11 @@ int panel_width(int width, int height) {
 }
 
 std::string format_entry(double value) {
+  // Two decimals, fewer for large entries, so that every entry fits its panel column.
+  const double size = std::abs(value);
+  const int decimals = size >= 99.5 ? 0 : size >= 9.995 ? 1 : 2;
   char text[32];
-  std::snprintf(text, sizeof text, "%.2f", std::abs(value) < 0.005 ? 0.0 : value);
+  std::snprintf(text, sizeof text, "%.*f", decimals, size < 0.005 ? 0.0 : value);
   return text;
 }
 
@@ -148,8 +151,12 @@ void draw_caption(OIIO::ImageBuf& image, const Caption& caption) {
   const int width = image.spec().width, height = image.spec().height;
   Painter paint{image, height / 720.0};
 
-  for (const Label& label : caption.labels)
-    paint.text(int(label.pixel.x), int(label.pixel.y), label.text, bold, 20, label.colour);
+  // Labels stay in the 3D view: one that would run into the panel moves left.
+  const int view_right = width - panel_width(width, height) - paint.px(8);
+  for (const Label& label : caption.labels) {
+    const int x = std::min(int(label.pixel.x), view_right - paint.width(label.text, bold, 20));
+    paint.text(x, int(label.pixel.y), label.text, bold, 20, label.colour);
+  }
 
   const int margin = paint.px(26);
   paint.text(margin, paint.px(54), caption.title, bold, 34, color::text);

@@ -40,7 +40,8 @@ int panel_width(int width, int height);
 // Text is UTF-8 (DejaVu has the Hungarian letters).
 void draw_caption(OIIO::ImageBuf& image, const Caption& caption);
 
-// A matrix entry as the panel prints it: fixed two decimals, no "-0.00".
+// A matrix entry as the panel prints it: two decimals (one from 10, none from 100), so it
+// fits its column; no "-0.00".
 std::string format_entry(double value);
 // A point as the panel prints it: "(2.50, 1.50, -1.00)".
 std::string format_point(const glm::dvec3& p);

@@ -155,6 +155,11 @@ void CommandLine::option(const char* name, const char* help, std::string& value,
       });
 }
 
+void CommandLine::option(const char* name, const char* metavar, const char* help,
+                         std::function<void(std::string_view)> parse) {
+  add(name, metavar, help, std::move(parse));
+}
+
 void CommandLine::flag(const char* name, const char* help, bool& value) {
   add(name, "", help, [&value](std::string_view) { value = true; }, true);
 }

@@ -66,6 +66,10 @@ class CommandLine {
   void option(const char* name, const char* help, std::string& value,
               std::vector<std::string> choices);
   void flag(const char* name, const char* help, bool& value);
+  // An option with its own syntax: `parse` reads the text and stores what it means, or
+  // throws UsageError naming the option (e.g. a list of keys "x,y,z,DEG/x,y,z,DEG/...").
+  void option(const char* name, const char* metavar, const char* help,
+              std::function<void(std::string_view)> parse);
 
   // Parses argv: UsageError on any bad option or value; --help prints usage, exits 0.
   CommonOptions parse(int argc, const char* const* argv);

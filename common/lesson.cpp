@@ -73,6 +73,11 @@ void Frame::draw(const std::string& name, const Mesh& mesh, const glm::dmat4& mo
       {name, &mesh, model, glm::vec4(colour, 1.0f), &program, std::move(uniforms), camera});
 }
 
+const Mesh& Frame::mesh(Mesh built) {
+  built.finish();
+  return meshes.emplace_back(std::move(built));
+}
+
 const Program& Frame::program(const std::string& vertex_file,
                               const std::string& fragment_file) {
   return renderer_.program(vertex_file, fragment_file);
@@ -115,9 +120,10 @@ void Frame::label(glm::dvec3 world, const std::string& text, glm::vec3 colour) {
 void Frame::heading(const Viewport& view, const std::string& text, glm::vec3 colour) {
   if (options.plain) return;
   const double scale = options.height / 720.0;  // as the captions scale
-  // Below the lesson title and formula, at the left edge of the view.
+  // At the left edge of the view; below the lesson title and formula if the view reaches
+  // the top of the image.
   const double top = options.height - (view.y + view.height);
-  labels.push_back({{view.x + 26 * scale, top + 140 * scale}, text, colour});
+  labels.push_back({{view.x + 26 * scale, top + (top < 1 ? 140 : 34) * scale}, text, colour});
 }
 
 Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std::move(info)) {}
@@ -167,6 +173,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
   try {
     const CommonOptions options = parse(argc, argv);
     if (options.help) return 0;
+    for (const auto& rule : checks_) rule();
 
     // Reserve every output before any work, so a bad path fails fast and touches nothing.
     Outputs outputs;

@@ -8,6 +8,7 @@
 #include "json.hpp"
 #include "scene.hpp"
 
+#include <deque>
 #include <functional>
 #include <string>
 #include <vector>
@@ -53,6 +54,9 @@ class Frame {
   void draw(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
             glm::vec3 colour, const Program& program,
             std::function<void(const Program&)> uniforms);
+  // A mesh built for this frame (a path that grows, a bent skin), kept until the frame
+  // is drawn: draw it through the returned reference.
+  const Mesh& mesh(Mesh built);
   // A program from two files in shaders/, compiled once per run.
   const Program& program(const std::string& vertex_file, const std::string& fragment_file);
   // The untransformed object: translucent grey, drawn after the opaque objects.
@@ -87,6 +91,7 @@ class Frame {
     Camera camera;
   };
   std::vector<Draw> draws;   // opaque and ghost objects, in the order drawn
+  std::deque<Mesh> meshes;   // this frame's own meshes (stable addresses)
   std::vector<Lines> line_sets;
   std::vector<PanelItem> panel;
   std::vector<Label> labels;
@@ -103,12 +108,17 @@ class Lesson : public CommandLine {
  public:
   explicit Lesson(LessonInfo info);
 
+  // A check of the options together (e.g. --near < --far), run after parsing and before
+  // any GL work; it throws UsageError, so bad values exit 2 even where GL is missing.
+  void check(std::function<void()> rule) { checks_.push_back(std::move(rule)); }
+
   // Parses argv, renders every frame, writes the image(s) and JSON, and returns the exit
   // code. Errors end here: one line "NN_name: what" on stderr, no output file touched.
   int run(int argc, char** argv, const std::function<void(Frame&)>& draw);
 
  private:
   LessonInfo info_;
+  std::vector<std::function<void()>> checks_;
 };
 
 }  // namespace hg

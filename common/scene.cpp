@@ -56,7 +56,31 @@ void Mesh::add_tube(float y0, float y1, float r0, float r1, glm::vec3 colour, in
   }
 }
 
+void Mesh::add_path(const std::vector<glm::vec3>& points, float radius, glm::vec3 colour,
+                    int sides) {
+  for (size_t k = 0; k + 1 < points.size(); ++k) {
+    const glm::vec3 a = points[k], b = points[k + 1];
+    if (glm::length(b - a) < 1e-6f) continue;
+    // A ring of normals around the segment: e1, e2 perpendicular to it and to each other.
+    const glm::vec3 d = glm::normalize(b - a);
+    const glm::vec3 helper = std::abs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    const glm::vec3 e1 = glm::normalize(glm::cross(d, helper)), e2 = glm::cross(d, e1);
+    auto normal = [&](int i) {
+      const float phi = 2 * glm::pi<float>() * float(i) / float(sides);
+      return std::cos(phi) * e1 + std::sin(phi) * e2;
+    };
+    for (int i = 0; i < sides; ++i) {
+      const glm::vec3 n0 = normal(i), n1 = normal(i + 1);
+      const Vertex a0{a + radius * n0, n0, colour}, a1{a + radius * n1, n1, colour};
+      const Vertex b0{b + radius * n0, n0, colour}, b1{b + radius * n1, n1, colour};
+      add_triangle(a0, b0, b1);
+      add_triangle(a0, b1, a1);
+    }
+  }
+}
+
 void Mesh::finish() {
+  if (vertices.empty()) return;  // an empty path: its box stays at the origin
   aabb_min = glm::dvec3(vertices.front().position);
   aabb_max = aabb_min;
   for (const Vertex& v : vertices) {
@@ -268,12 +292,29 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &lines_.vbo);
 }
 
+namespace {
+
+// FNV-1a over the vertex bytes: tells a changed mesh from the one uploaded before.
+size_t fingerprint(const Mesh& mesh) {
+  size_t hash = 1469598103934665603ull;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(mesh.vertices.data());
+  for (size_t i = 0; i < mesh.vertices.size() * sizeof(Vertex); ++i)
+    hash = (hash ^ bytes[i]) * 1099511628211ull;
+  return hash;
+}
+
+}  // namespace
+
 const Renderer::Gpu& Renderer::upload(const Mesh& mesh) {
   auto [it, added] = meshes_.try_emplace(&mesh);
   Gpu& gpu = it->second;
-  if (!added) return gpu;
-  glGenVertexArrays(1, &gpu.vao);
-  glGenBuffers(1, &gpu.vbo);
+  const size_t current = fingerprint(mesh);
+  if (!added && gpu.fingerprint == current) return gpu;
+  if (added) {
+    glGenVertexArrays(1, &gpu.vao);
+    glGenBuffers(1, &gpu.vbo);
+  }
+  gpu.fingerprint = current;
   glBindVertexArray(gpu.vao);
   glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(Vertex)),

@@ -28,6 +28,9 @@ struct Mesh {
   void add_box(glm::vec3 center, glm::vec3 half_size, glm::vec3 color);
   // A cylinder or cone along +y from y0 to y1 (radius r0 at y0, r1 at y1).
   void add_tube(float y0, float y1, float r0, float r1, glm::vec3 color, int sides = 24);
+  // A thin tube along a polyline: a path that reads on a projector (GL lines are 1 px).
+  void add_path(const std::vector<glm::vec3>& points, float radius, glm::vec3 color,
+                int sides = 8);
   void finish();  // computes the bounding box
 };
 
@@ -40,6 +43,7 @@ const Mesh& sphere();    // unit sphere
 
 // The palette: calm colours that survive a projector. x red, y green, z blue.
 namespace color {
+inline constexpr glm::vec3 white{1.0f};  // the tint for meshes with their own colours
 inline constexpr glm::vec3 background{0.965f, 0.960f, 0.945f};
 inline constexpr glm::vec3 panel{0.905f, 0.900f, 0.885f};
 inline constexpr glm::vec3 text{0.12f, 0.13f, 0.15f};
@@ -105,6 +109,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Lit, with the tint's alpha (ghosts are translucent and drawn after opaque objects).
+  // The tint multiplies the mesh's vertex colours. A mesh is uploaded once and again
+  // only when its vertices change, so a lesson may rebuild a mesh between frames.
   // `program` replaces the lit program (it gets the same uniforms), e.g. for skinning.
   void draw(const Mesh& mesh, const glm::dmat4& model, const Camera& camera, glm::vec4 tint,
             const Program* program = nullptr,
@@ -119,6 +125,7 @@ class Renderer {
   struct Gpu {
     unsigned vao = 0, vbo = 0;
     int count = 0;
+    size_t fingerprint = 0;  // of the vertices last uploaded
   };
   const Gpu& upload(const Mesh& mesh);
 

@@ -2,6 +2,11 @@
 # target (every lesson into out/), the tests and the README's table.
 set(HOMOGEN_LESSONS
   01_translation
+  04_shear
+  07_projection
+  08_gimbal_lock
+  12_slerp
+  14_skinning
   CACHE INTERNAL "homogen lessons")
 
 # One lesson: lessons/NN_name/main.cpp -> executable NN_name, rendered by `render`.

@@ -1,8 +1,8 @@
 find_package(doctest REQUIRED)
 add_subdirectory(math)
 
-# Helper pieces: parsing, atomic output, JSON, readback orientation (the last needs GL).
-add_executable(unit_tests unit/main.cpp unit/test_cli.cpp unit/test_json.cpp
+# Helper pieces: parsing, captions, atomic output, JSON, readback orientation (needs GL).
+add_executable(unit_tests unit/main.cpp unit/test_captions.cpp unit/test_cli.cpp unit/test_json.cpp
   unit/test_output.cpp unit/test_readback.cpp)
 target_link_libraries(unit_tests PRIVATE homogen_common doctest::doctest homogen_warnings)
 add_test(NAME unit COMMAND unit_tests)
@@ -21,8 +21,15 @@ target_compile_definitions(lesson_tests PRIVATE
   HOMOGEN_LESSON_DIR="${PROJECT_BINARY_DIR}/lessons"
   HOMOGEN_LESSON_NAMES="${lesson_names}")
 add_dependencies(lesson_tests ${HOMOGEN_LESSONS})
-add_test(NAME lessons COMMAND lesson_tests)
-set_tests_properties(lessons PROPERTIES LABELS "lessons;gl")
+# One CTest entry per lesson for the contract and for its own cases, so they run in
+# parallel; HOMOGEN_LESSON narrows the contract's loop over the lessons to one.
+foreach(lesson IN LISTS HOMOGEN_LESSONS)
+  add_test(NAME lessons.contract.${lesson} COMMAND lesson_tests -tc=contract*)
+  add_test(NAME lessons.${lesson} COMMAND lesson_tests -tc=${lesson}*)
+  set_tests_properties(lessons.contract.${lesson} PROPERTIES
+    LABELS "lessons;gl" ENVIRONMENT HOMOGEN_LESSON=${lesson})
+  set_tests_properties(lessons.${lesson} PROPERTIES LABELS "lessons;gl")
+endforeach()
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)
@@ -52,6 +59,16 @@ endfunction()
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   homogen_golden(${lesson} ${lesson})
 endforeach()
+# Unusual options worth a picture of their own.
+homogen_golden(04_shear.h_prime 04_shear --shear xz --s 0.8 --t 0.5)
+homogen_golden(04_shear.negative 04_shear --shear yx --s -1.2)
+homogen_golden(07_projection.stereo 07_projection --mode stereo)
+homogen_golden(07_projection.asymmetric 07_projection --frustum -0.3,0.9,-0.4,0.5)
+homogen_golden(08_gimbal_lock.no_lock 08_gimbal_lock --p 0)
+homogen_golden(12_slerp.squad 12_slerp
+  --keys 0,1,0,120/0.07,0.9,-0.42,162/-0.06,-0.94,-0.34,161/0.05,-0.99,0.09,120 --t 0.4)
+homogen_golden(12_slerp.euler 12_slerp --naive euler --t 0.3)
+homogen_golden(14_skinning.candy_wrapper 14_skinning --bend 0 --twist 180)
 
 # Regenerates every golden from the egl-device backend. Look at each one before
 # committing it.

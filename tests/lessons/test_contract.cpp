@@ -6,8 +6,10 @@ using namespace hg::test;
 
 namespace {
 
-// HOMOGEN_LESSON_NAMES: "01_translation,04_shear,..." from the lesson list in CMake.
+// HOMOGEN_LESSON_NAMES: "01_translation,04_shear,..." from the lesson list in CMake; the
+// environment variable HOMOGEN_LESSON, where set, narrows it to that one lesson.
 std::vector<std::string> lessons() {
+  if (const char* one = std::getenv("HOMOGEN_LESSON")) return {one};
   std::vector<std::string> names;
   std::string list = HOMOGEN_LESSON_NAMES;
   for (size_t start = 0; start < list.size();) {

@@ -1,0 +1,302 @@
+// 07 Ortogonális és perspektív vetítés (Orthographic and perspective projection)
+//
+// Slide: P_o = S(s)T(t) = | 2/(r−l) 0       0       −(r+l)/(r−l) |  box (l,b,n)–(r,t,f)
+//                         | 0       2/(t−b) 0       −(t+b)/(t−b) |  → cube [−1,1]³
+//                         | 0       0       2/(f−n) −(f+n)/(f−n) |
+//                         | 0       0       0        1           |
+//        P_p = | 2n/(r−l) 0        −(r+l)/(r−l)  0         |  frustum → cube [−1,1]³,
+//              | 0        2n/(t−b) −(t+b)/(t−b)  0         |  then divide by q_w
+//              | 0        0         (f+n)/(f−n) −2fn/(f−n) |  (signed planes 0 > n > f)
+//              | 0        0         1            0         |
+//        φ = 2 arctan(w/(2d));  r ≠ −l or t ≠ −b: an asymmetric frustum (stereo).
+// Erratum 4: the printed P_p gives w_clip = z_eye < 0, so GL clips everything; we draw with
+// −P_p, which is (erratum 5) glm::frustum(l,r,b,t,N,F) with positive N = −n, F = −f.
+// The picture: top row, the view volume from outside (orange edges, grey near and far
+// planes: the cube [−1,1]³ pulled back through V⁻¹P⁻¹) around two rows of identical
+// columns; bottom row, what the camera sees through that P. The box keeps parallel lines
+// parallel, the frustum makes them meet; the box has the frustum's cross-section at the
+// scene's middle (distance d). --mode stereo: two off-axis frusta sharing the screen at
+// --convergence, seen from above. Animation: the view widens, fovy from fovy/3 to --fovy
+// (with --frustum the near rectangle from 1/3 to full size).
+// Left out on purpose: clipping itself, the viewport and depth-range step, the simple P_O.
+#include "error.hpp"   // hg::UsageError: option combinations the parser cannot see
+#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "slides.hpp"  // slide::P_o, P_p, P_p_gl, P_p_printed, fov, stereo_frustum, S, T
+
+#include <glm/gtc/matrix_transform.hpp>  // glm::lookAt for the cameras
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace {
+
+constexpr double deg = std::numbers::pi / 180;  // degrees → radians
+
+// Built once (the renderer keeps meshes by address): two rows of five identical columns
+// and the floor strip under them, parallel lines along −z; the observed camera's body
+// with its lens along +y (turned to look down −z when drawn).
+struct Props {
+  hg::Mesh columns, floor, camera;
+};
+const Props& props() {
+  static const Props built = [] {
+    Props p;
+    for (float x : {-1.4f, 1.4f})
+      for (float k : {0.0f, 1.0f, 2.0f, 3.0f, 4.0f})
+        p.columns.add_box({x, 0.5f, -1.6f - 2.2f * k}, {0.25f, 0.5f, 0.25f}, glm::vec3(1));
+    p.floor.add_box({0, -0.03f, -6.0f}, {2.1f, 0.03f, 5.4f}, glm::vec3(1));
+    p.camera.add_box({0, -0.5f, 0}, {0.5f, 0.6f, 0.36f}, glm::vec3(1));
+    p.camera.add_tube(0.1f, 0.9f, 0.16f, 0.4f, glm::vec3(1));
+    for (hg::Mesh* m : {&p.columns, &p.floor, &p.camera}) m->finish();
+    return p;
+  }();
+  return built;
+}
+
+// The 12 edges of the cube [−1,1]³ (corner bits: x, y, z) mapped by `to_world` = V⁻¹P⁻¹.
+std::vector<glm::vec3> volume_edges(const glm::dmat4& to_world) {
+  auto corner = [](int c) {
+    return glm::dvec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+  };
+  std::vector<glm::vec3> points;
+  for (int a = 0; a < 8; ++a)
+    for (int bit : {1, 2, 4})
+      if (!(a & bit))
+        for (int c : {a, a | bit})
+          points.push_back(glm::vec3(slide::transform_point(to_world, corner(c))));
+  return points;
+}
+
+// An observer looking from direction `from` (`up` up in its image), just far enough back
+// that all `points` fit inside 90% of its 30° view.
+hg::Camera observer(const std::vector<glm::vec3>& points, hg::Viewport viewport,
+                    glm::dvec3 from, glm::dvec3 up) {
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (glm::dvec3 p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const glm::dvec3 center = (lo + hi) / 2.0;
+  const double ty = 0.9 * std::tan(15 * deg), tx = ty * viewport.width / viewport.height;
+  const glm::dmat4 turn = glm::lookAt(glm::dvec3(0), -from, up);  // world → observer axes
+  double distance = 0;  // a point at (x, y, z) needs distance − z ≥ |x|/tx and ≥ |y|/ty
+  for (glm::dvec3 p : points) {
+    const glm::dvec3 e = slide::transform_direction(turn, p - center);
+    distance = std::max(distance, e.z + std::max(std::abs(e.x) / tx, std::abs(e.y) / ty));
+  }
+  const slide::Frustum v = slide::frustum_from_fovy(30 * deg, tx / ty, distance / 50);
+  return {glm::lookAt(center + distance * glm::normalize(from), center, up),
+          slide::P_p_gl(v.l, v.r, v.b, v.t, distance / 50, 4 * distance), viewport};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mode = "both";                // which projections are shown
+  double fovy = 45;                         // vertical field of view φ, degrees
+  double N = 1;                             // near plane distance (n = −N), scene units
+  double F = 16;                            // far plane distance (f = −F), scene units
+  std::optional<std::vector<double>> frustum;  // l,r,b,t at the near plane; none: from fovy
+  double separation = 1.2;                  // stereo: distance between the eyes, scene units
+  double convergence = 9.8;                 // stereo: distance of the shared screen
+
+  hg::Lesson lesson({.id = "07_projection",
+                     .title = {"Orthographic and perspective",
+                               "Ortogonális és perspektív vetítés"},
+                     .formula = {"P_o = S(s)T(t): box → [−1,1]³     "
+                                 "P_p: frustum → [−1,1]³, then ÷ w",
+                                 "P_o = S(s)T(t): téglatest → [−1,1]³     "
+                                 "P_p: csonka gúla → [−1,1]³, majd ÷ w"},
+                     .summary = "the view volumes of P_o and P_p, from outside and through"});
+  lesson.option("--mode", "ortho, perspective, both side by side, or a stereo pair", mode,
+                {"ortho", "perspective", "both", "stereo"});
+  lesson.option("--fovy", "DEG", "vertical field of view φ", fovy, {1, 179});
+  lesson.option("--near", "N", "near plane distance N > 0 (n = −N)", N, {0.01, 50});
+  lesson.option("--far", "F", "far plane distance F > N (f = −F)", F, {0.02, 100});
+  lesson.option("--frustum", "L,R,B,T", "asymmetric frustum at the near plane, each in "
+                "[-50, 50], instead of the symmetric one from --fovy (default off)",
+                [&](std::string_view text) {
+                  frustum = hg::parse_list(text, "--frustum", 4, {-50, 50});
+                });
+  lesson.option("--separation", "E", "stereo: eye separation", separation, {0, 4});
+  lesson.option("--convergence", "D", "stereo: distance of the shared screen", convergence,
+                {0.1, 100});
+
+  lesson.check([&] {
+    if (F <= N) throw hg::UsageError("--far: must be greater than --near");
+    if (frustum && ((*frustum)[0] >= (*frustum)[1] || (*frustum)[2] >= (*frustum)[3]))
+      throw hg::UsageError("--frustum: needs l < r and b < t");
+    if (frustum && mode == "stereo")
+      throw hg::UsageError("--frustum: --mode stereo builds its own asymmetric frusta");
+  });
+
+  return lesson.run(argc, argv, [&](hg::Frame& f) {
+    const bool symmetric = !frustum;
+    const bool stereo = mode == "stereo";
+
+    // The camera being projected, above the floor and looking down the rows (−z in eye).
+    const glm::dvec3 eye{0, 7, 2}, middle{0, 0.4, -6};
+    const glm::dmat4 V = glm::lookAt(eye, middle, {0, 1, 0});  // world → eye
+    const double d = glm::length(middle - eye);  // distance of the scene's middle
+    const double widen = (1 + 2 * f.t) / 3;      // the animation widens the view: 1/3 → 1
+    const double phi = widen * fovy * deg;       // φ of this frame, radians
+    const double aspect = 4.0 / 3.0;             // of the camera's screen, symmetric case
+    const slide::Frustum p = symmetric ? slide::frustum_from_fovy(phi, aspect, N)
+        : slide::Frustum{widen * (*frustum)[0], widen * (*frustum)[1], widen * (*frustum)[2],
+                         widen * (*frustum)[3]};
+
+    const glm::dmat4 P_p = slide::P_p_gl(p.l, p.r, p.b, p.t, N, F);  // drawn (OpenGL)
+    const glm::dmat4 P_p_slide = slide::P_p(p.l, p.r, p.b, p.t, -N, -F);  // POI slide: P_p
+    const glm::dmat4 P_printed = slide::P_p_printed(p.l, p.r, p.b, p.t, -N, -F);
+    const double k = d / N;  // the box has the frustum's cross-section at distance d
+    const slide::Frustum o{k * p.l, k * p.r, k * p.b, k * p.t};
+    const glm::dmat4 P_o = slide::P_o(o.l, o.r, o.b, o.t, -N, -F);  // POI slide: P_o
+
+    // The volumes shown: a camera (V, P) each, with its edge colour and headings.
+    struct Volume {
+      std::string name;
+      glm::dmat4 V, P;
+      glm::vec3 colour;
+      hg::Text outside, through;
+    };
+    std::vector<Volume> volumes;
+    if (mode == "ortho" || mode == "both")
+      volumes.push_back({"orthographic", V, P_o, hg::color::accent,
+                         {"orthographic: the box", "ortogonális: téglatest"},
+                         {"the camera's view through P_o", "a kamera képe P_o-val"}});
+    if (mode == "perspective" || mode == "both")
+      volumes.push_back({"perspective", V, P_p, hg::color::accent,
+                         {"perspective: the frustum", "perspektív: csonka gúla"},
+                         {"the camera's view through P_p", "a kamera képe P_p-vel"}});
+    for (int side : {-1, 1}) {  // left, right
+      if (!stereo) break;
+      const double offset = side * separation / 2;  // the eye's x in the camera's frame
+      const slide::Frustum e = slide::stereo_frustum(phi, aspect, N, convergence, offset);
+      volumes.push_back({side < 0 ? "left eye" : "right eye",
+                         slide::T(-offset, 0, 0) * V,  // POI slide: the eye moved by offset
+                         slide::P_p_gl(e.l, e.r, e.b, e.t, N, F),
+                         side < 0 ? hg::color::x : hg::color::z,
+                         {"stereo: two asymmetric frusta", "sztereó: két aszimmetrikus gúla"},
+                         side < 0 ? hg::Text{"left eye", "bal szem"}
+                                  : hg::Text{"right eye", "jobb szem"}});
+    }
+
+    // Layout: views from outside on top, the cameras' own views below, under the title.
+    const double s = f.options.height / 720.0;
+    const int room = f.options.plain ? 0 : int(34 * s);  // for a heading
+    const hg::Viewport area = f.scene();
+    const int row = (area.height - (f.options.plain ? 0 : int(112 * s))) / 2;
+    auto cell = [&](size_t column, size_t columns, bool top) {
+      const int w = area.width / int(columns);
+      return hg::Viewport{area.x + int(column) * w, top ? row : 0, w, row};
+    };
+    auto inside = [&](hg::Viewport v) {  // below the heading, off the image's bottom edge
+      return hg::Viewport{v.x, v.y + room / 3, v.width, v.height - 4 * room / 3};
+    };
+    auto heading = [&](hg::Viewport v, const hg::Text& text) { f.heading(v, f.tr(text)); };
+    auto scene = [&](const std::string& where) {
+      f.draw("columns" + where, props().columns, glm::dmat4(1.0));
+      f.draw("floor" + where, props().floor, glm::dmat4(1.0), {0.80f, 0.80f, 0.78f});
+    };
+
+    // One framing for every view from outside, so the volumes' sizes compare. Stereo is
+    // seen from above the eyes (their up axis, forward to the right: the left eye on top).
+    std::vector<glm::vec3> framing;
+    for (const Volume& v : volumes) {
+      const auto edges = volume_edges(slide::rigid_inverse(v.V) * slide::inverse(v.P));
+      framing.insert(framing.end(), edges.begin(), edges.end());
+      framing.insert(framing.end(), {glm::vec3(eye + 1.2), glm::vec3(eye - 1.2)});
+    }
+    const glm::dmat4 V_inv = slide::rigid_inverse(V);  // eye → world
+    const glm::dvec3 from = stereo ? slide::transform_direction(V_inv, {0, 1, 0})
+                                   : glm::dvec3(1, 0.6, 0.45);
+    const glm::dvec3 image_up = stereo ? glm::dvec3(-1, 0, 0) : glm::dvec3(0, 1, 0);
+    const size_t outside_cells = mode == "both" ? 2 : 1;
+    for (size_t i = 0; i < volumes.size(); ++i) {
+      const Volume& v = volumes[i];
+      const glm::dmat4 to_world = slide::rigid_inverse(v.V) * slide::inverse(v.P);  // NDC→world
+      const bool first = i < outside_cells;  // the first volume drawn in its cell
+
+      // From outside: the volume is the cube [−1,1]³ pulled back to world space.
+      const hg::Viewport top = cell(outside_cells == 2 ? i : 0, outside_cells, true);
+      f.camera = observer(framing, inside(top), from, image_up);
+      const std::string outside = " (" + (outside_cells == 2 ? v.name : mode) + ", outside)";
+      if (first) {
+        scene(outside);
+        heading(top, v.outside);
+      }
+      f.draw("camera: " + v.name + outside, props().camera,
+             slide::rigid_inverse(v.V) * slide::Rx(-std::numbers::pi / 2), v.colour * 0.8f);
+      for (double z : {-1.0, 1.0})  // the near and far planes: the cube's faces z = ∓1
+        f.ghost((z < 0 ? "near plane: " : "far plane: ") + v.name + outside, hg::mesh::cube(),
+                to_world * slide::T(0, 0, z) * slide::S(2, 2, 1e-3));
+      f.lines(volume_edges(to_world), glm::vec4(v.colour, 1));
+      if (first) {
+        f.label(slide::transform_point(to_world, {0, 1, -1}), f.tr({"near", "közeli"}));
+        f.label(slide::transform_point(to_world, {0, 1, 1}), f.tr({"far", "távoli"}));
+      }
+      if (stereo && first) {  // the screen both eyes share, at distance D
+        const double h = convergence * std::tan(phi / 2), a = aspect * h;
+        std::vector<glm::vec3> screen;
+        for (glm::dvec2 c : {glm::dvec2(-a, -h), {a, -h}, {a, -h}, {a, h}, {a, h}, {-a, h},
+                             {-a, h}, {-a, -h}})
+          screen.push_back(glm::vec3(slide::transform_point(V_inv,
+                                                            {c.x, c.y, -convergence})));
+        f.lines(screen, glm::vec4(hg::color::accent, 1));
+        f.label(glm::dvec3(screen[4]), f.tr({"shared screen", "közös ernyő"}),
+                hg::color::accent);
+      }
+
+      // Through the camera: its own V and P, on a screen of the frustum's aspect.
+      const hg::Viewport c = inside(cell(i, volumes.size(), false));
+      const int w = std::min(c.width, int(c.height * (p.r - p.l) / (p.t - p.b)));
+      const int h = int(w * (p.t - p.b) / (p.r - p.l));
+      f.camera = {v.V, v.P, {c.x + (c.width - w) / 2, c.y + (c.height - h) / 2, w, h}};
+      scene(" (" + v.name + ", camera)");
+      heading(cell(i, volumes.size(), false), v.through);
+      if (!f.options.plain) {  // the screen's border, drawn straight in NDC
+        f.camera = {glm::dmat4(1.0), glm::dmat4(1.0), f.camera.viewport};
+        f.lines({{-1, -1, 0}, {1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {1, 1, 0}, {-1, 1, 0},
+                 {-1, 1, 0}, {-1, -1, 0}}, glm::vec4(v.colour, 1));
+      }
+    }
+
+    // The panel: the matrices drawn with, and where the slide's printed form differs.
+    f.value("fovy", (std::atan(p.t / N) - std::atan(p.b / N)) / deg);  // top to bottom plane
+    f.value("near", N);
+    f.value("far", F);
+    f.value("d", d);
+    f.value("frustum", hg::json::Array{p.l, p.r, p.b, p.t});
+    if (mode == "ortho") {  // the two factors of P_o, signed planes n = −N, f = −F
+      const glm::dvec3 t{-(o.r + o.l) / 2, -(o.t + o.b) / 2, (N + F) / 2};  // −box centre
+      f.matrix("T", {"T(t), t = −box centre:", "T(t), t = −a doboz közepe:"}, slide::T(t));
+      f.matrix("S", {"S(s), s = 2/size:", "S(s), s = 2/méret:"},
+               slide::S(2 / (o.r - o.l), 2 / (o.t - o.b), 2 / (N - F)));
+    }
+    if (mode == "ortho" || mode == "both")
+      f.matrix("P_o", {"P_o = S(s)T(t), n = −N, f = −F:", "P_o = S(s)T(t), n = −N, f = −F:"},
+               P_o);
+    if (mode == "ortho") {
+      f.note(f.tr({"parallel lines stay parallel", "a párhuzamosság megmarad"}));
+      f.note("= glm::ortho(l, r, b, t, N, F)");
+    }
+    if (mode == "perspective" || mode == "both") {
+      f.matrix("P_p", {"P_p drawn (= glm::frustum):", "P_p, ezzel rajzolunk:"}, P_p);
+      f.value("P_p_slide", hg::json::rows(P_p_slide));
+      f.matrix("P_p_printed", {"P_p as printed (w < 0!):", "P_p a dián (w < 0!):"}, P_printed);
+      f.note(f.tr({"printed: w = z_eye < 0, all clipped",
+                   "dián: w = z_szem < 0, mind levágva"}), hg::color::x);
+      f.note(f.tr({"drawn: −P_p = P_p(N,F)·S(1,1,−1)", "rajzolt: −P_p = P_p(N,F)·S(1,1,−1)"}));
+    }
+    if (stereo) {
+      f.matrix("P_p_left", {"P_p left eye:", "P_p bal szem:"}, volumes[0].P);
+      f.matrix("P_p_right", {"P_p right eye:", "P_p jobb szem:"}, volumes[1].P);
+      f.note(f.tr({"r ≠ −l: asymmetric, same screen", "r ≠ −l: aszimmetrikus, közös ernyő"}));
+      f.note(f.tr({"eye view: T(∓E/2, 0, 0) V", "szem nézete: T(∓E/2, 0, 0) V"}));
+    }
+    char fov[64];  // POI slide: φ = 2 arctan(w/(2d)), w the height seen at distance d
+    std::snprintf(fov, sizeof fov, "φ = 2 arctan(w/(2d)) = %.1f°",
+                  slide::fov(k * (p.t - p.b), d) / deg);
+    if (symmetric && mode != "ortho") f.note(fov);
+    if (!symmetric)
+      f.note(f.tr({"r ≠ −l, t ≠ −b: asymmetric", "r ≠ −l, t ≠ −b: aszimmetrikus"}));
+  });
+}

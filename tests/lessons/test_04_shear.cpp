@@ -1,0 +1,132 @@
+// 04_shear: the JSON's H is the slide's H_ij(s) (or H'(s, t) with --t), |H| = 1, the deck
+// is drawn with H and its ghost with the identity, s runs from 0 along the animation.
+#include "../support/lesson.hpp"
+#include "slides.hpp"
+
+#include <sstream>
+
+using namespace hg::test;
+
+namespace {
+
+const hg::json::Value* object(const hg::json::Value& frame, const std::string& name) {
+  for (const hg::json::Value& o : frame["objects"].array())
+    if (o["name"].string() == name) return &o;
+  return nullptr;
+}
+
+glm::dvec3 vec3_of(const hg::json::Value& v) {
+  return {v[0].number(), v[1].number(), v[2].number()};
+}
+
+}  // namespace
+
+TEST_CASE("04_shear: H in the JSON is H_ij(s) for --shear and --s") {
+  const std::vector<std::pair<std::string, double>> cases = {
+      {"xy", 0.8}, {"xz", -1.2}, {"yx", 3}, {"yz", 0.25}, {"zx", -3}, {"zy", 1.5}};
+  for (const auto& [ij, s] : cases) {
+    TempDir dir;
+    const hg::json::Value doc =
+        lesson_json("04_shear", dir, {"--shear", ij, "--s", std::to_string(s)});
+    const hg::json::Value& values = doc["frames"][0]["values"];
+    const auto [i, j] = slide::shear_pair(ij);
+    INFO("--shear " << ij << " --s " << s);
+    CHECK(hg::json::to_mat4(values["H"]) == slide::H(i, j, s));
+    CHECK(hg::json::to_mat4(values["H_inv"]) == slide::H(i, j, -s));  // H_ij(s)⁻¹ = H_ij(−s)
+  }
+}
+
+TEST_CASE("04_shear: --shear xz puts s at row 0, column 2, as the slide's H_xz(s)") {
+  TempDir dir;
+  const hg::json::Value doc = lesson_json("04_shear", dir, {"--shear", "xz", "--s", "0.5"});
+  // Expected: the slide's matrix written out; P' = (p_x + s p_z, p_y, p_z).
+  const glm::dmat4 expected = slide::from_rows({{{1, 0, 0.5, 0},
+                                                 {0, 1, 0, 0},
+                                                 {0, 0, 1, 0},
+                                                 {0, 0, 0, 1}}});
+  CHECK(hg::json::to_mat4(doc["frames"][0]["values"]["H"]) == expected);
+}
+
+TEST_CASE("04_shear: det in the JSON is |H| = 1 (shear keeps volume)") {
+  for (const char* args : {"xy 0.8 0", "zx -3 0", "xz 0.8 0.5", "yx -2 3"}) {
+    std::istringstream in(args);
+    std::string ij, s, t;
+    in >> ij >> s >> t;
+    TempDir dir;
+    const hg::json::Value doc =
+        lesson_json("04_shear", dir, {"--shear", ij, "--s", s, "--t", t});
+    const hg::json::Value& values = doc["frames"][0]["values"];
+    INFO(args);
+    CHECK(values["det"].number() == doctest::Approx(1.0).epsilon(1e-15));
+    CHECK(values["det"].number() == slide::det4(hg::json::to_mat4(values["H"])));
+  }
+}
+
+TEST_CASE("04_shear: --t gives H'_im(s, t) = H_ij(s) H_mj(t), the slide's H'_xy for xz") {
+  TempDir dir;
+  const hg::json::Value doc =
+      lesson_json("04_shear", dir, {"--shear", "xz", "--s", "0.8", "--t", "-0.5"});
+  const glm::dmat4 H = hg::json::to_mat4(doc["frames"][0]["values"]["H"]);
+  // Expected: the slide's H'_xy(s, t), rows [1 0 s 0], [0 1 t 0], [0 0 1 0].
+  CHECK(H == slide::from_rows({{{1, 0, 0.8, 0}, {0, 1, -0.5, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}}));
+  CHECK(H == slide::H2(slide::Axis::x, slide::Axis::y, 0.8, -0.5));
+  CHECK(H == slide::H_xz(0.8) * slide::H_yz(-0.5));
+  CHECK(max_difference(hg::json::to_mat4(doc["frames"][0]["values"]["H_inv"]) * H,
+                       glm::dmat4(1.0)) < 1e-15);
+}
+
+TEST_CASE("04_shear: --t with another pair shears the third coordinate by the same j") {
+  TempDir dir;
+  const hg::json::Value doc =
+      lesson_json("04_shear", dir, {"--shear", "zy", "--s", "-1", "--t", "0.6"});
+  // i = z, j = y, m = x: H'_zx(s, t) = H_zy(s) H_xy(t).
+  CHECK(hg::json::to_mat4(doc["frames"][0]["values"]["H"]) ==
+        slide::H_zy(-1) * slide::H_xy(0.6));
+}
+
+TEST_CASE("04_shear: the deck is drawn with H, its ghost with the identity") {
+  TempDir dir;
+  const hg::json::Value doc = lesson_json("04_shear", dir, {"--shear", "yx", "--s", "-1.2"});
+  const hg::json::Value& frame = doc["frames"][0];
+  const hg::json::Value* deck = object(frame, "deck");
+  const hg::json::Value* ghost = object(frame, "deck (object space)");
+  REQUIRE(deck);
+  REQUIRE(ghost);
+  CHECK(hg::json::to_mat4((*deck)["model"]) == slide::H_yx(-1.2));
+  CHECK(hg::json::to_mat4((*ghost)["model"]) == glm::dmat4(1.0));
+  // The deck fills the unit cube with its first card on the fixed plane j = x = 0.
+  CHECK(vec3_of((*deck)["aabb"][0]) == glm::dvec3(0, 0, -0.5));
+  CHECK(vec3_of((*deck)["aabb"][1]) == glm::dvec3(1, 1, 0.5));
+}
+
+TEST_CASE("04_shear: the arrow is the top card's shift s along i") {
+  TempDir dir;
+  const hg::json::Value doc = lesson_json("04_shear", dir, {"--shear", "xy", "--s", "2"});
+  const hg::json::Value* arrow = object(doc["frames"][0], "shift of the top card");
+  REQUIRE(arrow);
+  // The arrow mesh runs along +y from 0 to 1, so the model's column 1 is the arrow vector.
+  const glm::dmat4 model = hg::json::to_mat4((*arrow)["model"]);
+  CHECK(glm::length(glm::dvec3(model[1]) - glm::dvec3(2, 0, 0)) < 1e-12);
+}
+
+TEST_CASE("04_shear: the animation runs s (and t) from 0 to the given values") {
+  TempDir dir;
+  const hg::json::Value doc = lesson_json(
+      "04_shear", dir, {"--shear", "xz", "--s", "-1.2", "--t", "0.4", "--frames", "5"});
+  for (size_t k = 0; k < 5; ++k) {
+    const double t = double(k) / 4;  // frame k of N = 5 has t = k/(N-1)
+    const hg::json::Value& values = doc["frames"][k]["values"];
+    CHECK(values["s"].number() == doctest::Approx(-1.2 * t));
+    CHECK(max_difference(hg::json::to_mat4(values["H"]),
+                         slide::H2(slide::Axis::x, slide::Axis::y, -1.2 * t, 0.4 * t)) < 1e-15);
+  }
+  CHECK(hg::json::to_mat4(doc["frames"][0]["values"]["H"]) == glm::dmat4(1.0));  // s = 0
+}
+
+TEST_CASE("04_shear: bad --shear, --s and --t values exit 2 and touch no file") {
+  for (const char* bad : {"xx", "ab", "x", "xyz", "XY", ""})
+    check_rejected("04_shear", {"--shear", bad}, 2);
+  for (const char* bad : {"nan", "1,5", "inf", "12abc", "3.01", "-4", ""})
+    check_rejected("04_shear", {"--s", bad}, 2);
+  for (const char* bad : {"nan", "1,5", "-3.5"}) check_rejected("04_shear", {"--t", bad}, 2);
+}

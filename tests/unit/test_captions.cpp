@@ -1,0 +1,33 @@
+// Captions: panel number format and UTF-8 text (the Hungarian letters).
+#include "captions.hpp"
+
+#include <doctest/doctest.h>
+
+#include <OpenImageIO/imagebufalgo.h>
+
+TEST_CASE("captions: matrix entries keep to their column width, without -0.00") {
+  CHECK(hg::format_entry(0.5) == "0.50");
+  CHECK(hg::format_entry(-0.001) == "0.00");
+  CHECK(hg::format_entry(-11.0) == "-11.0");
+  CHECK(hg::format_entry(-160.0) == "-160");
+}
+
+namespace {
+
+OIIO::ImageBuf caption_image(const std::string& title) {
+  OIIO::ImageBuf image(OIIO::ImageSpec(320, 180, 3, OIIO::TypeDesc::UINT8));
+  hg::draw_caption(image, {title, "", {}, {}});
+  return image;
+}
+
+}  // namespace
+
+TEST_CASE("captions: a Hungarian letter is drawn as itself, not as its last UTF-8 byte") {
+  // OIIO 2.4's render_text drew "á" (C3 A1) as "!" (0x21): the captions must not.
+  const auto differ = [](const OIIO::ImageBuf& a, const OIIO::ImageBuf& b) {
+    return OIIO::ImageBufAlgo::compare(a, b, 0.0f, 0.0f).maxerror > 0;
+  };
+  CHECK(differ(caption_image("Eltolás"), caption_image("Eltol!s")));
+  CHECK(differ(caption_image("ő"), caption_image("\x11")));
+  CHECK_FALSE(differ(caption_image("Eltolás"), caption_image("Eltolás")));
+}
