@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       for (int i = 0; i < 9; ++i)
         renderer.draw(hg::mesh::airplane(),
-                      slide::T({i % 3 * 1.5, 0.5, i / 3 * -1.5}) * slide::Ry(0.1 * k),
-                      camera, glm::vec4(1.0f));
+                      slide::T({i % 3 * 1.5, 0.5, i / 3 * -1.5}) * slide::Ry(0.1 * k), camera,
+                      glm::vec4(1.0f));
       OIIO::ImageBuf image = target.read_rgb();
       draw_ms += ms_since(start);
 
@@ -72,8 +72,9 @@ int main(int argc, char** argv) {
     gif.close();
     std::printf("%s, %dx%d, %d frames, %s\n", context.gl_renderer().c_str(), options.width,
                 options.height, frames, context.backend_name().c_str());
-    std::printf("ms per frame: draw+resolve+readback %.1f | captions %.1f | PNG %.1f | GIF %.1f\n",
-                draw_ms / frames, caption_ms / frames, png_ms / frames, gif_ms / frames);
+    std::printf(
+        "ms per frame: draw+resolve+readback %.1f | captions %.1f | PNG %.1f | GIF %.1f\n",
+        draw_ms / frames, caption_ms / frames, png_ms / frames, gif_ms / frames);
     return 0;
   } catch (const hg::Error& e) {
     std::cerr << "bench: " << e.what() << "\n";

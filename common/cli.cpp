@@ -13,7 +13,9 @@ namespace hg {
 
 namespace {
 
-std::string in_quotes(std::string_view text) { return "\"" + std::string(text) + "\""; }
+std::string in_quotes(std::string_view text) {
+  return "\"" + std::string(text) + "\"";
+}
 
 std::string number_text(double x) {
   char text[32];
@@ -101,16 +103,16 @@ CommandLine::CommandLine(std::string program, std::string summary)
 
 void CommandLine::add(const char* name, const char* metavar, std::string help,
                       std::function<void(std::string_view)> assign, bool is_flag) {
-  bindings_.push_back(std::make_unique<Binding>(Binding{
-      std::string(name) + (is_flag ? "" : std::string(" ") + metavar), std::move(help),
-      std::move(assign), std::nullopt}));
+  bindings_.push_back(std::make_unique<Binding>(
+      Binding{std::string(name) + (is_flag ? "" : std::string(" ") + metavar), std::move(help),
+              std::move(assign), std::nullopt}));
 }
 
-void CommandLine::option(const char* name, const char* metavar, const char* help,
-                         double& value, Range range) {
+void CommandLine::option(const char* name, const char* metavar, const char* help, double& value,
+                         Range range) {
   add(name, metavar,
-      std::string(help) + " (default " + number_text(value) + ", range " +
-          range_text(range) + ")",
+      std::string(help) + " (default " + number_text(value) + ", range " + range_text(range) +
+          ")",
       [&value, name, range](std::string_view text) {
         value = parse_number(text, name, range);
       });
@@ -129,9 +131,7 @@ void CommandLine::option(const char* name, const char* metavar, const char* help
   add(name, metavar,
       std::string(help) + " (default " + number_text(value.x) + "," + number_text(value.y) +
           "," + number_text(value.z) + ", each in " + range_text(range) + ")",
-      [&value, name, range](std::string_view text) {
-        value = parse_vec3(text, name, range);
-      });
+      [&value, name, range](std::string_view text) { value = parse_vec3(text, name, range); });
 }
 
 void CommandLine::option(const char* name, const char* metavar, const char* help,
@@ -161,7 +161,8 @@ void CommandLine::option(const char* name, const char* metavar, const char* help
 }
 
 void CommandLine::flag(const char* name, const char* help, bool& value) {
-  add(name, "", help, [&value](std::string_view) { value = true; }, true);
+  add(
+      name, "", help, [&value](std::string_view) { value = true; }, true);
 }
 
 CommonOptions CommandLine::parse(int argc, const char* const* argv) {
@@ -171,13 +172,17 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   // The common options, declared like a lesson's own, then the lesson's after them.
   std::vector<std::unique_ptr<Binding>> lesson_bindings = std::move(bindings_);
   bindings_.clear();
-  add("--out", "FILE.png", "the still image; animations write STEM.gif and STEM/frame_NNNN.png "
-      "beside it (default out/" + program_ + ".png; out/ is made if missing, any other "
-      "directory must exist)",
+  add("--out", "FILE.png",
+      "the still image; animations write STEM.gif and STEM/frame_NNNN.png "
+      "beside it (default out/" +
+          program_ +
+          ".png; out/ is made if missing, any other "
+          "directory must exist)",
       [&out](std::string_view text) { out = text; });
   add("--size", "WxH", "image size in pixels (default 1280x720, each in [16, 16384])",
       [&size](std::string_view text) { size = text; });
-  add("--samples", "N", "MSAA samples, 0 = off (default 4, or GL_MAX_SAMPLES if lower; an "
+  add("--samples", "N",
+      "MSAA samples, 0 = off (default 4, or GL_MAX_SAMPLES if lower; an "
       "explicit N above GL_MAX_SAMPLES is an error)",
       [&common](std::string_view text) {
         common.samples = parse_int(text, "--samples", {0, 64});
@@ -190,17 +195,23 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
                                {"auto", "egl", "egl-device", "egl-surfaceless", "osmesa"});
       });
   add("--device", "N", "EGL device index (default: the first that initialises)",
-      [&device](std::string_view text) { device = parse_int(text, "--device", {0, 15}); });
-  add("--frames", "N", "1 = a still; N >= 2 = an animation, frame k at t = k/(N-1) "
+      [&device](std::string_view text) {
+        device = parse_int(text, "--device", {0, 15});
+      });
+  add("--frames", "N",
+      "1 = a still; N >= 2 = an animation, frame k at t = k/(N-1) "
       "(default 1, range [1, 600])",
       [&common](std::string_view text) {
         common.frames = parse_int(text, "--frames", {1, 600});
       });
   add("--fps", "F", "GIF frame rate (default 30, range [1, 100])",
-      [&common](std::string_view text) { common.fps = parse_number(text, "--fps", {1, 100}); });
+      [&common](std::string_view text) {
+        common.fps = parse_number(text, "--fps", {1, 100});
+      });
   add("--json", "FILE", "write the numbers behind every frame as JSON",
       [&json](std::string_view text) { json = text; });
-  add("--plain", "", "only the lesson's objects: no grid, axes, captions or panel",
+  add(
+      "--plain", "", "only the lesson's objects: no grid, axes, captions or panel",
       [&common](std::string_view) { common.plain = true; }, true);
   add("--lang", "en|hu", "caption language (default en)", [&common](std::string_view text) {
     common.lang = parse_choice(text, "--lang", {"en", "hu"});

@@ -1,4 +1,4 @@
-// The command line every lesson speaks (LESSON_CONTRACT.md), on OIIO::ArgParse.
+// The command line every lesson speaks (docs/LESSON_CONTRACT.md), on OIIO::ArgParse.
 //
 // Values are parsed strictly: "1,5", "12abc", "nan", "inf" and out-of-range values are
 // UsageErrors that name the option, so a typo never turns into a silent default.
@@ -40,13 +40,13 @@ struct CommonOptions {
   int samples = 4;                 // MSAA samples, 0 = off
   bool samples_given = false;      // an explicit --samples is never clamped
   Backend backend = Backend::automatic;
-  std::optional<int> device;       // EGL device index
-  int frames = 1;                  // >= 2: an animation
-  double fps = 30;                 // GIF frame rate
+  std::optional<int> device;  // EGL device index
+  int frames = 1;             // >= 2: an animation
+  double fps = 30;            // GIF frame rate
   std::optional<std::filesystem::path> json;
-  bool plain = false;              // only the lesson's objects, no grid/axes/captions
-  std::string lang = "en";         // caption language: en or hu
-  bool help = false;               // --help was given: usage is printed, nothing rendered
+  bool plain = false;       // only the lesson's objects, no grid/axes/captions
+  std::string lang = "en";  // caption language: en or hu
+  bool help = false;        // --help was given: usage is printed, nothing rendered
 };
 
 class CommandLine {
@@ -57,8 +57,7 @@ class CommandLine {
   // the metavar in `help` is printed with the default and the range.
   void option(const char* name, const char* metavar, const char* help, double& value,
               Range range);
-  void option(const char* name, const char* metavar, const char* help, int& value,
-              Range range);
+  void option(const char* name, const char* metavar, const char* help, int& value, Range range);
   void option(const char* name, const char* metavar, const char* help, glm::dvec3& value,
               Range range);
   void option(const char* name, const char* metavar, const char* help,

@@ -85,21 +85,34 @@ struct EglContext : GLContext::Impl {
     EGLConfig config = EGL_NO_CONFIG_KHR;
     if (!configless || !surfaceless) {
       // A config must allow pbuffers, or eglChooseConfig finds none without a window.
-      const EGLint want[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                             EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                             EGL_BLUE_SIZE, 8, EGL_NONE};
+      // clang-format off: attribute lists read as name, value pairs
+      const EGLint want[] = {EGL_SURFACE_TYPE,
+                             EGL_PBUFFER_BIT,
+                             EGL_RENDERABLE_TYPE,
+                             EGL_OPENGL_BIT,
+                             EGL_RED_SIZE,
+                             8,
+                             EGL_GREEN_SIZE,
+                             8,
+                             EGL_BLUE_SIZE,
+                             8,
+                             EGL_NONE};
+      // clang-format on
       EGLint found = 0;
       if (!eglChooseConfig(display, want, &config, 1, &found))
         fail_egl(backend, "eglChooseConfig");
       if (found == 0) fail(backend, "eglChooseConfig found no pbuffer config");
     }
+    // clang-format off
     const EGLint attributes[] = {
-        EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+        EGL_CONTEXT_MAJOR_VERSION, 3,
+        EGL_CONTEXT_MINOR_VERSION, 3,
         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
 #ifdef HOMOGEN_GL_CHECKS
         EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE,
 #endif
         EGL_NONE};
+    // clang-format on
     context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
     if (context == EGL_NO_CONTEXT) fail_egl(backend, "eglCreateContext(3.3 core)");
     if (!surfaceless) {
@@ -158,10 +171,11 @@ std::unique_ptr<GLContext::Impl> make_egl_device(std::optional<int> device) {
   std::string errors;
   for (EGLint i = 0; i < count; ++i) {
     try {
-      return make_on_display(backend, get_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr));
+      return make_on_display(backend,
+                             get_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr));
     } catch (const ContextError& e) {
-      errors += std::string(errors.empty() ? "" : "; ") + "device " + std::to_string(i) +
-                ": " + e.what();
+      errors += std::string(errors.empty() ? "" : "; ") + "device " + std::to_string(i) + ": " +
+                e.what();
     }
   }
   if (count == 0) fail(backend, "eglQueryDevicesEXT lists no device");
@@ -173,11 +187,13 @@ std::unique_ptr<GLContext::Impl> make_egl_surfaceless() {
   require_client_extension(backend, "EGL_MESA_platform_surfaceless");
   auto get_display =
       egl_proc<PFNEGLGETPLATFORMDISPLAYEXTPROC>(backend, "eglGetPlatformDisplayEXT");
-  return make_on_display(backend,
-                         get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr));
+  return make_on_display(
+      backend, get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr));
 }
 
-void load_gl(void (*(*resolve)(const char*))()) { gl::load(resolve); }
+void load_gl(void (*(*resolve)(const char*))()) {
+  gl::load(resolve);
+}
 
 void require_gl33(const std::string& backend) {
   GLint major = 0, minor = 0;
@@ -225,7 +241,9 @@ GLContext::~GLContext() = default;
 GLContext::GLContext(GLContext&&) noexcept = default;
 GLContext& GLContext::operator=(GLContext&&) noexcept = default;
 
-const std::string& GLContext::backend_name() const { return impl_->backend; }
+const std::string& GLContext::backend_name() const {
+  return impl_->backend;
+}
 
 std::string GLContext::gl_renderer() const {
   return reinterpret_cast<const char*>(glGetString(GL_RENDERER));

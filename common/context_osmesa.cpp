@@ -8,7 +8,9 @@
 
 namespace hg {
 
-bool osmesa_available() { return true; }
+bool osmesa_available() {
+  return true;
+}
 
 namespace {
 
@@ -17,10 +19,19 @@ struct OsmesaContext : GLContext::Impl {
   std::array<unsigned char, 4> pixel{};  // OSMesa wants a buffer; lessons draw into FBOs
 
   OsmesaContext() : Impl("osmesa") {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    // clang-format off: name, value pairs
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
+    // clang-format on
     context = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context) throw ContextError("osmesa: OSMesaCreateContextAttribs(3.3 core) failed");
     if (!OSMesaMakeCurrent(context, pixel.data(), GL_UNSIGNED_BYTE, 1, 1)) {
@@ -41,7 +52,9 @@ struct OsmesaContext : GLContext::Impl {
 
 }  // namespace
 
-std::unique_ptr<GLContext::Impl> make_osmesa() { return std::make_unique<OsmesaContext>(); }
+std::unique_ptr<GLContext::Impl> make_osmesa() {
+  return std::make_unique<OsmesaContext>();
+}
 
 }  // namespace hg
 
@@ -49,7 +62,9 @@ std::unique_ptr<GLContext::Impl> make_osmesa() { return std::make_unique<OsmesaC
 
 namespace hg {
 
-bool osmesa_available() { return false; }
+bool osmesa_available() {
+  return false;
+}
 
 std::unique_ptr<GLContext::Impl> make_osmesa() {
   throw ContextError("osmesa: not built in (OSMesa was not found when homogen was built)");

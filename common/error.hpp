@@ -1,4 +1,4 @@
-// The failures a user can cause, each with the exit code of LESSON_CONTRACT.md.
+// The failures a user can cause, each with the exit code of docs/LESSON_CONTRACT.md.
 #pragma once
 
 #include <stdexcept>

@@ -41,8 +41,9 @@ const char* error_name(GLenum error) {
   }
 }
 
-[[maybe_unused]] void APIENTRY on_debug_message(GLenum, GLenum type, GLuint, GLenum, GLsizei length,
-                               const GLchar* message, const void*) {
+[[maybe_unused]] void APIENTRY on_debug_message(GLenum, GLenum type, GLuint, GLenum,
+                                                GLsizei length, const GLchar* message,
+                                                const void*) {
   if (type == GL_DEBUG_TYPE_ERROR) last_debug_message.assign(message, size_t(length));
 }
 
@@ -51,8 +52,8 @@ const char* error_name(GLenum error) {
 void check_site(const char* file, int line) {
   const GLenum error = glGetError();
   if (error == GL_NO_ERROR) return;
-  std::string what = std::string("GL error ") + error_name(error) + " at " + file + ":" +
-                     std::to_string(line);
+  std::string what =
+      std::string("GL error ") + error_name(error) + " at " + file + ":" + std::to_string(line);
   if (!last_debug_message.empty()) what += " (" + last_debug_message + ")";
   last_debug_message.clear();
   throw ResourceError(what);

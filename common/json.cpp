@@ -12,7 +12,9 @@ const Value& Value::operator[](std::string_view key) const {
   throw std::out_of_range("JSON object has no key \"" + std::string(key) + "\"");
 }
 
-const Value& Value::operator[](size_t index) const { return array().at(index); }
+const Value& Value::operator[](size_t index) const {
+  return array().at(index);
+}
 
 bool Value::contains(std::string_view key) const {
   if (!std::holds_alternative<Object>(data)) return false;
@@ -27,8 +29,12 @@ Value rows(const glm::dmat4& m) {
   return result;
 }
 
-Value vec(const glm::dvec3& v) { return Array{v.x, v.y, v.z}; }
-Value vec(const glm::dvec4& v) { return Array{v.x, v.y, v.z, v.w}; }
+Value vec(const glm::dvec3& v) {
+  return Array{v.x, v.y, v.z};
+}
+Value vec(const glm::dvec4& v) {
+  return Array{v.x, v.y, v.z, v.w};
+}
 
 glm::dmat4 to_mat4(const Value& rows) {
   glm::dmat4 m(0.0);
@@ -117,8 +123,8 @@ struct Parser {
     throw std::runtime_error("JSON: " + std::string(what) + " at byte " + std::to_string(at));
   }
   void skip() {
-    while (at < text.size() && (text[at] == ' ' || text[at] == '\n' || text[at] == '\t' ||
-                                text[at] == '\r'))
+    while (at < text.size() &&
+           (text[at] == ' ' || text[at] == '\n' || text[at] == '\t' || text[at] == '\r'))
       ++at;
   }
   bool take(char c) {
@@ -187,7 +193,8 @@ struct Parser {
     if (word("false")) return false;
     if (word("null")) return Value();
     double number = 0;
-    const auto [end, error] = std::from_chars(text.data() + at, text.data() + text.size(), number);
+    const auto [end, error] =
+        std::from_chars(text.data() + at, text.data() + text.size(), number);
     if (error != std::errc() || !std::isfinite(number)) fail("bad value");
     at = size_t(end - text.data());
     return number;

@@ -55,8 +55,13 @@ void Frame::axes(double length) {
   const char* names[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     // No name: the reference frame is drawn but is not a lesson object in the JSON.
-    draws.push_back({"", &mesh::arrow(), arrow_model({0, 0, 0}, tips[i]),
-                     glm::vec4(colours[i], 1.0f), nullptr, {}, camera});
+    draws.push_back({"",
+                     &mesh::arrow(),
+                     arrow_model({0, 0, 0}, tips[i]),
+                     glm::vec4(colours[i], 1.0f),
+                     nullptr,
+                     {},
+                     camera});
     label(tips[i] * 1.1, names[i], colours[i]);
   }
 }
@@ -101,7 +106,9 @@ void Frame::matrix(const std::string& key, const Text& label, const glm::dmat4& 
   value(key, json::rows(m));
 }
 
-void Frame::value(const std::string& key, json::Value v) { values.emplace_back(key, std::move(v)); }
+void Frame::value(const std::string& key, json::Value v) {
+  values.emplace_back(key, std::move(v));
+}
 
 void Frame::note(const std::string& text, glm::vec3 colour) {
   panel.push_back({text, false, glm::dmat4(1.0), colour});
@@ -138,13 +145,13 @@ json::Value frame_json(const Frame& frame) {
   json::Array objects;
   for (const Frame::Draw& d : frame.draws) {
     if (d.name.empty()) continue;
-    objects.push_back(json::Object{{"name", d.name},
-                                   {"model", json::rows(d.model)},
-                                   {"view", json::rows(d.camera.view)},
-                                   {"projection", json::rows(d.camera.projection)},
-                                   {"viewport", viewport_json(d.camera.viewport)},
-                                   {"aabb", json::Array{json::vec(d.mesh->aabb_min),
-                                                        json::vec(d.mesh->aabb_max)}}});
+    objects.push_back(json::Object{
+        {"name", d.name},
+        {"model", json::rows(d.model)},
+        {"view", json::rows(d.camera.view)},
+        {"projection", json::rows(d.camera.projection)},
+        {"viewport", viewport_json(d.camera.viewport)},
+        {"aabb", json::Array{json::vec(d.mesh->aabb_min), json::vec(d.mesh->aabb_max)}}});
   }
   return json::Object{{"index", frame.index},
                       {"t", frame.t},
@@ -163,7 +170,8 @@ void render(Renderer& renderer, const Frame& frame) {
         renderer.draw(*d.mesh, d.model, d.camera, d.tint, d.program, d.uniforms);
 }
 
-std::string two_digit_title(const LessonInfo& info, const Text& title, const std::string& lang) {
+std::string two_digit_title(const LessonInfo& info, const Text& title,
+                            const std::string& lang) {
   return info.id.substr(0, 2) + "  " + (lang == "hu" ? title.hu : title.en);
 }
 
@@ -227,14 +235,14 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     if (gif_writer) gif_writer->close();
 
     if (options.json) {
-      const json::Value document = json::Object{
-          {"lesson", info_.id},
-          {"renderer", json::Object{{"backend", context.backend_name()},
-                                    {"gl_renderer", context.gl_renderer()},
-                                    {"gl_version", context.gl_version()}}},
-          {"size", json::Array{options.width, options.height}},
-          {"samples", samples},
-          {"frames", std::move(frames_json)}};
+      const json::Value document =
+          json::Object{{"lesson", info_.id},
+                       {"renderer", json::Object{{"backend", context.backend_name()},
+                                                 {"gl_renderer", context.gl_renderer()},
+                                                 {"gl_version", context.gl_version()}}},
+                       {"size", json::Array{options.width, options.height}},
+                       {"samples", samples},
+                       {"frames", std::move(frames_json)}};
       write_text(json::dump(document), json_file);
     }
     outputs.commit();

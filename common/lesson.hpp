@@ -34,7 +34,7 @@ class Frame {
   double t = 1.0;         // animation parameter k/(N-1); 1 for a still
   bool animated = false;  // --frames >= 2
   const CommonOptions& options;
-  Camera camera;          // the view the next draws use; lessons may replace it
+  Camera camera;  // the view the next draws use; lessons may replace it
 
   Frame(const CommonOptions& common, Viewport scene_area, Renderer& renderer);
 
@@ -90,8 +90,8 @@ class Frame {
     glm::vec4 colour;
     Camera camera;
   };
-  std::vector<Draw> draws;   // opaque and ghost objects, in the order drawn
-  std::deque<Mesh> meshes;   // this frame's own meshes (stable addresses)
+  std::vector<Draw> draws;  // opaque and ghost objects, in the order drawn
+  std::deque<Mesh> meshes;  // this frame's own meshes (stable addresses)
   std::vector<Lines> line_sets;
   std::vector<PanelItem> panel;
   std::vector<Label> labels;

@@ -15,8 +15,8 @@ class Offscreen {
   Offscreen(const Offscreen&) = delete;
   Offscreen& operator=(const Offscreen&) = delete;
 
-  void bind();                    // makes this the draw framebuffer
-  OIIO::ImageBuf read_rgb();      // resolves and reads back: 8-bit RGB, row 0 at the top
+  void bind();                // makes this the draw framebuffer
+  OIIO::ImageBuf read_rgb();  // resolves and reads back: 8-bit RGB, row 0 at the top
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -24,8 +24,8 @@ class Offscreen {
 
  private:
   int width_, height_, samples_;
-  unsigned draw_fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;    // multisampled when samples_ > 0
-  unsigned resolve_fbo_ = 0, resolve_rb_ = 0;               // only when samples_ > 0
+  unsigned draw_fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;  // multisampled when samples_ > 0
+  unsigned resolve_fbo_ = 0, resolve_rb_ = 0;             // only when samples_ > 0
 };
 
 // glReadPixels rows run bottom-up; images run top-down. Flips `rows` rows of `row_bytes`.

@@ -2,13 +2,13 @@
 
 #include "error.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace hg {
 
@@ -113,7 +113,8 @@ void GifWriter::add(const OIIO::ImageBuf& frame) {
   const int rate[2] = {100, int(std::lround(100.0 / fps_))};
   spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
   spec.attribute("gif:LoopCount", 0);  // loop forever, as on a slide
-  const auto mode = frames_ == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage;
+  const auto mode =
+      frames_ == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage;
   if (!out_->open(path_.string(), spec, mode) || !frame.write(out_.get()))
     fail(path_, out_->geterror());
   ++frames_;

@@ -15,7 +15,8 @@ namespace hg {
 
 void Mesh::add_triangle(Vertex a, Vertex b, Vertex c) {
   if (a.normal == glm::vec3(0.0f)) {
-    const glm::vec3 n = glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
+    const glm::vec3 n =
+        glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
     a.normal = b.normal = c.normal = n;
   }
   vertices.insert(vertices.end(), {a, b, c});
@@ -42,17 +43,25 @@ void Mesh::add_tube(float y0, float y1, float r0, float r1, glm::vec3 colour, in
   for (int i = 0; i < sides; ++i) {
     const float a0 = 2.0f * glm::pi<float>() * float(i) / float(sides);
     const float a1 = 2.0f * glm::pi<float>() * float(i + 1) / float(sides);
-    auto ring = [](float a, float r, float y) { return glm::vec3(r * std::cos(a), y, -r * std::sin(a)); };
+    auto ring = [](float a, float r, float y) {
+      return glm::vec3(r * std::cos(a), y, -r * std::sin(a));
+    };
     auto normal = [&](float a) {
       return glm::normalize(glm::vec3(std::cos(a), slope, -std::sin(a)));
     };
-    const Vertex p00{ring(a0, r0, y0), normal(a0), colour}, p01{ring(a1, r0, y0), normal(a1), colour};
-    const Vertex p10{ring(a0, r1, y1), normal(a0), colour}, p11{ring(a1, r1, y1), normal(a1), colour};
+    const Vertex p00{ring(a0, r0, y0), normal(a0), colour},
+        p01{ring(a1, r0, y0), normal(a1), colour};
+    const Vertex p10{ring(a0, r1, y1), normal(a0), colour},
+        p11{ring(a1, r1, y1), normal(a1), colour};
     add_triangle(p00, p01, p11);
     if (r1 > 0) add_triangle(p00, p11, p10);  // a cone's apex needs one triangle only
     const glm::vec3 down{0, -1, 0}, up{0, 1, 0};
-    if (r0 > 0) add_triangle({{0, y0, 0}, down, colour}, {p01.position, down, colour}, {p00.position, down, colour});
-    if (r1 > 0) add_triangle({{0, y1, 0}, up, colour}, {p10.position, up, colour}, {p11.position, up, colour});
+    if (r0 > 0)
+      add_triangle({{0, y0, 0}, down, colour}, {p01.position, down, colour},
+                   {p00.position, down, colour});
+    if (r1 > 0)
+      add_triangle({{0, y1, 0}, up, colour}, {p10.position, up, colour},
+                   {p11.position, up, colour});
   }
 }
 
@@ -117,11 +126,11 @@ const Mesh& airplane() {
     const glm::vec3 body{0.33f, 0.55f, 0.78f}, wing{0.92f, 0.92f, 0.90f};
     const glm::vec3 fin = color::accent, nose{0.84f, 0.23f, 0.20f};
     Mesh plane;
-    plane.add_box({0, 0, 0.05f}, {0.14f, 0.14f, 0.75f}, body);      // fuselage along z
-    plane.add_box({0, 0, -0.82f}, {0.09f, 0.09f, 0.08f}, nose);     // red nose at -z
-    plane.add_box({0, 0.0f, -0.05f}, {0.95f, 0.035f, 0.22f}, wing); // wings along x
-    plane.add_box({0, 0.0f, 0.68f}, {0.38f, 0.03f, 0.11f}, wing);   // tail plane
-    plane.add_box({0, 0.30f, 0.70f}, {0.03f, 0.18f, 0.11f}, fin);   // fin up +y
+    plane.add_box({0, 0, 0.05f}, {0.14f, 0.14f, 0.75f}, body);       // fuselage along z
+    plane.add_box({0, 0, -0.82f}, {0.09f, 0.09f, 0.08f}, nose);      // red nose at -z
+    plane.add_box({0, 0.0f, -0.05f}, {0.95f, 0.035f, 0.22f}, wing);  // wings along x
+    plane.add_box({0, 0.0f, 0.68f}, {0.38f, 0.03f, 0.11f}, wing);    // tail plane
+    plane.add_box({0, 0.30f, 0.70f}, {0.03f, 0.18f, 0.11f}, fin);    // fin up +y
     plane.finish();
     return plane;
   }();
@@ -133,14 +142,17 @@ const Mesh& sphere() {
     Mesh s;
     const int rings = 24, segments = 48;
     auto point = [&](int i, int j) {
-      const double theta = glm::pi<double>() * i / rings, phi = 2 * glm::pi<double>() * j / segments;
-      const glm::vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi));
+      const double theta = glm::pi<double>() * i / rings,
+                   phi = 2 * glm::pi<double>() * j / segments;
+      const glm::vec3 p(std::sin(theta) * std::cos(phi), std::cos(theta),
+                        -std::sin(theta) * std::sin(phi));
       return Vertex{p, p, glm::vec3(1.0f)};
     };
     for (int i = 0; i < rings; ++i)
       for (int j = 0; j < segments; ++j) {
         if (i > 0) s.add_triangle(point(i, j), point(i + 1, j), point(i, j + 1));
-        if (i < rings - 1) s.add_triangle(point(i, j + 1), point(i + 1, j), point(i + 1, j + 1));
+        if (i < rings - 1)
+          s.add_triangle(point(i, j + 1), point(i + 1, j), point(i + 1, j + 1));
       }
     s.finish();
     return s;
@@ -214,9 +226,13 @@ Program::~Program() {
   if (id_) glDeleteProgram(id_);
 }
 
-Program::Program(Program&& other) noexcept : id_(other.id_) { other.id_ = 0; }
+Program::Program(Program&& other) noexcept : id_(other.id_) {
+  other.id_ = 0;
+}
 
-void Program::use() const { glUseProgram(id_); }
+void Program::use() const {
+  glUseProgram(id_);
+}
 
 void Program::set(const char* name, const glm::mat4& value) const {
   glUniformMatrix4fv(glGetUniformLocation(id_, name), 1, GL_FALSE, glm::value_ptr(value));
@@ -238,7 +254,9 @@ void Program::set(const char* name, std::span<const glm::mat4> values) const {
                      glm::value_ptr(values[0]));
 }
 
-glm::dvec3 Camera::eye() const { return glm::dvec3(glm::inverse(view)[3]); }
+glm::dvec3 Camera::eye() const {
+  return glm::dvec3(glm::inverse(view)[3]);
+}
 
 Camera look_at(glm::dvec3 eye, glm::dvec3 center, Viewport viewport, double fovy_degrees) {
   const double aspect = double(viewport.width) / double(viewport.height);
@@ -246,8 +264,8 @@ Camera look_at(glm::dvec3 eye, glm::dvec3 center, Viewport viewport, double fovy
           glm::perspective(glm::radians(fovy_degrees), aspect, 0.1, 100.0), viewport};
 }
 
-Camera look_at_points(const std::vector<glm::dvec3>& points, Viewport viewport,
-                      glm::dvec3 from, double fovy_degrees) {
+Camera look_at_points(const std::vector<glm::dvec3>& points, Viewport viewport, glm::dvec3 from,
+                      double fovy_degrees) {
   glm::dvec3 lo = points.front(), hi = points.front();
   for (const glm::dvec3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const glm::dvec3 center = (lo + hi) / 2.0;

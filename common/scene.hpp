@@ -90,7 +90,7 @@ struct Camera {
   glm::dmat4 view{1.0};        // world -> eye
   glm::dmat4 projection{1.0};  // eye -> clip
   Viewport viewport;
-  glm::dvec3 eye() const;      // the camera position in world space
+  glm::dvec3 eye() const;  // the camera position in world space
 };
 
 // A perspective camera at `eye` looking at `center`, +y up, vertical field of view fovy.

@@ -1,9 +1,9 @@
 // slides.hpp: the formulas of the lecture "Geometriai transzformációk" (geometric
 // transformations; Real-Time Rendering, "Transforms"), one function per formula.
 //
-// Read this next to slides/transformations.hu.md and SLIDE_ERRATA.md ("erratum N").
+// Read this next to docs/slides/transformations.hu.md and docs/SLIDE_ERRATA.md ("erratum N").
 //
-// Conventions (SLIDE_ERRATA.md, "Conventions"):
+// Conventions (docs/SLIDE_ERRATA.md, "Conventions"):
 //   - Double precision throughout. Angles are in RADIANS (lessons print degrees).
 //   - Column vectors, x' = M x; a product acts right to left: T R S p = T(R(S p)).
 //   - Matrices in this file are written ROW BY ROW, exactly as printed on the slides

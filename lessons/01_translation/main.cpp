@@ -23,12 +23,12 @@ int main(int argc, char** argv) {
   lesson.option("--t", "X,Y,Z", "translation vector t", t, {-4, 4});
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
-    const glm::dvec3 t_now = f.t * t;  // the animation runs t from 0 to --t
+    const glm::dvec3 t_now = f.t * t;      // the animation runs t from 0 to --t
     const glm::dmat4 T = slide::T(t_now);  // POI slide: T(t)
 
     // The whole way from the origin to --t stays in the picture, the same in every frame.
-    f.camera = hg::look_at_points({{-1.2, -0.2, -1.2}, {1.2, 1.6, 1.2}, t + 0.9, t - 0.9},
-                                  f.scene());
+    f.camera =
+        hg::look_at_points({{-1.2, -0.2, -1.2}, {1.2, 1.6, 1.2}, t + 0.9, t - 0.9}, f.scene());
     f.grid();
     f.axes();
     f.ghost("cube (object space)", hg::mesh::cube(), glm::dmat4(1.0));

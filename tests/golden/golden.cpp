@@ -4,8 +4,8 @@
 // GOLDEN_DIR/NAME.png. Every backend is checked against the same golden. With --update
 // it writes the golden and NAME.txt (the GL renderer it was made with) instead.
 // Exit: 0 pass, 1 fail (actual and diff images written to WORK_DIR), 77 backend missing.
-#include "json.hpp"
 #include "../support/run.hpp"
+#include "json.hpp"
 
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -14,7 +14,7 @@
 namespace fs = std::filesystem;
 namespace IBA = OIIO::ImageBufAlgo;
 
-// Same Mesa, any backend or thread count: bit-identical pixels (HEADLESS.md), so both
+// Same Mesa, any backend or thread count: bit-identical pixels (docs/HEADLESS.md), so both
 // thresholds are far above what a correct render shows and far below a wrong one.
 // max: an antialiased edge pixel of a neighbouring Mesa release may move by about a
 // third of the object/background contrast; a missing or misplaced object differs by
@@ -34,15 +34,17 @@ int main(int argc, char** argv) {
   bool update = false;
   std::vector<std::string> extra;
   for (int i = 6; i < argc; ++i) {
-    if (std::string(argv[i]) == "--update") update = true;
-    else if (std::string(argv[i]) == "--") extra.assign(argv + i + 1, argv + argc), i = argc;
+    if (std::string(argv[i]) == "--update")
+      update = true;
+    else if (std::string(argv[i]) == "--")
+      extra.assign(argv + i + 1, argv + argc), i = argc;
   }
   fs::create_directories(work_dir);
   const fs::path actual = work_dir / (name + "." + backend + ".png");
   const fs::path json_file = work_dir / (name + "." + backend + ".json");
-  std::vector<std::string> command = {lesson, "--backend", backend, "--plain", "--size",
-                                      "320x180", "--out", actual.string(), "--json",
-                                      json_file.string()};
+  std::vector<std::string> command = {lesson,   "--backend",       backend, "--plain",
+                                      "--size", "320x180",         "--out", actual.string(),
+                                      "--json", json_file.string()};
   command.insert(command.end(), extra.begin(), extra.end());
   const hg::test::Run run = hg::test::run(command);
   if (run.exit_code == 5) {
@@ -54,8 +56,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   const hg::json::Value renderer = hg::json::parse(hg::test::slurp(json_file))["renderer"];
-  const std::string made_with = renderer["gl_renderer"].string() + " | " +
-                                renderer["gl_version"].string();
+  const std::string made_with =
+      renderer["gl_renderer"].string() + " | " + renderer["gl_version"].string();
   const fs::path golden = golden_dir / (name + ".png");
   const fs::path info = golden_dir / (name + ".txt");
   if (update) {
@@ -87,8 +89,8 @@ int main(int argc, char** argv) {
   OIIO::ImageBuf difference = IBA::absdiff(got, expected);
   difference = IBA::mul(difference, 4.0f);  // small differences made visible
   difference.write(diff.string());
-  std::cerr << "FAIL: " << name << " differs from " << golden << "\n  golden " << info
-            << ":\n" << hg::test::slurp(info) << "  this run: made with " << made_with
+  std::cerr << "FAIL: " << name << " differs from " << golden << "\n  golden " << info << ":\n"
+            << hg::test::slurp(info) << "  this run: made with " << made_with
             << "\n  actual: " << actual << "\n  diff:   " << diff << "\n";
   return 1;
 }

@@ -9,10 +9,8 @@ TEST_CASE("01_translation: T in the JSON is the slide's T(t) for --t") {
   const hg::json::Value doc = lesson_json("01_translation", dir, {"--t", "1.5,-2,0.25"});
   const hg::json::Value& frame = doc["frames"][0];
   // Expected: the slide's matrix written out, rows [1 0 0 t_x], [0 1 0 t_y], [0 0 1 t_z].
-  const glm::dmat4 expected = slide::from_rows({{{1, 0, 0, 1.5},
-                                                 {0, 1, 0, -2},
-                                                 {0, 0, 1, 0.25},
-                                                 {0, 0, 0, 1}}});
+  const glm::dmat4 expected =
+      slide::from_rows({{{1, 0, 0, 1.5}, {0, 1, 0, -2}, {0, 0, 1, 0.25}, {0, 0, 0, 1}}});
   CHECK(hg::json::to_mat4(frame["values"]["T"]) == expected);
   CHECK(hg::json::to_mat4(frame["values"]["T_inv"]) == slide::T({-1.5, 2, -0.25}));
 }

@@ -40,10 +40,8 @@ TEST_CASE("04_shear: --shear xz puts s at row 0, column 2, as the slide's H_xz(s
   TempDir dir;
   const hg::json::Value doc = lesson_json("04_shear", dir, {"--shear", "xz", "--s", "0.5"});
   // Expected: the slide's matrix written out; P' = (p_x + s p_z, p_y, p_z).
-  const glm::dmat4 expected = slide::from_rows({{{1, 0, 0.5, 0},
-                                                 {0, 1, 0, 0},
-                                                 {0, 0, 1, 0},
-                                                 {0, 0, 0, 1}}});
+  const glm::dmat4 expected =
+      slide::from_rows({{{1, 0, 0.5, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}});
   CHECK(hg::json::to_mat4(doc["frames"][0]["values"]["H"]) == expected);
 }
 

@@ -29,8 +29,9 @@ const hg::json::Value& object(const hg::json::Value& frame, const std::string& n
 
 }  // namespace
 
-TEST_CASE("07_projection: P_p and P_p_slide are the slide's frustum matrix for --fovy, "
-          "--near, --far") {
+TEST_CASE(
+    "07_projection: P_p and P_p_slide are the slide's frustum matrix for --fovy, "
+    "--near, --far") {
   for (double fovy : {45.0, 15.0, 120.0}) {  // the default, narrow and very wide
     TempDir dir;
     const std::string fovy_text = std::to_string(fovy);
@@ -100,8 +101,9 @@ TEST_CASE("07_projection: P_o is S(s)T(t) of the box with the frustum's section 
   }
 }
 
-TEST_CASE("07_projection: each camera view is drawn with its own P, the views from outside "
-          "are not") {
+TEST_CASE(
+    "07_projection: each camera view is drawn with its own P, the views from outside "
+    "are not") {
   TempDir dir;
   const hg::json::Value doc = lesson_json("07_projection", dir, {});
   const auto& frame = doc["frames"][0];
@@ -110,7 +112,7 @@ TEST_CASE("07_projection: each camera view is drawn with its own P, the views fr
   CHECK(hg::json::to_mat4(ortho["projection"]) == value(frame, "P_o"));
   CHECK(hg::json::to_mat4(persp["projection"]) == value(frame, "P_p"));
   CHECK(hg::json::to_mat4(ortho["view"]) == hg::json::to_mat4(persp["view"]));  // same camera
-  CHECK(ortho["viewport"][0].number() < persp["viewport"][0].number());  // side by side
+  CHECK(ortho["viewport"][0].number() < persp["viewport"][0].number());         // side by side
   const auto& outside = object(frame, "columns (perspective, outside)");
   CHECK(hg::json::to_mat4(outside["projection"]) != value(frame, "P_p"));
 }
@@ -132,9 +134,10 @@ TEST_CASE("07_projection: the near and far planes drawn are P⁻¹ of the cube's
 
 TEST_CASE("07_projection: --mode stereo draws two off-axis frusta, eyes --separation apart") {
   TempDir dir;
-  const hg::json::Value doc = lesson_json(
-      "07_projection", dir, {"--mode", "stereo", "--fovy", "50", "--separation", "0.8",
-                             "--convergence", "6", "--near", "0.5", "--far", "20"});
+  const hg::json::Value doc =
+      lesson_json("07_projection", dir,
+                  {"--mode", "stereo", "--fovy", "50", "--separation", "0.8", "--convergence",
+                   "6", "--near", "0.5", "--far", "20"});
   const auto& frame = doc["frames"][0];
   for (const auto& [key, offset] : {std::pair{"P_p_left", -0.4}, std::pair{"P_p_right", 0.4}}) {
     const slide::Frustum e = slide::stereo_frustum(50 * deg, aspect, 0.5, 6, offset);
@@ -165,8 +168,8 @@ TEST_CASE("07_projection: the animation widens fovy from fovy/3 to --fovy") {
 
 TEST_CASE("07_projection: with --frustum the animation grows the near rectangle to l,r,b,t") {
   TempDir dir;
-  const auto doc = lesson_json("07_projection", dir,
-                               {"--frustum", "-0.3,0.9,-0.4,0.5", "--frames", "3"});
+  const auto doc =
+      lesson_json("07_projection", dir, {"--frustum", "-0.3,0.9,-0.4,0.5", "--frames", "3"});
   const double corners[4] = {-0.3, 0.9, -0.4, 0.5};
   for (size_t k = 0; k < 3; ++k) {
     const double widen = (1 + 2 * (double(k) / 2)) / 3;  // 1/3, 2/3, 1
@@ -178,11 +181,18 @@ TEST_CASE("07_projection: with --frustum the animation grows the near rectangle 
 
 TEST_CASE("07_projection: bad --fovy, --near, --far, --frustum and --mode exit 2") {
   const std::vector<std::vector<std::string>> cases = {
-      {"--fovy", "0"},          {"--fovy", "180"},          {"--fovy", "nan"},
-      {"--near", "0"},          {"--near", "-1"},           {"--near", "4", "--far", "3"},
-      {"--near", "2", "--far", "2"}, {"--frustum", "0.9,-0.3,-0.4,0.5"},
-      {"--frustum", "-0.3,0.9,0.5,0.5"}, {"--frustum", "-0.3,0.9,-0.4"},
-      {"--mode", "foo"},        {"--mode", "stereo", "--frustum", "-1,1,-1,1"}};
+      {"--fovy", "0"},
+      {"--fovy", "180"},
+      {"--fovy", "nan"},
+      {"--near", "0"},
+      {"--near", "-1"},
+      {"--near", "4", "--far", "3"},
+      {"--near", "2", "--far", "2"},
+      {"--frustum", "0.9,-0.3,-0.4,0.5"},
+      {"--frustum", "-0.3,0.9,0.5,0.5"},
+      {"--frustum", "-0.3,0.9,-0.4"},
+      {"--mode", "foo"},
+      {"--mode", "stereo", "--frustum", "-1,1,-1,1"}};
   for (const auto& args : cases) check_rejected("07_projection", args, 2);
 }
 

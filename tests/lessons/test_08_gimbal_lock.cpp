@@ -11,7 +11,9 @@ namespace {
 
 constexpr const char* name = "08_gimbal_lock";
 
-double rad(double degrees) { return glm::radians(degrees); }
+double rad(double degrees) {
+  return glm::radians(degrees);
+}
 
 // The lesson's frame values and options as numbers.
 struct Angles {
@@ -39,8 +41,8 @@ glm::dmat4 model_of(const hg::json::Value& frame, const std::string& object) {
 }
 
 // The option sets of the lesson: default-like lock, both locks, near lock, no lock, large.
-const std::vector<Angles> cases = {{40, 90, 30},  {40, -90, 30},      {40, 89.99999, 30},
-                                   {40, 0, 30},   {180, 45, -179.5},  {-180, -90, 180},
+const std::vector<Angles> cases = {{40, 90, 30},   {40, -90, 30},     {40, 89.99999, 30},
+                                   {40, 0, 30},    {180, 45, -179.5}, {-180, -90, 180},
                                    {-135, 60, 170}};
 
 }  // namespace

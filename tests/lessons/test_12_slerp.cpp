@@ -64,7 +64,8 @@ TEST_CASE("12_slerp: q in the JSON is slide::slerp(q0, q1, t) for --t") {
 TEST_CASE("12_slerp: keys more than 90 degrees apart take the short path (q1 -> -q1)") {
   TempDir dir;
   // The defaults: q0·q1 < 0, so slerp runs towards −q1 and at t = 1 ends at −q1.
-  const hg::json::Value values = lesson_json("12_slerp", dir, {"--t", "1"})["frames"][0]["values"];
+  const hg::json::Value values =
+      lesson_json("12_slerp", dir, {"--t", "1"})["frames"][0]["values"];
   CHECK(values["cos_phi"].number() < 0);
   CHECK(std::get<bool>(values["short_path"].data));
   CHECK(slide::close(quat(values["q"]), -quat(values["q1"]), 1e-12));
@@ -86,9 +87,9 @@ TEST_CASE("12_slerp: antipodal keys (angle + 360) are one orientation: nothing m
 
 TEST_CASE("12_slerp: equal keys give the key itself, no division by sin 0") {
   TempDir dir;
-  const hg::json::Value values =
-      lesson_json("12_slerp", dir, {"--from", "0,0,1,70", "--to", "0,0,1,70", "--t", "0.3"})
-          ["frames"][0]["values"];
+  const hg::json::Value values = lesson_json(
+      "12_slerp", dir,
+      {"--from", "0,0,1,70", "--to", "0,0,1,70", "--t", "0.3"})["frames"][0]["values"];
   CHECK(slide::close(quat(values["q"]), key(0, 0, 1, 70), 1e-12));
 }
 
@@ -97,31 +98,32 @@ TEST_CASE("12_slerp: keys 180 degrees apart: slerp turns by 90 at t = 0.5, the m
   const hg::json::Value values = lesson_json(
       "12_slerp", dir, {"--from", "0,1,0,0", "--to", "0,1,0,180"})["frames"][0]["values"];
   // Expected: Ry(90°), the halfway rotation; (I + Ry(180°))/2 = diag(0, 1, 0, 1).
-  CHECK(slide::close(hg::json::to_mat4(values["M_q"]), slide::Ry(glm::half_pi<double>()),
-                     1e-12));
-  CHECK(slide::close(hg::json::to_mat4(values["M_naive"]),
-                     slide::from_rows({{{0, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 1}}}),
-                     1e-12));
+  CHECK(
+      slide::close(hg::json::to_mat4(values["M_q"]), slide::Ry(glm::half_pi<double>()), 1e-12));
+  CHECK(slide::close(
+      hg::json::to_mat4(values["M_naive"]),
+      slide::from_rows({{{0, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 1}}}), 1e-12));
 }
 
 TEST_CASE("12_slerp: M_naive is (1-t)M0 + tM1 for --naive matrix, E(mixed h, p, r) for euler") {
-  const std::vector<std::string> keys = {"--from", "0,1,0,150", "--to", "1,-1,0.5,120", "--t",
-                                         "0.3"};
+  const std::vector<std::string> keys = {"--from",       "0,1,0,150", "--to",
+                                         "1,-1,0.5,120", "--t",       "0.3"};
   const glm::dmat4 M0 = slide::to_matrix_unit(key(0, 1, 0, 150));
   const glm::dmat4 M1 = slide::to_matrix_unit(key(1, -1, 0.5, 120));
   TempDir dir;
   std::vector<std::string> args = keys;
   const hg::json::Value matrix = lesson_json("12_slerp", dir, args)["frames"][0];
-  CHECK(slide::close(hg::json::to_mat4(matrix["values"]["M_naive"]), 0.7 * M0 + 0.3 * M1,
-                     1e-12));
+  CHECK(
+      slide::close(hg::json::to_mat4(matrix["values"]["M_naive"]), 0.7 * M0 + 0.3 * M1, 1e-12));
   args.insert(args.end(), {"--naive", "euler"});
   const hg::json::Value euler = lesson_json("12_slerp", dir, args)["frames"][0];
   const slide::Euler a = slide::extract_euler(M0), b = slide::extract_euler(M1);
-  const glm::dmat4 E = slide::E(0.7 * a.h + 0.3 * b.h, 0.7 * a.p + 0.3 * b.p,
-                                0.7 * a.r + 0.3 * b.r);
+  const glm::dmat4 E =
+      slide::E(0.7 * a.h + 0.3 * b.h, 0.7 * a.p + 0.3 * b.p, 0.7 * a.r + 0.3 * b.r);
   CHECK(slide::close(hg::json::to_mat4(euler["values"]["M_naive"]), E, 1e-12));
   // The slerp side is the same in both.
-  CHECK(hg::json::to_mat4(euler["values"]["M_q"]) == hg::json::to_mat4(matrix["values"]["M_q"]));
+  CHECK(hg::json::to_mat4(euler["values"]["M_q"]) ==
+        hg::json::to_mat4(matrix["values"]["M_q"]));
 }
 
 TEST_CASE("12_slerp: the airplanes are drawn with M(q) and M_naive, the keys at their noses") {
@@ -142,7 +144,8 @@ TEST_CASE("12_slerp: the airplanes are drawn with M(q) and M_naive, the keys at 
   }
   // The red dot is at the nose of the interpolated airplane.
   const glm::dvec3 dot = slide::transform_point(hg::json::to_mat4(values["M_q"]), {0, 0, -1.2});
-  CHECK(slide::close(slide::transform_point(model_of(frame, "nose at t"), {0, 0, 0}), dot, 1e-12));
+  CHECK(slide::close(slide::transform_point(model_of(frame, "nose at t"), {0, 0, 0}), dot,
+                     1e-12));
 }
 
 TEST_CASE("12_slerp: the animation runs t from 0 to 1, ignoring --t") {
@@ -151,8 +154,8 @@ TEST_CASE("12_slerp: the animation runs t from 0 to 1, ignoring --t") {
   for (size_t k = 0; k < 5; ++k) {
     const hg::json::Value& values = doc["frames"][k]["values"];
     const double t = double(k) / 4;  // frame k of N = 5 has t = k/(N-1)
-    CHECK(slide::close(quat(values["q"]), slide::slerp(quat(values["q0"]), quat(values["q1"]), t),
-                       1e-12));
+    CHECK(slide::close(quat(values["q"]),
+                       slide::slerp(quat(values["q0"]), quat(values["q1"]), t), 1e-12));
   }
   const hg::json::Value& first = doc["frames"][0]["values"];
   const hg::json::Value& last = doc["frames"][4]["values"];
@@ -186,7 +189,8 @@ TEST_CASE("12_slerp: --keys runs squad through every key, with the slide's contr
     CHECK(values["segment"].number() == double(i));
     CHECK(slide::close(quat(values["q0"]), q[i], 1e-12));
     CHECK(slide::close(quat(values["q1"]), q[i + 1], 1e-12));
-    CHECK(slide::close(quat(values["q"]), slide::squad(q[i], q[i + 1], a[i], a[i + 1], u), 1e-12));
+    CHECK(slide::close(quat(values["q"]), slide::squad(q[i], q[i + 1], a[i], a[i + 1], u),
+                       1e-12));
     // The right view: slerp on the same segment.
     CHECK(slide::close(hg::json::to_mat4(values["M_naive"]),
                        slide::to_matrix_unit(slide::slerp(q[i], q[i + 1], u)), 1e-12));
@@ -205,9 +209,9 @@ TEST_CASE("12_slerp: bad keys and t exit 2 and touch no file") {
   for (const char* bad : {"1.5", "-0.1", "nan", "inf", "0.5x"})
     check_rejected("12_slerp", {"--t", bad}, 2);
   check_rejected("12_slerp", {"--naive", "nlerp"}, 2);
-  for (const char* bad : {"0,1,0,0/0,1,0,90", "0,1,0,0/0,0,0,90/1,0,0,30",
-                          "0,1,0,0/0,1,0,90/1,0,30", "0,1,0,0//1,0,0,30",
-                          "0,1,0,0/0,1,0,90/1,0,0,nan", ""})
+  for (const char* bad :
+       {"0,1,0,0/0,1,0,90", "0,1,0,0/0,0,0,90/1,0,0,30", "0,1,0,0/0,1,0,90/1,0,30",
+        "0,1,0,0//1,0,0,30", "0,1,0,0/0,1,0,90/1,0,0,nan", ""})
     check_rejected("12_slerp", {"--keys", bad}, 2);
   check_rejected("12_slerp", {"--keys"}, 2);  // no value
 }

@@ -47,8 +47,8 @@ glm::vec3 colour_at(const OIIO::ImageBuf& image, glm::ivec2 at) {
 }
 
 bool is_background(glm::vec3 c) {  // hg::color::background, up to antialiasing noise
-  return glm::all(glm::lessThan(glm::abs(c - glm::vec3(0.965f, 0.960f, 0.945f)),
-                                glm::vec3(0.03f)));
+  return glm::all(
+      glm::lessThan(glm::abs(c - glm::vec3(0.965f, 0.960f, 0.945f)), glm::vec3(0.03f)));
 }
 
 // A plain 480x270 render with its JSON.
@@ -57,8 +57,13 @@ struct Render {
   hg::json::Value frame;
 };
 Render render(const TempDir& dir, std::vector<std::string> args) {
-  std::vector<std::string> command = {lesson("14_skinning"), "--plain", "--size", "480x270",
-                                      "--out", (dir.path / "r.png").string(), "--json",
+  std::vector<std::string> command = {lesson("14_skinning"),
+                                      "--plain",
+                                      "--size",
+                                      "480x270",
+                                      "--out",
+                                      (dir.path / "r.png").string(),
+                                      "--json",
                                       (dir.path / "r.json").string()};
   command.insert(command.end(), args.begin(), args.end());
   const Run r = run(command);
@@ -71,8 +76,8 @@ Render render(const TempDir& dir, std::vector<std::string> args) {
 }  // namespace
 
 TEST_CASE("14_skinning: bones in the JSON are B_i(t) and M_i⁻¹ for --bend and --twist") {
-  const std::vector<std::pair<double, double>> poses = {
-      {90, 0}, {0, 0}, {150, 0}, {90, 90}, {0, 180}, {45, -120}};
+  const std::vector<std::pair<double, double>> poses = {{90, 0},  {0, 0},   {150, 0},
+                                                        {90, 90}, {0, 180}, {45, -120}};
   for (const auto& [bend, twist] : poses) {
     TempDir dir;
     const hg::json::Value doc = lesson_json(
@@ -152,8 +157,8 @@ TEST_CASE("14_skinning: --mode both puts rigid left and blend right; one mode fi
 
 TEST_CASE("14_skinning: the animation runs from the bind pose to --bend and --twist") {
   TempDir dir;
-  const hg::json::Value doc = lesson_json(
-      "14_skinning", dir, {"--bend", "120", "--twist", "-60", "--frames", "5"});
+  const hg::json::Value doc =
+      lesson_json("14_skinning", dir, {"--bend", "120", "--twist", "-60", "--frames", "5"});
   for (size_t k = 0; k < 5; ++k) {
     const double t = double(k) / 4;  // frame k of N = 5 has t = k/(N-1)
     const hg::json::Value& values = doc["frames"][k]["values"];
@@ -179,8 +184,8 @@ TEST_CASE("14_skinning: the GPU skin puts the forearm where B_1 M_1⁻¹ moves i
   const glm::dvec3 u = slide::blend(slide_bones(90, 0), {0.0, 1.0}, p);  // u = B_1 M_1⁻¹ p
   CHECK(slide::close(u, slide::transform_point(forearm.B * forearm.M_inv, p), 1e-12));
   const glm::vec3 there = colour_at(r.image, pixel(skin, 270, u));
-  CHECK_MESSAGE(there.r > there.b + 0.15f, "no orange forearm at u: " << there.r << " "
-                                                                      << there.b);
+  CHECK_MESSAGE(there.r > there.b + 0.15f,
+                "no orange forearm at u: " << there.r << " " << there.b);
   // Where the bind pose had it, the forearm has left: background.
   CHECK(is_background(colour_at(r.image, pixel(skin, 270, p))));
 }

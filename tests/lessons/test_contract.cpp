@@ -1,4 +1,4 @@
-// The contract every lesson keeps (LESSON_CONTRACT.md): common options, exit codes,
+// The contract every lesson keeps (docs/LESSON_CONTRACT.md): common options, exit codes,
 // one-line errors and untouched files. Run for each lesson of the list.
 #include "../support/lesson.hpp"
 
@@ -23,13 +23,23 @@ std::vector<std::string> lessons() {
 }  // namespace
 
 TEST_CASE("contract: bad common options exit 2 with one line and touch no file") {
-  const std::vector<std::vector<std::string>> cases = {
-      {"--bogus"},          {"--size", "100"},      {"--size", "10x10"},
-      {"--size", "1,5x9"},  {"--samples", "-1"},    {"--samples", "65"},
-      {"--samples", "12abc"}, {"--frames", "0"},    {"--frames", "nan"},
-      {"--fps", "inf"},     {"--fps", "0"},         {"--lang", "de"},
-      {"--backend", "vulkan"}, {"--backend", "osmesa", "--device", "0"},
-      {"--device", "-1"},   {"--out", "picture.jpg"}, {"positional"}};
+  const std::vector<std::vector<std::string>> cases = {{"--bogus"},
+                                                       {"--size", "100"},
+                                                       {"--size", "10x10"},
+                                                       {"--size", "1,5x9"},
+                                                       {"--samples", "-1"},
+                                                       {"--samples", "65"},
+                                                       {"--samples", "12abc"},
+                                                       {"--frames", "0"},
+                                                       {"--frames", "nan"},
+                                                       {"--fps", "inf"},
+                                                       {"--fps", "0"},
+                                                       {"--lang", "de"},
+                                                       {"--backend", "vulkan"},
+                                                       {"--backend", "osmesa", "--device", "0"},
+                                                       {"--device", "-1"},
+                                                       {"--out", "picture.jpg"},
+                                                       {"positional"}};
   for (const std::string& name : lessons())
     for (const auto& args : cases) check_rejected(name, args, 2);
 }
@@ -57,7 +67,8 @@ TEST_CASE("contract: --help lists every common option and exits 0") {
     CHECK(r.exit_code == 0);
     for (const char* option : {"--out", "--size", "--samples", "--backend", "--device",
                                "--frames", "--fps", "--json", "--plain", "--lang"})
-      CHECK_MESSAGE(r.out.find(option) != std::string::npos, name << " --help lacks " << option);
+      CHECK_MESSAGE(r.out.find(option) != std::string::npos,
+                    name << " --help lacks " << option);
   }
 }
 

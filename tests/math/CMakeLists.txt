@@ -1,5 +1,5 @@
 # math_tests: the slides' formulas (common/slides.hpp) checked without GL, one behaviour
-# per test case; the errata of shared/SLIDE_ERRATA.md each have a regression test.
+# per test case; the errata of docs/SLIDE_ERRATA.md each have a regression test.
 
 add_executable(math_tests
   main.cpp

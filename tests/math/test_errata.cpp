@@ -1,4 +1,4 @@
-// test_errata.cpp: one regression test per erratum of shared/SLIDE_ERRATA.md. Where the
+// test_errata.cpp: one regression test per erratum of docs/SLIDE_ERRATA.md. Where the
 // printed formula is computable it is written out here, inline, and shown to fail; the
 // corrected one (the library's) is shown to hold. Where the erratum corrects a claim in
 // words, the corrected claim is tested. Tolerance 1e-12 unless stated.

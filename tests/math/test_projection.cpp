@@ -82,7 +82,7 @@ TEST_CASE("P_o_inverse: P_o P_o⁻¹ = I")
 
 TEST_CASE("P_o_inverse: the printed T(−t) negates P_o's translation, not the top plane")
 {
-    // Not in SLIDE_ERRATA.md: read with t the top plane, T(−t) is wrong.
+    // Not in docs/SLIDE_ERRATA.md: read with t the top plane, T(−t) is wrong.
     const double l = -1, r = 3, b = -2, t = 1, n = -1, f = -9;
     const mat4 misread = T(0, -t, 0) * S((r - l) / 2, (t - b) / 2, (f - n) / 2);
     const mat4 P = P_o(l, r, b, t, n, f);

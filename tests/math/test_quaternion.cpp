@@ -307,7 +307,7 @@ TEST_CASE("from_matrix near 180°: the trace method loses accuracy, the stable o
 {
     // Rotations by π − 2e-7: q_w = sin(1e-7). tr(M^q) = 4q_w² ≈ 4e-14 carries the
     // rounding of the diagonal (a few 1e-16), so q_w, and every q_i divided by it, is off
-    // by about 1 % (1e-2 measured; SLIDE_ERRATA.md saw 0.3 closer to π). The stable
+    // by about 1 % (1e-2 measured; docs/SLIDE_ERRATA.md saw 0.3 closer to π). The stable
     // method divides by the largest component (≥ 1/2) instead.
     std::mt19937 rng(619);
     std::uniform_real_distribution<double> U(-1.0, 1.0);

@@ -20,9 +20,10 @@ inline std::string lesson(const std::string& name) {
 // Runs a lesson small and plain with `args`, writing into `dir`; returns its JSON.
 inline json::Value lesson_json(const std::string& name, const TempDir& dir,
                                std::vector<std::string> args) {
-  std::vector<std::string> command = {lesson(name), "--plain", "--size", "160x90", "--out",
-                                      (dir.path / "x.png").string(), "--json",
-                                      (dir.path / "x.json").string()};
+  std::vector<std::string> command = {lesson(name), "--plain",
+                                      "--size",     "160x90",
+                                      "--out",      (dir.path / "x.png").string(),
+                                      "--json",     (dir.path / "x.json").string()};
   command.insert(command.end(), args.begin(), args.end());
   const Run r = run(command);
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);

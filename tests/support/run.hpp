@@ -41,7 +41,8 @@ inline std::string slurp(const std::filesystem::path& path) {
 inline Run run(const std::vector<std::string>& argv) {
   char folder[] = "/tmp/homogen-run.XXXXXX";
   if (!mkdtemp(folder)) return {};
-  const std::string out_file = std::string(folder) + "/out", err_file = std::string(folder) + "/err";
+  const std::string out_file = std::string(folder) + "/out",
+                    err_file = std::string(folder) + "/err";
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT, 0600);

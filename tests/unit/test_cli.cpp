@@ -1,4 +1,4 @@
-// The strict value parsers behind every lesson's command line (LESSON_CONTRACT.md).
+// The strict value parsers behind every lesson's command line (docs/LESSON_CONTRACT.md).
 #include "cli.hpp"
 #include "error.hpp"
 

@@ -1,7 +1,7 @@
 // Atomic outputs: nothing appears under the final name until commit().
+#include "../support/run.hpp"
 #include "error.hpp"
 #include "output.hpp"
-#include "../support/run.hpp"
 
 #include <doctest/doctest.h>
 
