@@ -2,6 +2,7 @@
 // tengely körül (rotation about an arbitrary axis: the basis method, Goldman's matrix).
 // Tolerance 1e-12 for identities on O(1) entries.
 #include "slides.hpp"
+#include "support.hpp"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>  // glm::rotate
@@ -12,13 +13,7 @@
 #include <stdexcept>
 
 using namespace slide;
-
-namespace {
-
-constexpr double pi = std::numbers::pi;
-constexpr double exact = 1e-12;
-
-}  // namespace
+using namespace slide::test;
 
 TEST_CASE("translation_of: the last column of T(t) R")
 {

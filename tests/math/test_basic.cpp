@@ -2,6 +2,7 @@
 // Forgatás (rotation), Skálázás (scaling), Nyírás (shear), Összefűzés (concatenation).
 // Tolerance 1e-12 for identities that hold exactly up to rounding of O(1) entries.
 #include "slides.hpp"
+#include "support.hpp"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>  // glm::rotate, glm::translate, glm::scale
@@ -12,13 +13,7 @@
 #include <stdexcept>
 
 using namespace slide;
-
-namespace {
-
-constexpr double pi = std::numbers::pi;
-constexpr double exact = 1e-12;  // identities exact up to rounding
-
-}  // namespace
+using namespace slide::test;
 
 TEST_CASE("from_rows: the source reads as the slide, at(M, i, j) is row i, column j")
 {

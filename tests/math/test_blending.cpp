@@ -1,6 +1,7 @@
 // test_blending.cpp: Vertex keveredés (vertex blending): u(t) = Σ w_i B_i(t) M_i⁻¹ p.
 // Tolerance 1e-12 for identities on O(1) entries.
 #include "slides.hpp"
+#include "support.hpp"
 
 #include <doctest/doctest.h>
 
@@ -10,11 +11,9 @@
 #include <vector>
 
 using namespace slide;
+using namespace slide::test;
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
-constexpr double exact = 1e-12;
 
 // An upper and a lower arm: bones with bind poses M_i along x and a bent current pose.
 std::vector<Bone> arm(double bend)

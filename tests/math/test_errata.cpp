@@ -3,6 +3,7 @@
 // corrected one (the library's) is shown to hold. Where the erratum corrects a claim in
 // words, the corrected claim is tested. Tolerance 1e-12 unless stated.
 #include "slides.hpp"
+#include "support.hpp"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>  // glm::frustum
@@ -12,20 +13,9 @@
 #include <random>
 
 using namespace slide;
+using namespace slide::test;
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
-constexpr double exact = 1e-12;
-
-// A random unit quaternion (random axis, angle in (−π, π)).
-Quat random_unit(std::mt19937& rng)
-{
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    const vec3 axis{U(rng), U(rng), U(rng)};
-    const double angle = pi * U(rng);
-    return quat_from_axis_angle(axis, angle);
-}
 
 // RᵀR = I and det R = 1 for the upper 3×3.
 bool is_rotation3(const mat4& M, double tol)

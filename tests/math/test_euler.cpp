@@ -3,6 +3,7 @@
 // a matrix are compared to 1e-9 (asin near ±1 amplifies rounding); near the gimbal lock
 // the contract is E(extracted) ≈ F to 1e-6.
 #include "slides.hpp"
+#include "support.hpp"
 
 #include <doctest/doctest.h>
 #include <glm/gtx/euler_angles.hpp>  // glm::eulerAngleZXY, glm::yawPitchRoll
@@ -13,11 +14,9 @@
 #include <stdexcept>
 
 using namespace slide;
+using namespace slide::test;
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
-constexpr double exact = 1e-12;
 
 // The matrix F printed on the extraction slide, written out term by term (3×3).
 mat3 printed_F(double h, double p, double r)

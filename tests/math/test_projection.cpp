@@ -3,6 +3,7 @@
 // field of view, symmetric and stereo frusta, viewport and depth range.
 // Tolerance 1e-12 for identities on O(1) entries; 1e-10 where planes up to 100 enter.
 #include "slides.hpp"
+#include "support.hpp"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>  // glm::ortho, frustum, perspective, project
@@ -13,11 +14,9 @@
 #include <stdexcept>
 
 using namespace slide;
+using namespace slide::test;
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
-constexpr double exact = 1e-12;
 
 // A random view box with the slides' signed planes: l < r, b < t, 0 > n > f.
 struct Box {

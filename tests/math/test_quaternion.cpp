@@ -3,6 +3,7 @@
 // the same operation. Tolerance 1e-12 for identities on unit quaternions; looser ones
 // are explained where they are used.
 #include "slides.hpp"
+#include "support.hpp"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>  // glm::rotate
@@ -17,20 +18,9 @@
 #include <vector>
 
 using namespace slide;
+using namespace slide::test;
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
-constexpr double exact = 1e-12;
-
-// A random unit quaternion: a random axis and an angle in (−π, π).
-Quat random_unit(std::mt19937& rng)
-{
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    const vec3 axis{U(rng), U(rng), U(rng)};
-    const double angle = pi * U(rng);
-    return quat_from_axis_angle(axis, angle);
-}
 
 // A random quaternion of any length (components in [−2, 2]).
 Quat random_quat(std::mt19937& rng)

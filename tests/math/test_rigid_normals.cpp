@@ -3,6 +3,7 @@
 // Tolerances: 1e-12 for exact identities on O(1) entries; 1e-10 where a general inverse
 // of a random (moderately conditioned) matrix is involved.
 #include "slides.hpp"
+#include "support.hpp"
 
 #include <doctest/doctest.h>
 
@@ -13,11 +14,9 @@
 #include <string>
 
 using namespace slide;
+using namespace slide::test;
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
-constexpr double exact = 1e-12;
 
 // A random rigid X = T(t) E(h, p, r) from the generator.
 mat4 random_rigid(std::mt19937& rng)
