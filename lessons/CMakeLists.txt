@@ -9,7 +9,8 @@ set(HOMOGEN_LESSONS
   14_skinning
   CACHE INTERNAL "homogen lessons")
 
-# One lesson: lessons/NN_name/main.cpp -> executable NN_name, rendered by `render`.
+# One lesson: lessons/NN_name/main.cpp -> executable NN_name, its still rendered by
+# `render` and its animation by `render-animations`.
 function(homogen_add_lesson name)
   add_executable(${name} ${name}/main.cpp)
   target_link_libraries(${name} PRIVATE homogen_common homogen_warnings)
@@ -19,7 +20,13 @@ function(homogen_add_lesson name)
     COMMAND ${name} --out ${HOMOGEN_OUT_DIR}/${name}.png
     DEPENDS ${name}
     COMMENT "Rendering out/${name}.png")
+  add_custom_command(OUTPUT ${HOMOGEN_OUT_DIR}/${name}.gif
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${HOMOGEN_OUT_DIR}
+    COMMAND ${name} --frames 60 --out ${HOMOGEN_OUT_DIR}/${name}.png
+    DEPENDS ${name}
+    COMMENT "Rendering out/${name}.gif and out/${name}/")
   set_property(GLOBAL APPEND PROPERTY HOMOGEN_RENDERS ${HOMOGEN_OUT_DIR}/${name}.png)
+  set_property(GLOBAL APPEND PROPERTY HOMOGEN_ANIMATIONS ${HOMOGEN_OUT_DIR}/${name}.gif)
 endfunction()
 
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
@@ -27,4 +34,7 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
 endforeach()
 
 get_property(renders GLOBAL PROPERTY HOMOGEN_RENDERS)
+get_property(animations GLOBAL PROPERTY HOMOGEN_ANIMATIONS)
 add_custom_target(render DEPENDS ${renders} COMMENT "Every lesson rendered into out/")
+add_custom_target(render-animations DEPENDS ${animations}
+  COMMENT "Every lesson's animation rendered into out/")
