@@ -26,6 +26,10 @@ glm::dmat4 arrow_model(glm::dvec3 from, glm::dvec3 to) {
           glm::dvec4(from, 1)};
 }
 
+json::Value viewport_json(const Viewport& v) {
+  return json::Array{v.x, v.y, v.width, v.height};
+}
+
 }  // namespace
 
 Frame::Frame(const CommonOptions& common, Viewport scene_area, Renderer& renderer)
@@ -55,32 +59,32 @@ void Frame::axes(double length) {
   const char* names[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     // No name: the reference frame is drawn but is not a lesson object in the JSON.
-    draws.push_back({"",
-                     &mesh::arrow(),
-                     arrow_model({0, 0, 0}, tips[i]),
-                     glm::vec4(colours[i], 1.0f),
-                     nullptr,
-                     {},
-                     camera});
+    draws_.push_back({"",
+                      &mesh::arrow(),
+                      arrow_model({0, 0, 0}, tips[i]),
+                      glm::vec4(colours[i], 1.0f),
+                      nullptr,
+                      {},
+                      camera});
     label(tips[i] * 1.1, names[i], colours[i]);
   }
 }
 
 void Frame::draw(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
                  glm::vec3 colour) {
-  draws.push_back({name, &mesh, model, glm::vec4(colour, 1.0f), nullptr, {}, camera});
+  draws_.push_back({name, &mesh, model, glm::vec4(colour, 1.0f), nullptr, {}, camera});
 }
 
 void Frame::draw(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
                  glm::vec3 colour, const Program& program,
                  std::function<void(const Program&)> uniforms) {
-  draws.push_back(
+  draws_.push_back(
       {name, &mesh, model, glm::vec4(colour, 1.0f), &program, std::move(uniforms), camera});
 }
 
 const Mesh& Frame::mesh(Mesh built) {
   built.finish();
-  return meshes.emplace_back(std::move(built));
+  return meshes_.emplace_back(std::move(built));
 }
 
 const Program& Frame::program(const std::string& vertex_file,
@@ -89,7 +93,7 @@ const Program& Frame::program(const std::string& vertex_file,
 }
 
 void Frame::ghost(const std::string& name, const Mesh& mesh, const glm::dmat4& model) {
-  draws.push_back({name, &mesh, model, glm::vec4(color::ghost, 0.28f), nullptr, {}, camera});
+  draws_.push_back({name, &mesh, model, glm::vec4(color::ghost, 0.28f), nullptr, {}, camera});
 }
 
 void Frame::arrow(const std::string& name, glm::dvec3 from, glm::dvec3 to, glm::vec3 colour) {
@@ -98,20 +102,20 @@ void Frame::arrow(const std::string& name, glm::dvec3 from, glm::dvec3 to, glm::
 }
 
 void Frame::lines(std::vector<glm::vec3> points, glm::vec4 colour) {
-  line_sets.push_back({std::move(points), colour, camera});
+  line_sets_.push_back({std::move(points), colour, camera});
 }
 
 void Frame::matrix(const std::string& key, const Text& label, const glm::dmat4& m) {
-  panel.push_back({tr(label), true, m, glm::vec3(0.0f)});
+  panel_.push_back({tr(label), true, m, glm::vec3(0.0f)});
   value(key, json::rows(m));
 }
 
 void Frame::value(const std::string& key, json::Value v) {
-  values.emplace_back(key, std::move(v));
+  values_.emplace_back(key, std::move(v));
 }
 
 void Frame::note(const std::string& text, glm::vec3 colour) {
-  panel.push_back({text, false, glm::dmat4(1.0), colour});
+  panel_.push_back({text, false, glm::dmat4(1.0), colour});
 }
 
 void Frame::label(glm::dvec3 world, const std::string& text, glm::vec3 colour) {
@@ -121,7 +125,7 @@ void Frame::label(glm::dvec3 world, const std::string& text, glm::vec3 colour) {
   const Viewport& v = camera.viewport;
   const glm::dvec3 window = slide::ndc_to_window(glm::dvec3(clip) / clip.w, v.x, v.y, v.width,
                                                  v.height);  // slide: viewport mapping
-  labels.push_back({{window.x, options.height - window.y}, text, colour});  // image rows
+  labels_.push_back({{window.x, options.height - window.y}, text, colour});  // image rows
 }
 
 void Frame::heading(const Viewport& view, const std::string& text, glm::vec3 colour) {
@@ -130,20 +134,12 @@ void Frame::heading(const Viewport& view, const std::string& text, glm::vec3 col
   // At the left edge of the view; below the lesson title and formula if the view reaches
   // the top of the image.
   const double top = options.height - (view.y + view.height);
-  labels.push_back({{view.x + 26 * scale, top + (top < 1 ? 140 : 34) * scale}, text, colour});
+  labels_.push_back({{view.x + 26 * scale, top + (top < 1 ? 140 : 34) * scale}, text, colour});
 }
 
-Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std::move(info)) {}
-
-namespace {
-
-json::Value viewport_json(const Viewport& v) {
-  return json::Array{v.x, v.y, v.width, v.height};
-}
-
-json::Value frame_json(const Frame& frame) {
+json::Value Frame::to_json() const {
   json::Array objects;
-  for (const Frame::Draw& d : frame.draws) {
+  for (const Draw& d : draws_) {
     if (d.name.empty()) continue;
     objects.push_back(json::Object{
         {"name", d.name},
@@ -153,31 +149,28 @@ json::Value frame_json(const Frame& frame) {
         {"viewport", viewport_json(d.camera.viewport)},
         {"aabb", json::Array{json::vec(d.mesh->aabb_min), json::vec(d.mesh->aabb_max)}}});
   }
-  return json::Object{{"index", frame.index},
-                      {"t", frame.t},
-                      {"objects", std::move(objects)},
-                      {"values", frame.values}};
+  return json::Object{
+      {"index", index}, {"t", t}, {"objects", std::move(objects)}, {"values", values_}};
 }
 
-void render(Renderer& renderer, const Frame& frame) {
+void Frame::render() const {
   glClearColor(color::background.r, color::background.g, color::background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  for (const Frame::Lines& l : frame.line_sets) renderer.lines(l.points, l.camera, l.colour);
+  for (const Lines& l : line_sets_) renderer_.lines(l.points, l.camera, l.colour);
   // Opaque objects first; ghosts after them, so what is behind a ghost shows through.
   for (bool translucent : {false, true})
-    for (const Frame::Draw& d : frame.draws)
+    for (const Draw& d : draws_)
       if ((d.tint.a < 1.0f) == translucent)
-        renderer.draw(*d.mesh, d.model, d.camera, d.tint, d.program, d.uniforms);
+        renderer_.draw(*d.mesh, d.model, d.camera, d.tint, d.program, d.uniforms);
 }
 
-std::string two_digit_title(const LessonInfo& info, const Text& title,
-                            const std::string& lang) {
-  return info.id.substr(0, 2) + "  " + (lang == "hu" ? title.hu : title.en);
-}
-
-}  // namespace
+Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std::move(info)) {}
 
 int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) {
+  const auto fail = [this](Exit code, const char* what) {  // one line, then the exit code
+    std::cerr << info_.id << ": " << what << "\n";
+    return int(code);
+  };
   try {
     const CommonOptions options = parse(argc, argv);
     if (options.help) return 0;
@@ -215,11 +208,12 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
       draw(frame);
 
       target.bind();
-      render(renderer, frame);
+      frame.render();
       OIIO::ImageBuf image = target.read_rgb();
       if (!options.plain) {
-        Caption caption{two_digit_title(info_, info_.title, options.lang),
-                        frame.tr(info_.formula), frame.panel, frame.labels};
+        // "01  Translation": the lesson's number, then its title.
+        const Caption caption{info_.id.substr(0, 2) + "  " + frame.tr(info_.title),
+                              frame.tr(info_.formula), frame.panel_, frame.labels_};
         draw_caption(image, caption);
       }
       if (animated) {
@@ -230,7 +224,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
       } else {
         write_png(image, still);
       }
-      frames_json.push_back(frame_json(frame));
+      frames_json.push_back(frame.to_json());
     }
     if (gif_writer) gif_writer->close();
 
@@ -248,17 +242,13 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     outputs.commit();
     return 0;
   } catch (const Error& e) {
-    std::cerr << info_.id << ": " << e.what() << "\n";
-    return int(e.code);
+    return fail(e.code, e.what());
   } catch (const std::invalid_argument& e) {  // the slide math rejects these values
-    std::cerr << info_.id << ": " << e.what() << "\n";
-    return int(Exit::usage);
-  } catch (const std::domain_error& e) {
-    std::cerr << info_.id << ": " << e.what() << "\n";
-    return int(Exit::usage);
+    return fail(Exit::usage, e.what());
+  } catch (const std::domain_error& e) {  // e.g. a singular matrix from the options
+    return fail(Exit::usage, e.what());
   } catch (const std::exception& e) {
-    std::cerr << info_.id << ": " << e.what() << "\n";
-    return int(Exit::resource);
+    return fail(Exit::resource, e.what());
   }
 }
 

@@ -76,8 +76,11 @@ class Frame {
   // panel (skipped with --plain).
   void heading(const Viewport& view, const std::string& text, glm::vec3 colour = color::text);
 
+ private:
+  friend class Lesson;  // runs the frame: draws what was recorded, writes its JSON
+
   struct Draw {
-    std::string name;
+    std::string name;  // empty: drawn, but not a lesson object (the axes)
     const Mesh* mesh;
     glm::dmat4 model;
     glm::vec4 tint;
@@ -90,16 +93,18 @@ class Frame {
     glm::vec4 colour;
     Camera camera;
   };
-  std::vector<Draw> draws;  // opaque and ghost objects, in the order drawn
-  std::deque<Mesh> meshes;  // this frame's own meshes (stable addresses)
-  std::vector<Lines> line_sets;
-  std::vector<PanelItem> panel;
-  std::vector<Label> labels;
-  json::Object values;
 
- private:
+  void render() const;          // lines, opaque objects, then ghosts
+  json::Value to_json() const;  // index, t, objects, values
+
   Viewport scene_;
   Renderer& renderer_;
+  std::vector<Draw> draws_;  // opaque and ghost objects, in the order drawn
+  std::deque<Mesh> meshes_;  // this frame's own meshes (stable addresses)
+  std::vector<Lines> line_sets_;
+  std::vector<PanelItem> panel_;
+  std::vector<Label> labels_;
+  json::Object values_;
 };
 
 // A lesson is its command line (option() and flag() bind the lesson's own options to
