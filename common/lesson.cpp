@@ -37,6 +37,11 @@ Frame::Frame(const CommonOptions& common, Viewport scene_area, Renderer& rendere
   camera = look_at({5.6, 3.9, 7.6}, {1.0, 0.55, 0.0}, scene_);
 }
 
+void Frame::look_at_points(const std::vector<glm::dvec3>& points, glm::dvec3 from) {
+  const int title_band = options.plain ? 0 : int(std::lround(110 * options.height / 720.0));
+  camera = hg::look_at_points(points, scene_, from, {0, 1, 0}, 32, title_band);
+}
+
 const std::string& Frame::tr(const Text& text) const {
   return options.lang == "hu" ? text.hu : text.en;
 }

@@ -42,6 +42,11 @@ class Frame {
   Viewport scene() const { return scene_; }
   const std::string& tr(const Text& text) const;
 
+  // Points the camera so that every point is in the picture, clear of the title and
+  // formula (see look_at_points).
+  void look_at_points(const std::vector<glm::dvec3>& points,
+                      glm::dvec3 from = {4.6, 3.35, 7.6});
+
   // The reference frame (skipped with --plain): ground grid on y = 0, RGB axes x y z.
   void grid(double half_extent = 4);
   void axes(double length = 1.6);

@@ -96,10 +96,13 @@ struct Camera {
 // A perspective camera at `eye` looking at `center`, +y up, vertical field of view fovy.
 Camera look_at(glm::dvec3 eye, glm::dvec3 center, Viewport viewport, double fovy_degrees = 32);
 
-// The lessons' three-quarter view (from +x, +y, +z), moved back until every point is in
-// the picture: for options that carry objects far from the origin.
+// A camera looking at `points` from direction `from` (default: the lessons' three-quarter
+// view from +x, +y, +z), with `up` up in its image, just far enough back that every point
+// fits inside 90% of its view: for options that carry objects far from the origin. The
+// top `top_margin` pixels are kept clear (for captions) with an asymmetric frustum.
 Camera look_at_points(const std::vector<glm::dvec3>& points, Viewport viewport,
-                      glm::dvec3 from = {4.6, 3.35, 7.6}, double fovy_degrees = 32);
+                      glm::dvec3 from = {4.6, 3.35, 7.6}, glm::dvec3 up = {0, 1, 0},
+                      double fovy_degrees = 32, int top_margin = 0);
 
 class Renderer {
  public:

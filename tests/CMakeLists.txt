@@ -70,6 +70,12 @@ homogen_golden(12_slerp.squad 12_slerp
 homogen_golden(12_slerp.euler 12_slerp --naive euler --t 0.3)
 homogen_golden(14_skinning.candy_wrapper 14_skinning --bend 0 --twist 180)
 
+# The check itself fails on a wrong or missing golden, and leaves its evidence.
+add_test(NAME golden.self_test COMMAND ${CMAKE_COMMAND} -DGOLDEN=$<TARGET_FILE:golden>
+  -DLESSON=$<TARGET_FILE:01_translation> -DWRONG=${HOMOGEN_GOLDEN_DIR}/04_shear.png
+  -DWORK=${golden_work}/self_test -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/self_test.cmake)
+set_tests_properties(golden.self_test PROPERTIES LABELS "golden;gl")
+
 # Regenerates every golden from the egl-device backend. Look at each one before
 # committing it.
 add_custom_target(update-goldens ${golden_updates} DEPENDS golden ${HOMOGEN_LESSONS}

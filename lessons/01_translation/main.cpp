@@ -26,9 +26,8 @@ int main(int argc, char** argv) {
     const glm::dvec3 t_now = f.t * t;      // the animation runs t from 0 to --t
     const glm::dmat4 T = slide::T(t_now);  // POI slide: T(t)
 
-    // The whole way from the origin to --t stays in the picture, the same in every frame.
-    f.camera =
-        hg::look_at_points({{-1.2, -0.2, -1.2}, {1.2, 1.6, 1.2}, t + 0.9, t - 0.9}, f.scene());
+    // The axes and the whole way to --t stay in the picture, the same in every frame.
+    f.look_at_points({{-1.2, -0.2, -1.2}, {1.9, 1.9, 1.9}, t + 0.9, t - 0.9});
     f.grid();
     f.axes();
     f.ghost("cube (object space)", hg::mesh::cube(), glm::dmat4(1.0));

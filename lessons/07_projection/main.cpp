@@ -68,25 +68,6 @@ std::vector<glm::vec3> volume_edges(const glm::dmat4& to_world) {
   return points;
 }
 
-// An observer looking from direction `from` (`up` up in its image), just far enough back
-// that all `points` fit inside 90% of its 30° view.
-hg::Camera observer(const std::vector<glm::vec3>& points, hg::Viewport viewport,
-                    glm::dvec3 from, glm::dvec3 up) {
-  glm::dvec3 lo(1e300), hi(-1e300);
-  for (glm::dvec3 p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  const glm::dvec3 center = (lo + hi) / 2.0;
-  const double ty = 0.9 * std::tan(15 * deg), tx = ty * viewport.width / viewport.height;
-  const glm::dmat4 turn = glm::lookAt(glm::dvec3(0), -from, up);  // world → observer axes
-  double distance = 0;  // a point at (x, y, z) needs distance − z ≥ |x|/tx and ≥ |y|/ty
-  for (glm::dvec3 p : points) {
-    const glm::dvec3 e = slide::transform_direction(turn, p - center);
-    distance = std::max(distance, e.z + std::max(std::abs(e.x) / tx, std::abs(e.y) / ty));
-  }
-  const slide::Frustum v = slide::frustum_from_fovy(30 * deg, tx / ty, distance / 50);
-  return {glm::lookAt(center + distance * glm::normalize(from), center, up),
-          slide::P_p_gl(v.l, v.r, v.b, v.t, distance / 50, 4 * distance), viewport};
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -199,11 +180,11 @@ int main(int argc, char** argv) {
 
     // One framing for every view from outside, so the volumes' sizes compare. Stereo is
     // seen from above the eyes (their up axis, forward to the right: the left eye on top).
-    std::vector<glm::vec3> framing;
+    std::vector<glm::dvec3> framing;
     for (const Volume& v : volumes) {
-      const auto edges = volume_edges(slide::rigid_inverse(v.V) * slide::inverse(v.P));
-      framing.insert(framing.end(), edges.begin(), edges.end());
-      framing.insert(framing.end(), {glm::vec3(eye + 1.2), glm::vec3(eye - 1.2)});
+      for (glm::vec3 e : volume_edges(slide::rigid_inverse(v.V) * slide::inverse(v.P)))
+        framing.push_back(e);
+      framing.insert(framing.end(), {eye + 1.2, eye - 1.2});
     }
     const glm::dmat4 V_inv = slide::rigid_inverse(V);  // eye → world
     const glm::dvec3 from = stereo ? slide::transform_direction(V_inv, {0, 1, 0})
@@ -217,7 +198,7 @@ int main(int argc, char** argv) {
 
       // From outside: the volume is the cube [−1,1]³ pulled back to world space.
       const hg::Viewport top = cell(outside_cells == 2 ? i : 0, outside_cells, true);
-      f.camera = observer(framing, inside(top), from, image_up);
+      f.camera = hg::look_at_points(framing, inside(top), from, image_up, 30);
       const std::string outside = " (" + (outside_cells == 2 ? v.name : mode) + ", outside)";
       if (first) {
         scene(outside);

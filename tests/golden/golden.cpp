@@ -75,12 +75,13 @@ int main(int argc, char** argv) {
               << " (make one with: cmake --build --preset debug --target update-goldens)\n";
     return 1;
   }
-  const OIIO::ImageBuf expected(golden.string()), got(actual.string());
-  const IBA::CompareResults result = IBA::compare(got, expected, max_threshold, 0.0f);
-  if (result.error) {
-    std::cerr << "FAIL: cannot compare " << actual << " with " << golden << "\n";
+  OIIO::ImageBuf expected(golden.string()), got(actual.string());
+  if (!expected.read() || !got.read()) {
+    std::cerr << "FAIL: cannot read " << golden << " or " << actual << "\n";
     return 1;
   }
+  // result.error only says that some pixel passed failthresh; the verdict is below.
+  const IBA::CompareResults result = IBA::compare(got, expected, max_threshold, 0.0f);
   std::cout << name << " on " << backend << ": max " << result.maxerror << " (limit "
             << max_threshold << "), mean " << result.meanerror << " (limit " << mean_threshold
             << ")\n";

@@ -1,0 +1,23 @@
+# The golden check itself: a wrong golden fails and leaves the actual and diff images; a
+# missing golden fails. Run by CTest with GOLDEN (the tool), LESSON, WRONG (an image of
+# another lesson) and WORK (a scratch folder).
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK}/goldens)
+
+execute_process(COMMAND ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
+                RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
+if(NOT missing EQUAL 1)
+  message(FATAL_ERROR "a missing golden should fail (exit 1), got ${missing}")
+endif()
+
+file(COPY_FILE ${WRONG} ${WORK}/goldens/sample.png)
+execute_process(COMMAND ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
+                RESULT_VARIABLE wrong OUTPUT_QUIET ERROR_VARIABLE said)
+if(NOT wrong EQUAL 1)
+  message(FATAL_ERROR "a wrong golden should fail (exit 1), got ${wrong}: ${said}")
+endif()
+foreach(image sample.egl-device.png sample.egl-device.diff.png)
+  if(NOT EXISTS ${WORK}/${image})
+    message(FATAL_ERROR "a failed golden check should leave ${image}: ${said}")
+  endif()
+endforeach()
