@@ -1078,27 +1078,26 @@ double max_abs_diff(const Quat& a, const Quat& b)
     return worse(max_abs_diff(a.v, b.v), a.w - b.w);
 }
 
-std::string to_string(const mat4& M)
+namespace {
+
+// "[[m00, m01, ...], [m10, ...], ...]": an n×n matrix as its rows.
+template <typename Matrix>
+std::string rows_text(const Matrix& M, int n)
 {
     std::string s = "[";
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < n; ++i) {
         s += i ? ", [" : "[";
-        for (int j = 0; j < 4; ++j) s += (j ? ", " : "") + number(at(M, i, j));
+        for (int j = 0; j < n; ++j) s += (j ? ", " : "") + number(at(M, i, j));
         s += "]";
     }
     return s + "]";
 }
 
-std::string to_string(const mat3& M)
-{
-    std::string s = "[";
-    for (int i = 0; i < 3; ++i) {
-        s += i ? ", [" : "[";
-        for (int j = 0; j < 3; ++j) s += (j ? ", " : "") + number(at(M, i, j));
-        s += "]";
-    }
-    return s + "]";
-}
+}  // namespace
+
+std::string to_string(const mat4& M) { return rows_text(M, 4); }
+
+std::string to_string(const mat3& M) { return rows_text(M, 3); }
 
 std::string to_string(const vec4& v)
 {
