@@ -1,5 +1,7 @@
-// Readback orientation: image row 0 is the top of the picture on every backend.
+// Readback orientation: image row 0 is the top of the picture on every backend; GL error
+// reports.
 #include "context.hpp"
+#include "error.hpp"
 #include "gl.hpp"
 #include "offscreen.hpp"
 
@@ -60,3 +62,18 @@ TEST_CASE("readback: --samples above GL_MAX_SAMPLES is a usage error naming the 
   CHECK_THROWS_WITH_AS(hg::Offscreen(8, 8, above), doctest::Contains(maximum.c_str()),
                        hg::UsageError);
 }
+
+#ifdef HOMOGEN_GL_CHECKS
+TEST_CASE("gl: a GL error is reported with its name and call site (debug builds)") {
+  hg::GLContext context;
+  glBindFramebuffer(GL_FRAMEBUFFER, 12345);  // not a framebuffer name: GL_INVALID_OPERATION
+  try {
+    HG_GL_CHECK();
+    FAIL("no error reported");
+  } catch (const hg::ResourceError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("GL_INVALID_OPERATION") != std::string::npos);
+    CHECK(what.find("test_readback.cpp:") != std::string::npos);
+  }
+}
+#endif
