@@ -16,13 +16,13 @@ namespace hg {
 
 namespace {
 
-// Maps the unit +y arrow mesh onto the segment from -> to: its columns are a unit u
-// perpendicular to v = to - from, v itself (the arrow's +y) and u x v/|v|.
+// Maps the unit +y arrow mesh onto the segment from -> to: its columns are t, v = to - from
+// (the arrow's +y) and s, with r, s, t the slide's orthonormal basis of v/|v|; t, r, s is
+// right-handed, so the arrow is turned, never mirrored.
 glm::dmat4 arrow_model(glm::dvec3 from, glm::dvec3 to) {
-  const glm::dvec3 v = to - from, d = glm::normalize(v);
-  const glm::dvec3 helper = std::abs(d.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
-  const glm::dvec3 u = glm::normalize(glm::cross(helper, d));
-  return {glm::dvec4(u, 0), glm::dvec4(v, 0), glm::dvec4(glm::cross(u, d), 0),
+  const glm::dvec3 v = to - from;
+  const slide::Basis basis = slide::orthonormal_basis(v);
+  return {glm::dvec4(basis.t, 0), glm::dvec4(v, 0), glm::dvec4(basis.s, 0),
           glm::dvec4(from, 1)};
 }
 

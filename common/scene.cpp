@@ -70,10 +70,9 @@ void Mesh::add_path(const std::vector<glm::vec3>& points, float radius, glm::vec
   for (size_t k = 0; k + 1 < points.size(); ++k) {
     const glm::vec3 a = points[k], b = points[k + 1];
     if (glm::length(b - a) < 1e-6f) continue;
-    // A ring of normals around the segment: e1, e2 perpendicular to it and to each other.
-    const glm::vec3 d = glm::normalize(b - a);
-    const glm::vec3 helper = std::abs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-    const glm::vec3 e1 = glm::normalize(glm::cross(d, helper)), e2 = glm::cross(d, e1);
+    // A ring of normals around the segment: e1, e2 of the slide's basis of its direction.
+    const slide::Basis basis = slide::orthonormal_basis(glm::dvec3(b - a));
+    const glm::vec3 e1(basis.s), e2(basis.t);
     auto normal = [&](int i) {
       const float phi = 2 * glm::pi<float>() * float(i) / float(sides);
       return std::cos(phi) * e1 + std::sin(phi) * e2;
