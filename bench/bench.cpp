@@ -38,9 +38,9 @@ int main(int argc, char** argv) {
     const hg::Viewport view{0, 0, options.width, options.height};
     const hg::Camera camera = hg::look_at({5.6, 3.9, 7.6}, {1.0, 0.55, 0.0}, view);
 
-    hg::Outputs scratch;  // never committed: the files vanish at the end
-    const auto dir = scratch.directory("bench-frames");
-    hg::GifWriter gif(dir / "bench.gif", 30);
+    // Written as a lesson writes, but never committed: the temporaries vanish at the end.
+    hg::Outputs scratch({{{"bench", "bench.gif"}}, hg::OutputPath{"bench", "bench-frames"}, {}});
+    hg::Outputs::Gif gif = scratch.gif("bench.gif", 30);
     double draw_ms = 0, caption_ms = 0, png_ms = 0, gif_ms = 0;
     for (int k = 0; k < frames; ++k) {
       auto start = Clock::now();
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
       caption_ms += ms_since(start);
 
       start = Clock::now();
-      hg::write_png(image, dir / "frame.png");
+      scratch.write_frame(k, image);
       png_ms += ms_since(start);
 
       start = Clock::now();

@@ -7,7 +7,7 @@ target_link_libraries(homogen_math PUBLIC glm::glm PRIVATE homogen_warnings)
 
 add_library(homogen_common STATIC
   captions.cpp cli.cpp context.cpp context_osmesa.cpp gl.cpp json.cpp lesson.cpp
-  offscreen.cpp output.cpp scene.cpp)
+  offscreen.cpp output.cpp scene.cpp signals.cpp)
 target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(homogen_common
   PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>

@@ -13,8 +13,33 @@ namespace hg {
 
 namespace {
 
+// A value as the user typed it, in quotes; control characters escaped ("en\\nhu"), so
+// that an error stays one line.
 std::string in_quotes(std::string_view text) {
-  return "\"" + std::string(text) + "\"";
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) {
+      quoted += c;
+    } else if (c == '\n') {
+      quoted += "\\n";
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(c));
+      quoted += escaped;
+    }
+  }
+  return quoted + "\"";
+}
+
+// A file name given to --out or --json: not empty, and not an option swallowed as its
+// value ("--json --plain").
+std::string parse_path(std::string_view text, std::string_view option) {
+  if (text.empty()) throw UsageError(std::string(option) + ": the file name is empty");
+  if (text[0] == '-')
+    throw UsageError(std::string(option) + ": " + in_quotes(text) +
+                     " looks like an option, not a file (write ./" + std::string(text) +
+                     " for a file of that name)");
+  return std::string(text);
 }
 
 std::string number_text(double x) {
@@ -42,6 +67,10 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
 double parse_number(std::string_view text, std::string_view option, Range range) {
   double value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (!text.empty() && error == std::errc::result_out_of_range &&
+      end == text.data() + text.size())
+    throw UsageError(std::string(option) + ": " + in_quotes(text) +
+                     " is out of the range of a double");
   if (text.empty() || error != std::errc() || end != text.data() + text.size())
     throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not a number");
   if (!std::isfinite(value))
@@ -55,6 +84,10 @@ double parse_number(std::string_view text, std::string_view option, Range range)
 int parse_int(std::string_view text, std::string_view option, Range range) {
   long long value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (!text.empty() && error == std::errc::result_out_of_range &&
+      end == text.data() + text.size())
+    throw UsageError(std::string(option) + ": " + in_quotes(text) + " is outside " +
+                     range_text(range));
   if (text.empty() || error != std::errc() || end != text.data() + text.size())
     throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not a whole number");
   if (double(value) < range.lo || double(value) > range.hi)
@@ -178,7 +211,7 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
           program_ +
           ".png; out/ is made if missing, any other "
           "directory must exist)",
-      [&out](std::string_view text) { out = text; });
+      [&out](std::string_view text) { out = parse_path(text, "--out"); });
   add("--size", "WxH", "image size in pixels (default 1280x720, each in [16, 16384])",
       [&size](std::string_view text) { size = text; });
   add("--samples", "N",
@@ -209,18 +242,21 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
         common.fps = parse_number(text, "--fps", {1, 100});
       });
   add("--json", "FILE", "write the numbers behind every frame as JSON",
-      [&json](std::string_view text) { json = text; });
+      [&json](std::string_view text) { json = parse_path(text, "--json"); });
   add(
       "--plain", "", "only the lesson's objects: no grid, axes, captions or panel",
       [&common](std::string_view) { common.plain = true; }, true);
   add("--lang", "en|hu", "caption language (default en)", [&common](std::string_view text) {
     common.lang = parse_choice(text, "--lang", {"en", "hu"});
   });
+  add(
+      "--help", "", "print this help and exit: nothing is rendered or written",
+      [&common](std::string_view) { common.help = true; }, true);
   for (auto& binding : lesson_bindings) bindings_.push_back(std::move(binding));
 
   OIIO::ArgParse ap;
   ap.prog(program_).intro(program_ + " -- " + summary_).usage(program_ + " [options]");
-  ap.exit_on_error(false);
+  ap.exit_on_error(false).add_help(false);
   for (const auto& owned : bindings_) {
     Binding* binding = owned.get();
     const bool is_flag = binding->declaration.find(' ') == std::string::npos;
@@ -235,8 +271,10 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     throw UsageError(why.substr(0, why.find('\n')));
   }
-  if (ap["help"].get<int>()) {  // ArgParse printed the usage already
-    common.help = true;
+  for (auto& binding : bindings_)
+    if (binding->given && binding->declaration == "--help") binding->assign("");
+  if (common.help) {  // before any value is checked: --help always answers
+    ap.print_help();
     return common;
   }
   for (auto& binding : bindings_)
@@ -252,9 +290,8 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
     common.device = device;
   }
   if (out.empty()) {
-    std::error_code ignored;  // a failure to create it is reported when writing
-    std::filesystem::create_directory("out", ignored);
     common.out = std::filesystem::path("out") / (program_ + ".png");
+    common.out_is_default = true;  // out/ is made when the outputs are, not before
   } else {
     common.out = out;
   }

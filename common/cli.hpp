@@ -36,6 +36,7 @@ std::string parse_choice(std::string_view text, std::string_view option,
 // The options every lesson has.
 struct CommonOptions {
   std::filesystem::path out;       // still image; animations write STEM.gif and STEM/
+  bool out_is_default = false;     // out/NN_name.png: out/ may be created
   int width = 1280, height = 720;  // pixels
   int samples = 4;                 // MSAA samples, 0 = off
   bool samples_given = false;      // an explicit --samples is never clamped

@@ -5,6 +5,7 @@
 #include "gl.hpp"
 #include "offscreen.hpp"
 #include "output.hpp"
+#include "signals.hpp"
 #include "slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -171,9 +172,36 @@ void Frame::render() const {
 
 Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std::move(info)) {}
 
+namespace {
+
+// What the run writes: a still, or an animation's GIF and frames folder; the JSON.
+OutputPlan plan_outputs(const CommonOptions& options) {
+  OutputPlan plan;
+  if (options.frames >= 2) {
+    const std::filesystem::path stem = options.out.parent_path() / options.out.stem();
+    plan.files.push_back({"--out", stem.string() + ".gif"});
+    plan.frames = OutputPath{"--out", stem};
+  } else {
+    plan.files.push_back({"--out", options.out});
+  }
+  if (options.json) plan.files.push_back({"--json", *options.json});
+  if (options.out_is_default) plan.may_create = options.out.parent_path();
+  return plan;
+}
+
+// An error message as one line: a path or a driver's text may hold a newline.
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  return text;
+}
+
+}  // namespace
+
 int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) {
+  signals::install(info_.id.c_str());
   const auto fail = [this](Exit code, const char* what) {  // one line, then the exit code
-    std::cerr << info_.id << ": " << what << "\n";
+    std::cerr << info_.id << ": " << one_line(what) << "\n";
     return int(code);
   };
   try {
@@ -181,18 +209,11 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     if (options.help) return 0;
     for (const auto& rule : checks_) rule();
 
-    // Reserve every output before any work, so a bad path fails fast and touches nothing.
-    Outputs outputs;
+    // Every output is checked and reserved before any work: a bad path fails fast and
+    // touches nothing; a failure later removes what was reserved.
+    const OutputPlan plan = plan_outputs(options);
+    Outputs outputs(plan);
     const bool animated = options.frames >= 2;
-    const std::filesystem::path stem = options.out.parent_path() / options.out.stem();
-    std::filesystem::path still, gif, frames_dir, json_file;
-    if (animated) {
-      gif = outputs.file(stem.string() + ".gif");
-      frames_dir = outputs.directory(stem);
-    } else {
-      still = outputs.file(options.out);
-    }
-    if (options.json) json_file = outputs.file(*options.json);
 
     GLContext context(options.backend, options.device);
     int samples = options.samples;
@@ -202,8 +223,8 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
 
     const int panel = options.plain ? 0 : panel_width(options.width, options.height);
     const Viewport scene{0, 0, options.width - panel, options.height};
-    std::optional<GifWriter> gif_writer;
-    if (animated) gif_writer.emplace(gif, options.fps);
+    std::optional<Outputs::Gif> gif;
+    if (animated) gif.emplace(outputs.gif(plan.files[0].path, options.fps));
     json::Array frames_json;
     for (int k = 0; k < options.frames; ++k) {
       Frame frame(options, scene, renderer);
@@ -222,16 +243,14 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
         draw_caption(image, caption);
       }
       if (animated) {
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%04d.png", k);
-        write_png(image, frames_dir / name);
-        gif_writer->add(image);
+        outputs.write_frame(k, image);
+        gif->add(image);
       } else {
-        write_png(image, still);
+        outputs.write_png(options.out, image);
       }
       frames_json.push_back(frame.to_json());
     }
-    if (gif_writer) gif_writer->close();
+    if (gif) gif->close();
 
     if (options.json) {
       const json::Value document =
@@ -242,7 +261,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
                        {"size", json::Array{options.width, options.height}},
                        {"samples", samples},
                        {"frames", std::move(frames_json)}};
-      write_text(json::dump(document), json_file);
+      outputs.write_text(*options.json, json::dump(document));
     }
     outputs.commit();
     return 0;
@@ -252,6 +271,8 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     return fail(Exit::usage, e.what());
   } catch (const std::domain_error& e) {  // e.g. a singular matrix from the options
     return fail(Exit::usage, e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(Exit::resource, "out of memory");
   } catch (const std::exception& e) {
     return fail(Exit::resource, e.what());
   }

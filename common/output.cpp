@@ -1,14 +1,18 @@
 #include "output.hpp"
 
 #include "error.hpp"
+#include "signals.hpp"
 
+#include <OpenImageIO/filesystem.h>
+
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 
 namespace hg {
 
@@ -18,110 +22,406 @@ namespace {
   throw OutputError("cannot write " + path.string() + ": " + why);
 }
 
-// "dir/.name.XXXXXX": hidden, in the target directory so rename() stays atomic. The
-// directory must exist already: outputs never create directories on their own.
+std::string why(int error) {
+  return std::strerror(error);
+}
+
+// frame_NNNN.png, the only files an animation's folder holds.
+bool is_frame_name(const std::string& name) {
+  const std::string head = "frame_", tail = ".png";
+  if (name.size() < head.size() + 4 + tail.size() || name.rfind(head, 0) != 0 ||
+      name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
+    return false;
+  for (size_t i = head.size(); i < name.size() - tail.size(); ++i)
+    if (name[i] < '0' || name[i] > '9') return false;
+  return true;
+}
+
+fs::path directory_of(const fs::path& path) {
+  return path.parent_path().empty() ? fs::path(".") : path.parent_path();
+}
+
+// "dir/.NAME.homogen-XXXXXX": hidden, beside the output so that rename() stays atomic, and
+// recognisable after a SIGKILL. A long NAME is shortened (at a UTF-8 character boundary) so
+// that the temporary fits the 255 bytes a file name may have.
 std::string temporary_template(const fs::path& final_path) {
-  const fs::path dir = final_path.parent_path().empty() ? "." : final_path.parent_path();
-  std::error_code error;
-  if (!fs::is_directory(dir, error)) fail(final_path, "no directory " + dir.string());
-  return (dir / ("." + final_path.filename().string() + ".XXXXXX")).string();
+  std::string name = final_path.filename().string();
+  const size_t room = 255 - std::strlen("..homogen-XXXXXX");
+  if (name.size() > room) {
+    size_t cut = room;
+    while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
+    name.resize(cut);
+  }
+  return (directory_of(final_path) / ("." + name + ".homogen-XXXXXX")).string();
 }
 
 // mkstemp and mkdtemp make private files; outputs get the usual umask permissions.
-void publish_permissions(const std::string& name, mode_t mode) {
+mode_t published(mode_t mode) {
   const mode_t mask = umask(0);
   umask(mask);
-  chmod(name.c_str(), mode & ~mask);
+  return mode & ~mask;
+}
+
+// Flushes a directory's entries to disk. Filesystems that cannot (EINVAL) have nothing
+// to flush.
+int sync_directory(const fs::path& dir) {
+  const int fd = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return errno;
+  const int error = fsync(fd) == 0 || errno == EINVAL ? 0 : errno;
+  close(fd);
+  return error;
+}
+
+// A file being written: every write checked, fsync'ed and closed by finish(), which
+// throws an OutputError naming the output (`shown`), not its temporary. OpenImageIO
+// writes through it as an IOProxy, so its encoders' writes are checked too.
+class CheckedFile : public OIIO::Filesystem::IOProxy {
+ public:
+  CheckedFile(const fs::path& path, fs::path shown, int flags)
+      : IOProxy(path.string(), Write), shown_(std::move(shown)) {
+    fd_ = open(path.c_str(), O_WRONLY | O_CLOEXEC | flags, 0666);
+    if (fd_ < 0) fail(shown_, why(errno));
+  }
+  ~CheckedFile() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  const char* proxytype() const override { return "checked file"; }
+  size_t write(const void* data, size_t size) override {
+    const size_t written = pwrite(data, size, m_pos);
+    m_pos += int64_t(written);
+    return written;
+  }
+  size_t pwrite(const void* data, size_t size, int64_t offset) override {
+    size_t done = 0;
+    while (error_ == 0 && done < size) {
+      const ssize_t n = ::pwrite(fd_, static_cast<const char*>(data) + done, size - done,
+                                 off_t(offset + int64_t(done)));
+      if (n > 0)
+        done += size_t(n);
+      else if (n < 0 && errno != EINTR)
+        error_ = errno;
+    }
+    size_ = std::max(size_, size_t(offset) + done);
+    return done;
+  }
+  size_t size() const override { return size_; }
+
+  const fs::path& shown() const { return shown_; }
+  // A write error seen so far (say it before OpenImageIO's own account of it).
+  void check() const {
+    if (error_) fail(shown_, why(error_));
+  }
+  void finish() {
+    if (error_ == 0 && fsync(fd_) != 0) error_ = errno;
+    if (::close(fd_) != 0 && error_ == 0) error_ = errno;
+    fd_ = -1;
+    check();
+  }
+
+ private:
+  fs::path shown_;
+  int fd_ = -1;
+  int error_ = 0;
+  size_t size_ = 0;
+};
+
+void encode_png(const OIIO::ImageBuf& image, CheckedFile& file) {
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out) fail(file.shown(), "OpenImageIO has no PNG writer");
+  OIIO::ImageSpec spec = image.spec();
+  spec.attribute("png:compressionLevel", 6);
+  OIIO::Filesystem::IOProxy* proxy = &file;
+  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  const bool written = out->open(file.shown().string(), spec) && image.write(out.get());
+  const bool closed = out->close();
+  file.check();
+  if (!written || !closed) fail(file.shown(), out->geterror());
+  file.finish();
+}
+
+// Checks one output's directory: present (or the one the plan may create), a directory,
+// writable.
+void check_directory(const fs::path& output, const std::optional<fs::path>& may_create) {
+  const fs::path dir = directory_of(output);
+  std::error_code error;
+  if (!fs::exists(dir, error)) {
+    if (may_create && dir.lexically_normal() == may_create->lexically_normal()) return;
+    fail(output, "no directory " + dir.string());
+  }
+  if (!fs::is_directory(dir, error)) fail(output, dir.string() + " is not a directory");
+  if (access(dir.c_str(), W_OK | X_OK) != 0) fail(output, why(errno));
+}
+
+// The name an output will have, with symbolic links and ".." resolved in its directory:
+// two outputs collide exactly when their keys are equal.
+fs::path key_of(const fs::path& output) {
+  std::error_code error;
+  fs::path dir = fs::weakly_canonical(fs::absolute(directory_of(output)), error);
+  if (error) dir = fs::absolute(directory_of(output)).lexically_normal();
+  return dir / output.filename();
+}
+
+bool is_inside(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i)
+    if (i == inner.end() || *i != *o) return false;
+  return i != inner.end();
+}
+
+void check_file(const OutputPath& output, const std::optional<fs::path>& may_create) {
+  const fs::path name = output.path.filename();
+  if (name.empty() || name == "." || name == "..") fail(output.path, "it names no file");
+  check_directory(output.path, may_create);
+  std::error_code error;
+  if (fs::is_directory(output.path, error)) fail(output.path, "it is a directory");
+}
+
+// A frames folder is replaced only if it is new or holds nothing but frame_NNNN.png files.
+void check_frames(const OutputPath& output, const std::optional<fs::path>& may_create) {
+  const fs::path name = output.path.filename();
+  if (name.empty() || name == "." || name == "..")
+    fail(output.path, "it names no folder for the frames");
+  check_directory(output.path, may_create);
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(output.path, error);
+  if (!fs::exists(status)) return;
+  if (fs::is_symlink(status))
+    fail(output.path, "it is a symbolic link, not a folder of frames homogen wrote");
+  if (!fs::is_directory(status)) fail(output.path, "a file of that name is in the way");
+  for (const auto& item : fs::directory_iterator(output.path, error)) {
+    const std::string file = item.path().filename().string();
+    if (!item.is_regular_file(error) || item.is_symlink(error) || !is_frame_name(file))
+      fail(output.path, "it holds " + file +
+                            ", which is not a frame homogen wrote (move it, or choose "
+                            "another --out)");
+  }
+  if (error) fail(output.path, error.message());
+}
+
+void remove_frames(const fs::path& folder) {
+  std::error_code error;
+  for (const auto& item : fs::directory_iterator(folder, error))
+    if (is_frame_name(item.path().filename().string()) && !item.is_symlink(error))
+      fs::remove(item.path(), error);
+  fs::remove(folder, error);  // only if nothing else came to be in it
 }
 
 }  // namespace
 
-fs::path Outputs::file(const fs::path& final_path) {
-  std::error_code error;
-  if (fs::is_directory(final_path, error)) fail(final_path, "it is a directory");
-  std::string name = temporary_template(final_path);
-  const int fd = mkstemp(name.data());
-  if (fd < 0) fail(final_path, std::strerror(errno));
-  close(fd);
-  publish_permissions(name, 0666);
-  entries_.push_back({name, final_path, false});
-  return name;
-}
-
-fs::path Outputs::directory(const fs::path& final_path) {
-  std::error_code error;
-  if (fs::exists(final_path, error) && !fs::is_directory(final_path, error))
-    fail(final_path, "a file of that name is in the way");
-  std::string name = temporary_template(final_path);
-  if (!mkdtemp(name.data())) fail(final_path, std::strerror(errno));
-  publish_permissions(name, 0777);
-  entries_.push_back({name, final_path, true});
-  return name;
-}
-
-void Outputs::commit() {
-  for (Entry& entry : entries_) {
-    std::error_code error;
-    if (entry.is_directory && fs::exists(entry.final_path)) {
-      // rename() cannot replace a non-empty directory: move the old one aside first.
-      std::string old = temporary_template(entry.final_path);
-      if (!mkdtemp(old.data())) fail(entry.final_path, std::strerror(errno));
-      fs::rename(entry.final_path, fs::path(old) / "old", error);
-      if (error) fail(entry.final_path, error.message());
-      fs::rename(entry.temporary, entry.final_path, error);
-      fs::remove_all(old);
-    } else {
-      fs::rename(entry.temporary, entry.final_path, error);
-    }
-    if (error) fail(entry.final_path, error.message());
-    entry.temporary.clear();
+Outputs::Outputs(const OutputPlan& plan) {
+  std::vector<std::pair<const OutputPath*, fs::path>> keys;
+  for (const OutputPath& file : plan.files) {
+    check_file(file, plan.may_create);
+    keys.emplace_back(&file, key_of(file.path));
   }
-  entries_.clear();
+  if (plan.frames) {
+    check_frames(*plan.frames, plan.may_create);
+    keys.emplace_back(&*plan.frames, key_of(plan.frames->path));
+  }
+  for (size_t i = 0; i < keys.size(); ++i)
+    for (size_t j = 0; j < i; ++j) {
+      const auto& [a, a_key] = keys[j];
+      const auto& [b, b_key] = keys[i];
+      if (a_key == b_key)
+        throw OutputError(b->option + " " + b->path.string() + " is the same file as " +
+                          a->option + " " + a->path.string());
+      if (is_inside(a_key, b_key) || is_inside(b_key, a_key))
+        throw OutputError(b->option + " " + b->path.string() + " and " + a->option + " " +
+                          a->path.string() + " are one inside the other");
+    }
+
+  try {
+    if (plan.may_create && !fs::exists(*plan.may_create)) {
+      std::error_code error;
+      if (!fs::create_directory(*plan.may_create, error))
+        fail(*plan.may_create, error ? error.message() : "it appeared meanwhile");
+      made_directory_ = *plan.may_create;
+      made_watch_ = signals::watch(*made_directory_, signals::Kind::made_folder);
+    }
+    const auto reserve = [this](const OutputPath& output, bool is_folder) {
+      std::string name = temporary_template(output.path);
+      if (is_folder) {
+        if (!mkdtemp(name.data())) fail(output.path, why(errno));
+        chmod(name.c_str(), published(0777));
+      } else {
+        const int fd = mkstemp(name.data());
+        if (fd < 0) fail(output.path, why(errno));
+        fchmod(fd, published(0666));
+        close(fd);
+      }
+      const auto kind = is_folder ? signals::Kind::folder : signals::Kind::file;
+      entries_.push_back({output.option, output.path, name, is_folder, -1});
+      entries_.back().watch = signals::watch(name, kind);
+    };
+    for (const OutputPath& file : plan.files) reserve(file, false);
+    if (plan.frames) reserve(*plan.frames, true);
+  } catch (...) {
+    discard_temporaries();
+    throw;
+  }
 }
 
 Outputs::~Outputs() {
-  for (const Entry& entry : entries_) {
-    std::error_code ignored;  // cleaning up after a failure that is already reported
-    if (!entry.temporary.empty()) fs::remove_all(entry.temporary, ignored);
+  discard_temporaries();
+}
+
+void Outputs::discard_temporaries() {
+  for (const Entry& e : entries_) {
+    signals::remove_temporary(e.temporary.c_str(),
+                              e.is_folder ? signals::Kind::folder : signals::Kind::file);
+    signals::forget(e.watch);
+  }
+  entries_.clear();
+  if (made_directory_) {
+    signals::remove_temporary(made_directory_->c_str(), signals::Kind::made_folder);
+    signals::forget(made_watch_);
+    made_directory_.reset();
   }
 }
 
-void write_png(const OIIO::ImageBuf& image, const fs::path& path) {
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) fail(path, "OpenImageIO has no PNG writer");
-  OIIO::ImageSpec spec = image.spec();
-  spec.attribute("png:compressionLevel", 6);
-  if (!out->open(path.string(), spec) || !image.write(out.get()) || !out->close())
-    fail(path, out->geterror());
+const Outputs::Entry& Outputs::entry(const fs::path& final_path) const {
+  for (const Entry& e : entries_)
+    if (e.final_path == final_path) return e;
+  throw std::logic_error("no output " + final_path.string() + " was planned");
 }
 
-void write_text(const std::string& text, const fs::path& path) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  file << text;
-  file.close();
-  if (!file) fail(path, std::strerror(errno));
+void Outputs::write_text(const fs::path& file, std::string_view text) {
+  CheckedFile out(entry(file).temporary, file, O_TRUNC);
+  out.write(text.data(), text.size());
+  out.finish();
 }
 
-GifWriter::GifWriter(const fs::path& path, double fps) : path_(path), fps_(fps) {
+void Outputs::write_png(const fs::path& file, const OIIO::ImageBuf& image) {
+  CheckedFile out(entry(file).temporary, file, O_TRUNC);
+  encode_png(image, out);
+}
+
+void Outputs::write_frame(int index, const OIIO::ImageBuf& image) {
+  for (const Entry& e : entries_) {
+    if (!e.is_folder) continue;
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", index);
+    CheckedFile out(e.temporary / name, e.final_path / name, O_CREAT | O_EXCL);
+    encode_png(image, out);
+    return;
+  }
+  throw std::logic_error("no frames folder was planned");
+}
+
+struct Outputs::Gif::Sink : CheckedFile {
+  using CheckedFile::CheckedFile;
+};
+
+Outputs::Gif Outputs::gif(const fs::path& file, double fps) {
+  return Gif(std::make_unique<Gif::Sink>(entry(file).temporary, file, O_TRUNC), fps);
+}
+
+Outputs::Gif::Gif(std::unique_ptr<Sink> sink, double fps) : sink_(std::move(sink)), fps_(fps) {
   out_ = OIIO::ImageOutput::create("gif");
-  if (!out_) fail(path, "OpenImageIO has no GIF writer");
+  if (!out_) fail(sink_->shown(), "OpenImageIO has no GIF writer");
 }
 
-void GifWriter::add(const OIIO::ImageBuf& frame) {
+Outputs::Gif::Gif(Gif&&) noexcept = default;
+Outputs::Gif::~Gif() = default;
+
+void Outputs::Gif::add(const OIIO::ImageBuf& frame) {
   OIIO::ImageSpec spec = frame.spec();
   // GIF delays are whole centiseconds: the rate is stored as 100 / round(100 / fps).
   const int rate[2] = {100, int(std::lround(100.0 / fps_))};
   spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
   spec.attribute("gif:LoopCount", 0);  // loop forever, as on a slide
+  OIIO::Filesystem::IOProxy* proxy = sink_.get();
+  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
   const auto mode =
       frames_ == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage;
-  if (!out_->open(path_.string(), spec, mode) || !frame.write(out_.get()))
-    fail(path_, out_->geterror());
+  const bool written = out_->open(sink_->shown().string(), spec, mode) && frame.write(out_.get());
+  sink_->check();
+  if (!written) fail(sink_->shown(), out_->geterror());
   ++frames_;
 }
 
-void GifWriter::close() {
-  if (!out_->close()) fail(path_, out_->geterror());
+void Outputs::Gif::close() {
+  const bool closed = out_->close();
+  sink_->check();
+  if (!closed) fail(sink_->shown(), out_->geterror());
+  sink_->finish();
+}
+
+void Outputs::commit() {
+  signals::Deferred interrupts_wait;  // until every output is in place, or none
+  for (const Entry& e : entries_)
+    if (e.is_folder)
+      if (const int error = sync_directory(e.temporary)) fail(e.final_path, why(error));
+
+  // How each output took its place, so that it can be undone.
+  enum class How { fresh, exchanged, moved };
+  struct Placed {
+    const Entry* entry;
+    How how;
+    fs::path old;  // where the old version is now (exchanged: at the temporary's name)
+  };
+  std::vector<Placed> placed;
+  const auto undo = [&placed] {
+    for (auto p = placed.rbegin(); p != placed.rend(); ++p) {
+      const char* target = p->entry->final_path.c_str();
+      if (p->how == How::exchanged)
+        renameat2(AT_FDCWD, p->old.c_str(), AT_FDCWD, target, RENAME_EXCHANGE);
+      else
+        std::rename(target, p->entry->temporary.c_str());
+      if (p->how == How::moved) std::rename(p->old.c_str(), target);
+    }
+  };
+  for (const Entry& e : entries_) {
+    const char* from = e.temporary.c_str();
+    const char* to = e.final_path.c_str();
+    struct stat existing;
+    try {
+      if (lstat(to, &existing) != 0) {
+        if (std::rename(from, to) != 0) fail(e.final_path, why(errno));
+        placed.push_back({&e, How::fresh, {}});
+      } else if (renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_EXCHANGE) == 0) {
+        placed.push_back({&e, How::exchanged, e.temporary});
+      } else if (errno == EINVAL || errno == ENOSYS || errno == EOPNOTSUPP) {
+        // No atomic exchange on this filesystem (e.g. FAT, NFS): move the old one to a
+        // reserved name of its own, then the new one in, then back if that fails.
+        std::string old = temporary_template(e.final_path);
+        if (e.is_folder ? !mkdtemp(old.data()) : close(mkstemp(old.data())) != 0)
+          fail(e.final_path, why(errno));
+        if (std::rename(to, old.c_str()) != 0) {
+          const int error = errno;
+          signals::remove_temporary(
+              old.c_str(), e.is_folder ? signals::Kind::folder : signals::Kind::file);
+          fail(e.final_path, why(error));
+        }
+        if (std::rename(from, to) != 0) {
+          const int error = errno;
+          std::rename(old.c_str(), to);
+          fail(e.final_path, why(error));
+        }
+        placed.push_back({&e, How::moved, old});
+      } else {
+        fail(e.final_path, why(errno));
+      }
+    } catch (...) {
+      undo();
+      throw;
+    }
+  }
+
+  // Every output is in place: make the new names durable, then drop the old versions.
+  for (const Placed& p : placed) sync_directory(directory_of(p.entry->final_path));
+  for (const Placed& p : placed) {
+    if (p.how != How::fresh) {
+      if (p.entry->is_folder)
+        remove_frames(p.old);
+      else
+        std::remove(p.old.c_str());
+    }
+    signals::forget(p.entry->watch);
+  }
+  entries_.clear();
+  signals::forget(made_watch_);
+  made_directory_.reset();
 }
 
 }  // namespace hg

@@ -1,8 +1,17 @@
-// Writing files so that a failure never leaves a partial file or clobbers an old one.
+// A lesson's outputs as one transaction: all of them appear, or none changes.
 //
-// Every output is first written under a temporary name in its target directory and
-// renamed into place by commit(), after the whole render succeeded. An uncommitted
-// Outputs removes its temporary files when it goes out of scope.
+// 1. Plan: the whole set is checked before any work: every path distinct, none inside
+//    another, its directory present and writable, no directory where a file goes, and
+//    an animation's frames folder either new or holding only frame_NNNN.png files (a
+//    folder with anything else in it is the user's: exit 3, nothing touched).
+// 2. Write: each output goes to a temporary ".NAME.homogen-XXXXXX" beside it; every write
+//    and close is checked (a full disk or `ulimit -f` is an OutputError naming the
+//    output, not the temporary) and each file is fsync'ed.
+// 3. Commit: each new output takes its place (an atomic exchange with the old one where
+//    the filesystem has it); if one step fails, the steps before it are undone. Only
+//    when all are in place are the directories fsync'ed and the old versions removed.
+// Until commit, an interrupt or a crash removes the temporaries (signals.hpp); an
+// Outputs destroyed without commit removes them too.
 #pragma once
 
 #include <OpenImageIO/imagebuf.h>
@@ -10,55 +19,77 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hg {
 
 namespace fs = std::filesystem;
 
+// An output and the option that named it, for the messages ("--json x.png: ...").
+struct OutputPath {
+  std::string option;
+  fs::path path;
+};
+
+struct OutputPlan {
+  std::vector<OutputPath> files;      // each written whole
+  std::optional<OutputPath> frames;   // an animation's folder of frame_NNNN.png
+  std::optional<fs::path> may_create; // a directory made if missing (the default out/)
+};
+
 class Outputs {
  public:
-  Outputs() = default;
-  ~Outputs();
+  // Checks the plan, then reserves the temporaries. OutputError, with nothing created,
+  // if the plan cannot be carried out.
+  explicit Outputs(const OutputPlan& plan);
+  ~Outputs();  // without commit(): removes every temporary
   Outputs(const Outputs&) = delete;
   Outputs& operator=(const Outputs&) = delete;
 
-  // Reserves `final_path`: returns the temporary file (or directory) to write instead.
-  // Throws OutputError naming the path if its directory does not exist or is not
-  // writable.
-  fs::path file(const fs::path& final_path);
-  fs::path directory(const fs::path& final_path);
+  // The content of one planned file.
+  void write_text(const fs::path& file, std::string_view text);
+  void write_png(const fs::path& file, const OIIO::ImageBuf& image);
+  // frame_NNNN.png in the planned frames folder.
+  void write_frame(int index, const OIIO::ImageBuf& image);
 
-  // Renames every temporary into place (a directory replaces the old one whole).
+  // An animated GIF in a planned file, a frame at a time, at a fixed frame rate.
+  class Gif {
+   public:
+    void add(const OIIO::ImageBuf& frame);
+    void close();  // before commit()
+    Gif(Gif&&) noexcept;
+    ~Gif();
+
+   private:
+    friend class Outputs;
+    struct Sink;
+    Gif(std::unique_ptr<Sink> sink, double fps);
+    std::unique_ptr<Sink> sink_;
+    std::unique_ptr<OIIO::ImageOutput> out_;
+    double fps_;
+    int frames_ = 0;
+  };
+  Gif gif(const fs::path& file, double fps);
+
+  // Puts every output in place, or none (see above).
   void commit();
 
  private:
   struct Entry {
-    fs::path temporary, final_path;
-    bool is_directory;
+    std::string option;
+    fs::path final_path, temporary;
+    bool is_folder;
+    int watch = -1;  // the signal handler's slot
   };
+  const Entry& entry(const fs::path& final_path) const;
+  void discard_temporaries();
+
   std::vector<Entry> entries_;
-};
-
-// Writes an 8-bit image as PNG to `path` (a temporary from Outputs). OutputError on failure.
-void write_png(const OIIO::ImageBuf& image, const fs::path& path);
-
-// Writes a text file (JSON) to `path` (a temporary from Outputs). OutputError on failure.
-void write_text(const std::string& text, const fs::path& path);
-
-// An animated GIF, one frame at a time, at a fixed frame rate.
-class GifWriter {
- public:
-  GifWriter(const fs::path& path, double fps);
-  void add(const OIIO::ImageBuf& frame);
-  void close();  // must be called before the file is committed
-
- private:
-  fs::path path_;
-  double fps_;
-  std::unique_ptr<OIIO::ImageOutput> out_;
-  int frames_ = 0;
+  std::optional<fs::path> made_directory_;
+  int made_watch_ = -1;
 };
 
 }  // namespace hg

@@ -8,7 +8,6 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <map>
 
 namespace hg::test {
 
@@ -28,14 +27,6 @@ inline json::Value lesson_json(const std::string& name, const TempDir& dir,
   const Run r = run(command);
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   return json::parse(slurp(dir.path / "x.json"));
-}
-
-// Every file below `dir` with its contents, to see that a failed run changed nothing.
-inline std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
-    files[entry.path().string()] = entry.is_regular_file() ? slurp(entry.path()) : "<dir>";
-  return files;
 }
 
 // A bad invocation: exits with `code`, says one line on stderr starting with the

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -62,6 +63,14 @@ inline Run run(const std::vector<std::string>& argv) {
   result.err = slurp(err_file);
   std::filesystem::remove_all(folder);
   return result;
+}
+
+// Every file below `dir` with its contents, to see that a failed run changed nothing.
+inline std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
+    files[entry.path().string()] = entry.is_regular_file() ? slurp(entry.path()) : "<dir>";
+  return files;
 }
 
 // A fresh empty folder under /tmp, removed when the object goes out of scope.

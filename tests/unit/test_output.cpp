@@ -1,27 +1,69 @@
-// Atomic outputs: nothing appears under the final name until commit().
+// Outputs as one transaction: checked as a set, written with every write checked, put in
+// place all together or not at all, and never removing a file homogen did not write.
 #include "../support/run.hpp"
 #include "error.hpp"
 #include "output.hpp"
 
 #include <doctest/doctest.h>
 
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <sys/resource.h>
+
+#include <csignal>
+
 namespace fs = std::filesystem;
 using hg::test::slurp;
 using hg::test::TempDir;
 
 namespace {
+
 size_t entries(const fs::path& dir) {
   return size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
+
+void put(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+hg::OutputPlan files(std::vector<fs::path> paths) {
+  hg::OutputPlan plan;
+  for (const fs::path& p : paths) plan.files.push_back({"--out", p});
+  return plan;
+}
+
+hg::OutputPlan animation(const fs::path& gif, const fs::path& frames) {
+  hg::OutputPlan plan = files({gif});
+  plan.frames = hg::OutputPath{"--out", frames};
+  return plan;
+}
+
+// The OutputError the plan gives; "" if it gives none.
+std::string refusal(const hg::OutputPlan& plan) {
+  try {
+    hg::Outputs outputs(plan);
+  } catch (const hg::OutputError& e) {
+    CHECK(e.code == hg::Exit::output);
+    return e.what();
+  }
+  return "";
+}
+
+OIIO::ImageBuf grey_image() {
+  OIIO::ImageBuf image(OIIO::ImageSpec(32, 16, 3, OIIO::TypeDesc::UINT8));
+  const float grey[3] = {0.5f, 0.5f, 0.5f};
+  OIIO::ImageBufAlgo::fill(image, grey);
+  return image;
+}
+
 }  // namespace
 
 TEST_CASE("output: a committed file appears under its final name only") {
   TempDir dir;
   const fs::path final_path = dir.path / "a.json";
   {
-    hg::Outputs outputs;
-    const fs::path temporary = outputs.file(final_path);
-    hg::write_text("{}", temporary);
+    hg::Outputs outputs(files({final_path}));
+    outputs.write_text(final_path, "{}");
     CHECK_FALSE(fs::exists(final_path));
     outputs.commit();
   }
@@ -29,60 +71,162 @@ TEST_CASE("output: a committed file appears under its final name only") {
   CHECK(entries(dir.path) == 1);  // no temporary left beside it
 }
 
-TEST_CASE("output: an uncommitted file leaves nothing behind") {
+TEST_CASE("output: an uncommitted output leaves nothing behind and the old file as it was") {
   TempDir dir;
+  put(dir.path / "a.json", "old");
   {
-    hg::Outputs outputs;
-    hg::write_text("half", outputs.file(dir.path / "a.json"));
-  }  // as when the render fails after the file was started
-  CHECK(entries(dir.path) == 0);
-}
-
-TEST_CASE("output: an existing file is untouched unless the new one is committed") {
-  TempDir dir;
-  const fs::path final_path = dir.path / "a.json";
-  hg::write_text("old", final_path);
+    hg::Outputs outputs(animation(dir.path / "a.gif", dir.path / "a"));
+    outputs.write_frame(0, grey_image());
+  }  // as when the render fails after the files were started
+  CHECK(entries(dir.path) == 1);
   {
-    hg::Outputs outputs;
-    hg::write_text("new", outputs.file(final_path));
+    hg::Outputs outputs(files({dir.path / "a.json"}));
+    outputs.write_text(dir.path / "a.json", "new");
   }
-  CHECK(slurp(final_path) == "old");
-  {
-    hg::Outputs outputs;
-    hg::write_text("new", outputs.file(final_path));
-    outputs.commit();
-  }
-  CHECK(slurp(final_path) == "new");
-}
-
-TEST_CASE("output: a committed directory replaces the old one whole") {
-  TempDir dir;
-  const fs::path frames = dir.path / "anim";
-  fs::create_directory(frames);
-  hg::write_text("stale", frames / "frame_0099.png");
-  hg::Outputs outputs;
-  const fs::path temporary = outputs.directory(frames);
-  hg::write_text("fresh", temporary / "frame_0000.png");
-  outputs.commit();
-  CHECK(fs::exists(frames / "frame_0000.png"));
-  CHECK_FALSE(fs::exists(frames / "frame_0099.png"));
+  CHECK(slurp(dir.path / "a.json") == "old");
   CHECK(entries(dir.path) == 1);
 }
 
+TEST_CASE("output: a committed file replaces the old one") {
+  TempDir dir;
+  put(dir.path / "a.json", "old");
+  hg::Outputs outputs(files({dir.path / "a.json"}));
+  outputs.write_text(dir.path / "a.json", "new");
+  outputs.commit();
+  CHECK(slurp(dir.path / "a.json") == "new");
+  CHECK(entries(dir.path) == 1);
+}
+
+TEST_CASE("output: an animation replaces a frames folder of its own frames whole") {
+  TempDir dir;
+  const fs::path frames = dir.path / "anim";
+  fs::create_directory(frames);
+  put(frames / "frame_0099.png", "stale");
+  hg::Outputs outputs(animation(dir.path / "anim.gif", frames));
+  outputs.write_frame(0, grey_image());
+  hg::Outputs::Gif gif = outputs.gif(dir.path / "anim.gif", 30);
+  gif.add(grey_image());
+  gif.close();
+  outputs.commit();
+  CHECK(fs::exists(frames / "frame_0000.png"));
+  CHECK_FALSE(fs::exists(frames / "frame_0099.png"));
+  CHECK(entries(dir.path) == 2);  // anim.gif and anim/
+}
+
+TEST_CASE("output: a folder holding anything but frames is the user's and is refused") {
+  TempDir dir;
+  const fs::path notes = dir.path / "notes";
+  fs::create_directories(notes / "sub");
+  put(notes / "thesis.txt", "years of work");
+  put(notes / "frame_0000.png", "a frame");
+  const auto before = hg::test::snapshot(dir.path);
+  const std::string why = refusal(animation(dir.path / "notes.gif", notes));
+  CHECK(why.find(notes.string()) != std::string::npos);
+  CHECK(hg::test::snapshot(dir.path) == before);
+
+  fs::remove_all(notes / "sub");  // a file alone is the user's as well
+  CHECK(refusal(animation(dir.path / "notes.gif", notes)).find("thesis.txt") !=
+        std::string::npos);
+  fs::remove(notes / "thesis.txt");  // only frames: the folder may be replaced
+  CHECK(refusal(animation(dir.path / "notes.gif", notes)).empty());
+}
+
+TEST_CASE("output: a frames folder that is a file or a symbolic link is refused") {
+  TempDir dir;
+  put(dir.path / "anim", "a file");
+  CHECK_FALSE(refusal(animation(dir.path / "anim.gif", dir.path / "anim")).empty());
+  fs::create_directory(dir.path / "elsewhere");
+  fs::create_directory_symlink(dir.path / "elsewhere", dir.path / "link");
+  CHECK_FALSE(refusal(animation(dir.path / "link.gif", dir.path / "link")).empty());
+}
+
+TEST_CASE("output: two outputs on one path, or one inside another, are refused") {
+  TempDir dir;
+  fs::create_directory(dir.path / "sub");
+  fs::create_directory_symlink(dir.path / "sub", dir.path / "alias");
+  CHECK(refusal(files({dir.path / "same.png", dir.path / "same.png"})).find("same file") !=
+        std::string::npos);
+  CHECK_FALSE(refusal(files({dir.path / "sub" / "x.png", dir.path / "alias" / "x.png"})).empty());
+  CHECK_FALSE(refusal(files({dir.path / "x.png", dir.path / "sub" / ".." / "x.png"})).empty());
+  hg::OutputPlan nested = animation(dir.path / "sub.gif", dir.path / "sub");
+  nested.files.push_back({"--json", dir.path / "sub" / "x.json"});
+  CHECK(refusal(nested).find("inside") != std::string::npos);
+  CHECK(entries(dir.path / "sub") == 0);
+}
+
 TEST_CASE("output: a missing directory is an output error naming the path") {
-  hg::Outputs outputs;
-  try {
-    outputs.file("/nonexistent-homogen/x.png");
-    FAIL("no error");
-  } catch (const hg::OutputError& e) {
-    CHECK(std::string(e.what()).find("/nonexistent-homogen/x.png") != std::string::npos);
-    CHECK(e.code == hg::Exit::output);
-  }
+  const std::string why = refusal(files({"/nonexistent-homogen/x.png"}));
+  CHECK(why.find("/nonexistent-homogen/x.png") != std::string::npos);
 }
 
 TEST_CASE("output: a directory in place of the file is an output error") {
   TempDir dir;
   fs::create_directory(dir.path / "x.png");
-  hg::Outputs outputs;
-  CHECK_THROWS_AS(outputs.file(dir.path / "x.png"), hg::OutputError);
+  CHECK(refusal(files({dir.path / "x.png"})).find("is a directory") != std::string::npos);
+}
+
+TEST_CASE("output: a directory the plan may create is removed again if nothing is committed") {
+  TempDir dir;
+  hg::OutputPlan plan = files({dir.path / "out" / "a.png"});
+  plan.may_create = dir.path / "out";
+  {
+    hg::Outputs outputs(plan);
+    CHECK(fs::is_directory(dir.path / "out"));
+  }
+  CHECK_FALSE(fs::exists(dir.path / "out"));
+  {
+    hg::Outputs outputs(plan);
+    outputs.write_png(dir.path / "out" / "a.png", grey_image());
+    outputs.commit();
+  }
+  CHECK(fs::exists(dir.path / "out" / "a.png"));
+}
+
+TEST_CASE("output: a file name of 254 bytes can be written") {
+  TempDir dir;
+  const fs::path long_name = dir.path / (std::string(250, 'n') + ".png");
+  hg::Outputs outputs(files({long_name}));
+  outputs.write_png(long_name, grey_image());
+  outputs.commit();
+  CHECK(fs::file_size(long_name) > 0);
+}
+
+TEST_CASE("output: a failed step of the commit undoes the steps before it") {
+  TempDir dir;
+  put(dir.path / "a.json", "old a");
+  put(dir.path / "b.json", "old b");
+  hg::Outputs outputs(files({dir.path / "a.json", dir.path / "b.json"}));
+  outputs.write_text(dir.path / "a.json", "new a");
+  outputs.write_text(dir.path / "b.json", "new b");
+  for (const auto& item : fs::directory_iterator(dir.path))  // b's temporary goes missing
+    if (item.path().filename().string().rfind(".b.json.homogen-", 0) == 0)
+      fs::remove(item.path());
+  CHECK_THROWS_AS(outputs.commit(), hg::OutputError);
+  CHECK(slurp(dir.path / "a.json") == "old a");
+  CHECK(slurp(dir.path / "b.json") == "old b");
+}
+
+TEST_CASE("output: a write over the file size limit is an error naming the output") {
+  TempDir dir;
+  put(dir.path / "big.json", "old");
+  std::signal(SIGXFSZ, SIG_IGN);  // as signals::install does: the write fails with EFBIG
+  rlimit saved{};
+  getrlimit(RLIMIT_FSIZE, &saved);
+  rlimit small = saved;
+  small.rlim_cur = 1000;
+  setrlimit(RLIMIT_FSIZE, &small);
+  std::string why;
+  {
+    hg::Outputs outputs(files({dir.path / "big.json"}));
+    try {
+      outputs.write_text(dir.path / "big.json", std::string(5000, 'x'));
+    } catch (const hg::OutputError& e) {
+      why = e.what();
+    }
+  }
+  setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, SIG_DFL);
+  CHECK(why == "cannot write " + (dir.path / "big.json").string() + ": File too large");
+  CHECK(slurp(dir.path / "big.json") == "old");
+  CHECK(entries(dir.path) == 1);
 }
