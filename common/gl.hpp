@@ -16,6 +16,7 @@
   X(PFNGLGETSTRINGIPROC, glGetStringi)                                                   \
   X(PFNGLGETINTEGERVPROC, glGetIntegerv)                                                 \
   X(PFNGLGETERRORPROC, glGetError)                                                       \
+  X(PFNGLISBUFFERPROC, glIsBuffer) /* the soak test counts live buffers */               \
   X(PFNGLENABLEPROC, glEnable)                                                           \
   X(PFNGLDISABLEPROC, glDisable)                                                         \
   X(PFNGLVIEWPORTPROC, glViewport)                                                       \

@@ -319,6 +319,20 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &lines_.vbo);
 }
 
+void Renderer::end_frame() {
+  for (auto it = meshes_.begin(); it != meshes_.end();) {
+    Gpu& gpu = it->second;
+    if (gpu.drawn) {
+      gpu.drawn = false;
+      ++it;
+      continue;
+    }
+    glDeleteVertexArrays(1, &gpu.vao);
+    glDeleteBuffers(1, &gpu.vbo);
+    it = meshes_.erase(it);
+  }
+}
+
 namespace {
 
 // FNV-1a over the vertex bytes: tells a changed mesh from the one uploaded before.
@@ -335,6 +349,7 @@ size_t fingerprint(const Mesh& mesh) {
 const Renderer::Gpu& Renderer::upload(const Mesh& mesh) {
   auto [it, added] = meshes_.try_emplace(&mesh);
   Gpu& gpu = it->second;
+  gpu.drawn = true;
   const size_t current = fingerprint(mesh);
   if (!added && gpu.fingerprint == current) return gpu;
   if (added) {

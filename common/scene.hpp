@@ -124,11 +124,16 @@ class Renderer {
   // A program from shaders/, compiled on first use and kept for the run.
   const Program& program(const std::string& vertex_file, const std::string& fragment_file);
 
+  // After each frame: frees the GPU copies of meshes the frame did not draw (a frame's
+  // own meshes die with it; a later mesh at the same address is uploaded anew).
+  void end_frame();
+
  private:
   struct Gpu {
     unsigned vao = 0, vbo = 0;
     int count = 0;
     size_t fingerprint = 0;  // of the vertices last uploaded
+    bool drawn = false;      // since the last end_frame()
   };
   const Gpu& upload(const Mesh& mesh);
 

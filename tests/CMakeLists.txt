@@ -3,7 +3,7 @@ add_subdirectory(math)
 
 # Helper pieces: parsing, captions, atomic output, JSON, readback orientation (needs GL).
 add_executable(unit_tests unit/main.cpp unit/test_captions.cpp unit/test_cli.cpp unit/test_json.cpp
-  unit/test_output.cpp unit/test_readback.cpp)
+  unit/test_output.cpp unit/test_readback.cpp unit/test_soak.cpp)
 target_link_libraries(unit_tests PRIVATE homogen_common doctest::doctest homogen_warnings)
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS "unit;gl")
@@ -11,7 +11,7 @@ set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 # The lessons as programs: the contract (options, exit codes, files, JSON) and each
 # lesson's own numbers against the slide math.
 list(JOIN HOMOGEN_LESSONS "," lesson_names)  # a define cannot hold ";"
-set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp)
+set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp lessons/test_reliability.cpp)
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
 endforeach()
@@ -30,6 +30,10 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
     LABELS "lessons;gl" ENVIRONMENT HOMOGEN_LESSON=${lesson})
   set_tests_properties(lessons.${lesson} PROPERTIES LABELS "lessons;gl")
 endforeach()
+
+# Outputs under hostile conditions (full disk, signals, collisions), through one lesson.
+add_test(NAME lessons.reliability COMMAND lesson_tests -tc=reliability*)
+set_tests_properties(lessons.reliability PROPERTIES LABELS "lessons;gl;reliability")
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)

@@ -39,6 +39,11 @@ TEST_CASE("contract: bad common options exit 2 with one line and touch no file")
                                                        {"--backend", "osmesa", "--device", "0"},
                                                        {"--device", "-1"},
                                                        {"--out", "picture.jpg"},
+                                                       {"--out", ""},
+                                                       {"--json", ""},
+                                                       {"--json", "--plain"},
+                                                       {"--lang", "en\nhu"},
+                                                       {"--fps", "1e-400"},
                                                        {"positional"}};
   for (const std::string& name : lessons())
     for (const auto& args : cases) check_rejected(name, args, 2);

@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,6 +22,7 @@ namespace hg::test {
 struct Run {
   int exit_code = -1;
   std::string out, err;
+  long max_rss_kb = 0;  // the peak resident memory of the program
 
   // stderr split into lines (without the trailing newline of each).
   std::vector<std::string> err_lines() const {
@@ -38,31 +40,62 @@ inline std::string slurp(const std::filesystem::path& path) {
   return text.str();
 }
 
-// argv[0] is the program path. Output goes through files in a fresh temporary folder.
-inline Run run(const std::vector<std::string>& argv) {
-  char folder[] = "/tmp/homogen-run.XXXXXX";
-  if (!mkdtemp(folder)) return {};
-  const std::string out_file = std::string(folder) + "/out",
-                    err_file = std::string(folder) + "/err";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT, 0600);
-  posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT, 0600);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  Run result;
-  pid_t pid = 0;
-  if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) == 0) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+// A program started in the background: its output goes to files in a fresh temporary
+// folder; wait() collects its exit code (128 + N for a signal N, as a shell reports it).
+class Started {
+ public:
+  // argv[0] is the program path; `cwd`, if not empty, is the folder it runs in.
+  explicit Started(const std::vector<std::string>& argv, const std::string& cwd = "") {
+    char folder[] = "/tmp/homogen-run.XXXXXX";
+    if (!mkdtemp(folder)) return;
+    folder_ = folder;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, (folder_ + "/out").c_str(),
+                                     O_WRONLY | O_CREAT, 0600);
+    posix_spawn_file_actions_addopen(&actions, 2, (folder_ + "/err").c_str(),
+                                     O_WRONLY | O_CREAT, 0600);
+    if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    if (posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ) != 0) pid_ = 0;
+    posix_spawn_file_actions_destroy(&actions);
   }
-  posix_spawn_file_actions_destroy(&actions);
-  result.out = slurp(out_file);
-  result.err = slurp(err_file);
-  std::filesystem::remove_all(folder);
-  return result;
+  ~Started() {
+    if (pid_ > 0) wait();
+  }
+  Started(const Started&) = delete;
+  Started& operator=(const Started&) = delete;
+
+  pid_t pid() const { return pid_; }
+  Run wait() {
+    Run result;
+    if (pid_ > 0) {
+      int status = 0;
+      rusage usage{};
+      wait4(pid_, &status, 0, &usage);
+      result.max_rss_kb = usage.ru_maxrss;
+      result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      pid_ = 0;
+    }
+    if (!folder_.empty()) {
+      result.out = slurp(folder_ + "/out");
+      result.err = slurp(folder_ + "/err");
+      std::filesystem::remove_all(folder_);
+      folder_.clear();
+    }
+    return result;
+  }
+
+ private:
+  pid_t pid_ = 0;
+  std::string folder_;
+};
+
+// Runs a program to its end.
+inline Run run(const std::vector<std::string>& argv, const std::string& cwd = "") {
+  return Started(argv, cwd).wait();
 }
 
 // Every file below `dir` with its contents, to see that a failed run changed nothing.
