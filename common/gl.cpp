@@ -26,10 +26,6 @@ bool has_extension(const char* name) {
   return false;
 }
 
-namespace {
-
-std::string last_debug_message;  // the newest KHR_debug error, reported by check_site
-
 const char* error_name(GLenum error) {
   switch (error) {
     case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
@@ -40,6 +36,28 @@ const char* error_name(GLenum error) {
     default: return "unknown GL error";
   }
 }
+
+const char* framebuffer_status_name(GLenum status) {
+  switch (status) {
+    case GL_FRAMEBUFFER_COMPLETE: return "GL_FRAMEBUFFER_COMPLETE";
+    case GL_FRAMEBUFFER_UNDEFINED: return "GL_FRAMEBUFFER_UNDEFINED";
+    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT:
+      return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER: return "GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER";
+    case GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER: return "GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER";
+    case GL_FRAMEBUFFER_UNSUPPORTED: return "GL_FRAMEBUFFER_UNSUPPORTED";
+    case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE: return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE";
+    case GL_FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS:
+      return "GL_FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS";
+    case 0: return "0, glCheckFramebufferStatus itself failed";
+    default: return "unknown framebuffer status";
+  }
+}
+
+namespace {
+
+std::string last_debug_message;  // the newest KHR_debug error, reported by check_site
 
 [[maybe_unused]] void APIENTRY on_debug_message(GLenum, GLenum type, GLuint, GLenum,
                                                 GLsizei length, const GLchar* message,

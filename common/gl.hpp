@@ -41,6 +41,7 @@
   X(PFNGLBINDRENDERBUFFERPROC, glBindRenderbuffer)                                       \
   X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)                                 \
   X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, glRenderbufferStorageMultisample)           \
+  X(PFNGLGETRENDERBUFFERPARAMETERIVPROC, glGetRenderbufferParameteriv)                   \
   X(PFNGLCREATESHADERPROC, glCreateShader)                                               \
   X(PFNGLDELETESHADERPROC, glDeleteShader)                                               \
   X(PFNGLSHADERSOURCEPROC, glShaderSource)                                               \
@@ -89,6 +90,11 @@ using ProcResolver = void (*(*)(const char*))();
 void load(ProcResolver resolve);
 
 bool has_extension(const char* name);
+
+// "GL_OUT_OF_MEMORY", "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT", ...: errors and
+// glCheckFramebufferStatus results by name, as the spec writes them.
+const char* error_name(GLenum error);
+const char* framebuffer_status_name(GLenum status);
 
 // Throws ResourceError naming the call site and the GL error (with the last
 // KHR_debug message where the context has one) if a GL error is pending. Compiled to

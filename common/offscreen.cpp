@@ -4,7 +4,6 @@
 #include "gl.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -24,7 +23,14 @@ int max_renderbuffer_size() {
 
 namespace {
 
-unsigned make_renderbuffer(GLenum format, int samples, int width, int height) {
+// "a 640x360 framebuffer with 4x MSAA": what a renderbuffer is for, in its errors.
+std::string describe(int width, int height, int samples) {
+  return "a " + std::to_string(width) + "x" + std::to_string(height) + " framebuffer " +
+         (samples > 0 ? "with " + std::to_string(samples) + "x MSAA" : "without MSAA");
+}
+
+unsigned make_renderbuffer(GLenum format, int samples, int width, int height,
+                           const std::string& framebuffer) {
   GLuint rb = 0;
   glGenRenderbuffers(1, &rb);
   glBindRenderbuffer(GL_RENDERBUFFER, rb);
@@ -32,11 +38,25 @@ unsigned make_renderbuffer(GLenum format, int samples, int width, int height) {
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
   else
     glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
-  HG_GL_CHECK();
+  // Read here in every build, not only by HG_GL_CHECK in debug ones: running out of memory
+  // is the user's size, not a bug. The spec says GL_OUT_OF_MEMORY; Mesa sets no error and
+  // leaves the renderbuffer 0x0, which would otherwise surface as an incomplete framebuffer.
+  const GLenum error = glGetError();
+  GLint allocated_width = 0;
+  glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &allocated_width);
+  if (error == GL_OUT_OF_MEMORY)
+    throw ResourceError("not enough GPU memory for " + framebuffer + " (GL_OUT_OF_MEMORY)");
+  if (error != GL_NO_ERROR)
+    throw ResourceError("glRenderbufferStorage for " + framebuffer +
+                        " failed: " + gl::error_name(error));
+  if (allocated_width != width)
+    throw ResourceError("not enough GPU memory for " + framebuffer +
+                        " (the driver allocated a " + std::to_string(allocated_width) +
+                        "-pixel-wide renderbuffer)");
   return rb;
 }
 
-unsigned make_framebuffer(unsigned colour, unsigned depth) {
+unsigned make_framebuffer(unsigned colour, unsigned depth, const std::string& framebuffer) {
   GLuint fbo = 0;
   glGenFramebuffers(1, &fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -45,11 +65,7 @@ unsigned make_framebuffer(unsigned colour, unsigned depth) {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw ResourceError("framebuffer incomplete (status 0x" + [&] {
-      char hex[16];
-      std::snprintf(hex, sizeof hex, "%04X", status);
-      return std::string(hex);
-    }() + ")");
+    throw ResourceError(framebuffer + " is incomplete: " + gl::framebuffer_status_name(status));
   return fbo;
 }
 
@@ -64,12 +80,14 @@ Offscreen::Offscreen(int width, int height, int samples)
     throw UsageError("--size " + std::to_string(width) + "x" + std::to_string(height) +
                      " is above this context's GL_MAX_RENDERBUFFER_SIZE (" +
                      std::to_string(limit) + ")");
-  colour_rb_ = make_renderbuffer(GL_RGBA8, samples, width, height);
-  depth_rb_ = make_renderbuffer(GL_DEPTH_COMPONENT24, samples, width, height);
-  draw_fbo_ = make_framebuffer(colour_rb_, depth_rb_);
+  const std::string draw = describe(width, height, samples);
+  colour_rb_ = make_renderbuffer(GL_RGBA8, samples, width, height, draw);
+  depth_rb_ = make_renderbuffer(GL_DEPTH_COMPONENT24, samples, width, height, draw);
+  draw_fbo_ = make_framebuffer(colour_rb_, depth_rb_, draw);
   if (samples > 0) {
-    resolve_rb_ = make_renderbuffer(GL_RGBA8, 0, width, height);
-    resolve_fbo_ = make_framebuffer(resolve_rb_, 0);
+    const std::string resolve = describe(width, height, 0) + " (the MSAA resolve target)";
+    resolve_rb_ = make_renderbuffer(GL_RGBA8, 0, width, height, resolve);
+    resolve_fbo_ = make_framebuffer(resolve_rb_, 0, resolve);
   }
   glDisable(GL_DITHER);  // dithering would make pixels differ between drivers
   HG_GL_CHECK();
