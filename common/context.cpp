@@ -4,6 +4,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -103,18 +105,7 @@ struct EglContext : GLContext::Impl {
         fail_egl(backend, "eglChooseConfig");
       if (found == 0) fail(backend, "eglChooseConfig found no pbuffer config");
     }
-    // clang-format off
-    const EGLint attributes[] = {
-        EGL_CONTEXT_MAJOR_VERSION, 3,
-        EGL_CONTEXT_MINOR_VERSION, 3,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-#ifdef HOMOGEN_GL_CHECKS
-        EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE,
-#endif
-        EGL_NONE};
-    // clang-format on
-    context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
-    if (context == EGL_NO_CONTEXT) fail_egl(backend, "eglCreateContext(3.3 core)");
+    context = create_context(config, debug_attributes(extensions));
     if (!surfaceless) {
       const EGLint size[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
       surface = eglCreatePbufferSurface(display, config, size);
@@ -124,6 +115,39 @@ struct EglContext : GLContext::Impl {
       fail_egl(backend, "eglMakeCurrent");
     gl::load(eglGetProcAddress);
     require_gl33(backend);
+  }
+
+  // A debug context makes KHR_debug explain the call-site checks' GL errors (debug builds).
+  // It is asked for only where EGL offers it, in that EGL's spelling: EGL 1.5's boolean,
+  // or EGL_KHR_create_context's flag bit before 1.5. None otherwise.
+  std::vector<EGLint> debug_attributes([[maybe_unused]] const char* extensions) const {
+#ifdef HOMOGEN_GL_CHECKS
+    EGLint major = 0, minor = 0;
+    const char* version = eglQueryString(display, EGL_VERSION);
+    if (version && std::sscanf(version, "%d.%d", &major, &minor) == 2 &&
+        major * 10 + minor >= 15)
+      return {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE};
+    if (has_word(extensions, "EGL_KHR_create_context"))
+      return {EGL_CONTEXT_FLAGS_KHR, EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR};
+#endif
+    return {};
+  }
+
+  // A refused debug context is retried without: Mesa's softpipe fails one with
+  // EGL_BAD_ATTRIBUTE, and gl.cpp's glGetError checks work without KHR_debug.
+  EGLContext create_context(EGLConfig config, const std::vector<EGLint>& debug) const {
+    // clang-format off
+    std::vector<EGLint> attributes = {
+        EGL_CONTEXT_MAJOR_VERSION, 3,
+        EGL_CONTEXT_MINOR_VERSION, 3,
+        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
+    // clang-format on
+    attributes.insert(attributes.end(), debug.begin(), debug.end());
+    attributes.push_back(EGL_NONE);
+    EGLContext made = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes.data());
+    if (made == EGL_NO_CONTEXT && !debug.empty()) return create_context(config, {});
+    if (made == EGL_NO_CONTEXT) fail_egl(backend, "eglCreateContext(3.3 core)");
+    return made;
   }
 
   ~EglContext() override {
@@ -150,9 +174,17 @@ std::unique_ptr<GLContext::Impl> make_on_display(const std::string& backend,
 
 }  // namespace
 
+bool offers_device_enumeration(const char* client_extensions) {
+  return has_word(client_extensions, "EGL_EXT_device_enumeration") ||
+         has_word(client_extensions, "EGL_EXT_device_base");
+}
+
 std::unique_ptr<GLContext::Impl> make_egl_device(std::optional<int> device) {
   const std::string backend = "egl-device";
-  require_client_extension(backend, "EGL_EXT_device_enumeration");
+  if (!offers_device_enumeration(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)))
+    fail(backend,
+         "EGL client extension EGL_EXT_device_enumeration (or EGL_EXT_device_base) "
+         "is missing");
   require_client_extension(backend, "EGL_EXT_platform_device");
   auto query_devices = egl_proc<PFNEGLQUERYDEVICESEXTPROC>(backend, "eglQueryDevicesEXT");
   auto get_display =
@@ -207,7 +239,56 @@ void require_gl33(const std::string& backend) {
   gl::enable_debug_output();
 }
 
+namespace {
+
+// A GL info log on one line (logs often end in a newline or span several lines).
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+void require_glsl330(const std::string& backend) {
+  const char* sources[2] = {
+      "#version 330 core\nvoid main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }\n",
+      "#version 330 core\nout vec4 colour;\nvoid main() { colour = vec4(1.0); }\n"};
+  const GLenum stages[2] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
+  const char* names[2] = {"vertex", "fragment"};
+  const GLuint program = glCreateProgram();
+  for (int i = 0; i < 2; ++i) {
+    const GLuint shader = glCreateShader(stages[i]);
+    glShaderSource(shader, 1, &sources[i], nullptr);
+    glCompileShader(shader);
+    GLint compiled = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &compiled);
+    if (!compiled) {
+      char log[512] = "";
+      glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+      fail(backend, std::string("a trivial #version 330 core ") + names[i] +
+                        " shader does not compile: " + one_line(log));
+    }
+    glAttachShader(program, shader);
+    glDeleteShader(shader);  // freed with the program
+  }
+  glLinkProgram(program);
+  GLint linked = GL_FALSE;
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  if (!linked) {
+    char log[512] = "";
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    fail(backend, "a trivial #version 330 core program does not link: " + one_line(log));
+  }
+  glDeleteProgram(program);
+}
+
 GLContext::GLContext(Backend backend, std::optional<int> device) {
+  // Mesa's EGL prints "libEGL warning: ..." for each failed attempt, before the one line
+  // that names them all. EGL_LOG_LEVEL is read at the first EGL call, so it is set here,
+  // and never over a value the user chose to see those messages.
+  setenv("EGL_LOG_LEVEL", "fatal", 0);
   using Maker = std::unique_ptr<Impl> (*)(std::optional<int>);
   std::vector<Maker> order;
   const Maker device_maker = make_egl_device;

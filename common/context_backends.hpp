@@ -22,4 +22,12 @@ void load_gl(void (*(*resolve)(const char*))());
 // After a backend made its context current: checks GL 3.3 core and readies debug output.
 void require_gl33(const std::string& backend);
 
+// Compiles and links a trivial #version 330 core vertex and fragment shader pair, the
+// first thing every lesson does; a failure is a ContextError naming the backend.
+void require_glsl330(const std::string& backend);
+
+// Whether EGL's client extensions give eglQueryDevicesEXT: EGL_EXT_device_enumeration,
+// or EGL_EXT_device_base, which bundles it (some NVIDIA drivers list only that one).
+bool offers_device_enumeration(const char* client_extensions);
+
 }  // namespace hg
