@@ -11,7 +11,7 @@ set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 # The lessons as programs: the contract (options, exit codes, files, JSON) and each
 # lesson's own numbers against the slide math.
 list(JOIN HOMOGEN_LESSONS "," lesson_names)  # a define cannot hold ";"
-set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp)
+set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp lessons/test_drivers.cpp)
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
 endforeach()
@@ -30,6 +30,9 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
     LABELS "lessons;gl" ENVIRONMENT HOMOGEN_LESSON=${lesson})
   set_tests_properties(lessons.${lesson} PROPERTIES LABELS "lessons;gl")
 endforeach()
+# Broken and unusual drivers, faked through Mesa's environment variables.
+add_test(NAME lessons.drivers COMMAND lesson_tests -tc=drivers*)
+set_tests_properties(lessons.drivers PROPERTIES LABELS "lessons;gl")
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)

@@ -2,6 +2,8 @@
 // one-line errors and untouched files. Run for each lesson of the list.
 #include "../support/lesson.hpp"
 
+#include "context.hpp"
+
 using namespace hg::test;
 
 namespace {
@@ -114,13 +116,22 @@ TEST_CASE("contract: the same command gives the same pixels") {
 }
 
 TEST_CASE("contract: Mesa's softpipe rasterizer (GL 3.3 core, no MSAA) renders every lesson") {
+  // Under auto this machine's EGL device must take softpipe itself: a fallback to OSMesa
+  // would leave EGL untested there (a debug build once asked for a debug context softpipe
+  // refuses). Each backend is also asked for by name.
+  std::vector<std::pair<std::string, std::string>> runs = {
+      {"auto", "egl-device"}, {"egl-surfaceless", "egl-surfaceless"}};
+  if (hg::osmesa_available()) runs.push_back({"osmesa", "osmesa"});
   setenv("GALLIUM_DRIVER", "softpipe", 1);  // inherited by the lessons run below
-  for (const std::string& name : lessons()) {
-    TempDir dir;
-    const hg::json::Value doc = lesson_json(name, dir, {});
-    CHECK(doc["renderer"]["gl_renderer"].string() == "softpipe");
-    CHECK(doc["renderer"]["gl_version"].string().rfind("3.3", 0) == 0);
-    CHECK(std::filesystem::file_size(dir.path / "x.png") > 0);
-  }
+  for (const std::string& name : lessons())
+    for (const auto& [asked, expected] : runs) {
+      TempDir dir;
+      INFO(name << " --backend " << asked);
+      const hg::json::Value doc = lesson_json(name, dir, {"--backend", asked});
+      CHECK(doc["renderer"]["backend"].string() == expected);
+      CHECK(doc["renderer"]["gl_renderer"].string() == "softpipe");
+      CHECK(doc["renderer"]["gl_version"].string().rfind("3.3", 0) == 0);
+      CHECK(std::filesystem::file_size(dir.path / "x.png") > 0);
+    }
   unsetenv("GALLIUM_DRIVER");
 }

@@ -40,7 +40,8 @@ inline std::map<std::string, std::string> snapshot(const std::filesystem::path& 
 
 // A bad invocation: exits with `code`, says one line on stderr starting with the
 // program name, and creates or changes no file (an old image at --out stays as it was).
-inline void check_rejected(const std::string& name, std::vector<std::string> args, int code) {
+// Returns the run, for checks on what the line says.
+inline Run check_rejected(const std::string& name, std::vector<std::string> args, int code) {
   TempDir dir;
   std::ofstream(dir.path / "old.png") << "an image from an earlier run";
   const auto before = snapshot(dir.path);
@@ -55,6 +56,7 @@ inline void check_rejected(const std::string& name, std::vector<std::string> arg
   REQUIRE(r.err_lines().size() == 1);
   CHECK(r.err_lines()[0].rfind(name + ": ", 0) == 0);
   CHECK(snapshot(dir.path) == before);
+  return r;
 }
 
 // The number of frames in a GIF.
