@@ -11,7 +11,8 @@ set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 # The lessons as programs: the contract (options, exit codes, files, JSON) and each
 # lesson's own numbers against the slide math.
 list(JOIN HOMOGEN_LESSONS "," lesson_names)  # a define cannot hold ";"
-set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp lessons/test_reliability.cpp)
+set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp lessons/test_drivers.cpp
+  lessons/test_reliability.cpp)
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
 endforeach()
@@ -30,6 +31,9 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
     LABELS "lessons;gl" ENVIRONMENT HOMOGEN_LESSON=${lesson})
   set_tests_properties(lessons.${lesson} PROPERTIES LABELS "lessons;gl")
 endforeach()
+# Broken and unusual drivers, faked through Mesa's environment variables.
+add_test(NAME lessons.drivers COMMAND lesson_tests -tc=drivers*)
+set_tests_properties(lessons.drivers PROPERTIES LABELS "lessons;gl")
 
 # Outputs under hostile conditions (full disk, signals, collisions), through one lesson.
 add_test(NAME lessons.reliability COMMAND lesson_tests -tc=reliability*)
