@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
     const hg::Camera camera = hg::look_at({5.6, 3.9, 7.6}, {1.0, 0.55, 0.0}, view);
 
     // Written as a lesson writes, but never committed: the temporaries vanish at the end.
-    hg::Outputs scratch({{{"bench", "bench.gif"}}, hg::OutputPath{"bench", "bench-frames"}, {}});
+    hg::Outputs scratch(
+        {{{"bench", "bench.gif"}}, hg::OutputPath{"bench", "bench-frames"}, {}});
     hg::Outputs::Gif gif = scratch.gif("bench.gif", 30);
     double draw_ms = 0, caption_ms = 0, png_ms = 0, gif_ms = 0;
     for (int k = 0; k < frames; ++k) {

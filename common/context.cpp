@@ -239,49 +239,15 @@ void require_gl33(const std::string& backend) {
   gl::enable_debug_output();
 }
 
-namespace {
-
-// A GL info log on one line (logs often end in a newline or span several lines).
-std::string one_line(std::string text) {
-  for (char& c : text)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
-}
-
-}  // namespace
-
 void require_glsl330(const std::string& backend) {
-  const char* sources[2] = {
-      "#version 330 core\nvoid main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }\n",
-      "#version 330 core\nout vec4 colour;\nvoid main() { colour = vec4(1.0); }\n"};
-  const GLenum stages[2] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
-  const char* names[2] = {"vertex", "fragment"};
-  const GLuint program = glCreateProgram();
-  for (int i = 0; i < 2; ++i) {
-    const GLuint shader = glCreateShader(stages[i]);
-    glShaderSource(shader, 1, &sources[i], nullptr);
-    glCompileShader(shader);
-    GLint compiled = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &compiled);
-    if (!compiled) {
-      char log[512] = "";
-      glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-      fail(backend, std::string("a trivial #version 330 core ") + names[i] +
-                        " shader does not compile: " + one_line(log));
-    }
-    glAttachShader(program, shader);
-    glDeleteShader(shader);  // freed with the program
+  const char* vertex = "#version 330 core\nvoid main() { gl_Position = vec4(0, 0, 0, 1); }\n";
+  const char* fragment =
+      "#version 330 core\nout vec4 colour;\nvoid main() { colour = vec4(1); }\n";
+  try {
+    glDeleteProgram(gl::link_program(vertex, fragment, "a trivial #version 330 core pair"));
+  } catch (const ResourceError& e) {
+    fail(backend, e.what());
   }
-  glLinkProgram(program);
-  GLint linked = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &linked);
-  if (!linked) {
-    char log[512] = "";
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    fail(backend, "a trivial #version 330 core program does not link: " + one_line(log));
-  }
-  glDeleteProgram(program);
 }
 
 GLContext::GLContext(Backend backend, std::optional<int> device) {

@@ -14,6 +14,14 @@ enum class Exit : int {
   no_context = 5,  // no GL context could be made
 };
 
+// A message as one line: a path, a value or a driver's log may hold line breaks.
+inline std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
 struct Error : std::runtime_error {
   Error(Exit exit_code, const std::string& what) : std::runtime_error(what), code(exit_code) {}
   Exit code;

@@ -26,6 +26,53 @@ bool has_extension(const char* name) {
   return false;
 }
 
+namespace {
+
+GLuint compile(GLenum stage, const char* source, const std::string& what) {
+  const GLuint shader = glCreateShader(stage);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = "";
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    glDeleteShader(shader);
+    throw ResourceError(what + (stage == GL_VERTEX_SHADER ? ": the vertex" : ": the fragment") +
+                        " shader does not compile: " + one_line(log));
+  }
+  return shader;
+}
+
+}  // namespace
+
+GLuint link_program(const char* vertex_source, const char* fragment_source,
+                    const std::string& what) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source, what);
+  GLuint fs = 0;
+  try {
+    fs = compile(GL_FRAGMENT_SHADER, fragment_source, what);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);  // freed with the program
+  glDeleteShader(fs);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = "";
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    glDeleteProgram(program);
+    throw ResourceError(what + " do not link: " + one_line(log));
+  }
+  return program;
+}
+
 const char* error_name(GLenum error) {
   switch (error) {
     case GL_INVALID_ENUM: return "GL_INVALID_ENUM";

@@ -95,6 +95,10 @@ bool has_extension(const char* name);
 // "GL_OUT_OF_MEMORY", "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT", ...: errors and
 // glCheckFramebufferStatus results by name, as the spec writes them.
 const char* error_name(GLenum error);
+// Compiles and links a vertex and a fragment shader from GLSL source; a ResourceError
+// naming `what` and the driver's log (on one line) if either fails.
+GLuint link_program(const char* vertex_source, const char* fragment_source,
+                    const std::string& what);
 const char* framebuffer_status_name(GLenum status);
 
 // Throws ResourceError naming the call site and the GL error (with the last

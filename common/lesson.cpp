@@ -189,13 +189,6 @@ OutputPlan plan_outputs(const CommonOptions& options) {
   return plan;
 }
 
-// An error message as one line: a path or a driver's text may hold a newline.
-std::string one_line(std::string text) {
-  for (char& c : text)
-    if (c == '\n' || c == '\r') c = ' ';
-  return text;
-}
-
 }  // namespace
 
 int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) {

@@ -45,14 +45,15 @@ unsigned make_renderbuffer(GLenum format, int samples, int width, int height,
   GLint allocated_width = 0;
   glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &allocated_width);
   if (error == GL_OUT_OF_MEMORY)
-    throw ResourceError("not enough GPU memory for " + framebuffer + " (GL_OUT_OF_MEMORY)");
+    throw ResourceError("not enough graphics memory for " + framebuffer +
+                        " (GL_OUT_OF_MEMORY)");
   if (error != GL_NO_ERROR)
     throw ResourceError("glRenderbufferStorage for " + framebuffer +
                         " failed: " + gl::error_name(error));
   if (allocated_width != width)
-    throw ResourceError("not enough GPU memory for " + framebuffer +
-                        " (the driver allocated a " + std::to_string(allocated_width) +
-                        "-pixel-wide renderbuffer)");
+    throw ResourceError("not enough graphics memory for " + framebuffer +
+                        ": the driver gave a " + std::to_string(allocated_width) +
+                        "-pixel-wide renderbuffer");
   return rb;
 }
 
@@ -85,7 +86,7 @@ Offscreen::Offscreen(int width, int height, int samples)
   depth_rb_ = make_renderbuffer(GL_DEPTH_COMPONENT24, samples, width, height, draw);
   draw_fbo_ = make_framebuffer(colour_rb_, depth_rb_, draw);
   if (samples > 0) {
-    const std::string resolve = describe(width, height, 0) + " (the MSAA resolve target)";
+    const std::string resolve = describe(width, height, 0) + ", the MSAA resolve target";
     resolve_rb_ = make_renderbuffer(GL_RGBA8, 0, width, height, resolve);
     resolve_fbo_ = make_framebuffer(resolve_rb_, 0, resolve);
   }

@@ -334,7 +334,8 @@ void Outputs::Gif::add(const OIIO::ImageBuf& frame) {
   spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
   const auto mode =
       frames_ == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage;
-  const bool written = out_->open(sink_->shown().string(), spec, mode) && frame.write(out_.get());
+  const bool written =
+      out_->open(sink_->shown().string(), spec, mode) && frame.write(out_.get());
   sink_->check();
   if (!written) fail(sink_->shown(), out_->geterror());
   ++frames_;
@@ -389,8 +390,8 @@ void Outputs::commit() {
           fail(e.final_path, why(errno));
         if (std::rename(to, old.c_str()) != 0) {
           const int error = errno;
-          signals::remove_temporary(
-              old.c_str(), e.is_folder ? signals::Kind::folder : signals::Kind::file);
+          signals::remove_temporary(old.c_str(),
+                                    e.is_folder ? signals::Kind::folder : signals::Kind::file);
           fail(e.final_path, why(error));
         }
         if (std::rename(from, to) != 0) {

@@ -35,9 +35,9 @@ struct OutputPath {
 };
 
 struct OutputPlan {
-  std::vector<OutputPath> files;      // each written whole
-  std::optional<OutputPath> frames;   // an animation's folder of frame_NNNN.png
-  std::optional<fs::path> may_create; // a directory made if missing (the default out/)
+  std::vector<OutputPath> files;       // each written whole
+  std::optional<OutputPath> frames;    // an animation's folder of frame_NNNN.png
+  std::optional<fs::path> may_create;  // a directory made if missing (the default out/)
 };
 
 class Outputs {

@@ -172,52 +172,11 @@ std::string read_shader(const std::string& file) {
   return text.str();
 }
 
-GLuint compile(GLenum stage, const std::string& file) {
-  const std::string source = read_shader(file);
-  const char* text = source.c_str();
-  const GLuint shader = glCreateShader(stage);
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = "";
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    std::string first_line(log);
-    first_line = first_line.substr(0, first_line.find('\n'));
-    throw ResourceError("shader " + file + " does not compile: " + first_line);
-  }
-  return shader;
-}
-
 }  // namespace
 
 Program::Program(const std::string& vertex_file, const std::string& fragment_file) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_file);
-  GLuint fs = 0;
-  try {
-    fs = compile(GL_FRAGMENT_SHADER, fragment_file);
-  } catch (...) {
-    glDeleteShader(vs);
-    throw;
-  }
-  id_ = glCreateProgram();
-  glAttachShader(id_, vs);
-  glAttachShader(id_, fs);
-  glLinkProgram(id_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = "";
-    glGetProgramInfoLog(id_, sizeof log, nullptr, log);
-    glDeleteProgram(id_);
-    std::string first_line(log);
-    throw ResourceError("shaders " + vertex_file + " + " + fragment_file +
-                        " do not link: " + first_line.substr(0, first_line.find('\n')));
-  }
+  id_ = gl::link_program(read_shader(vertex_file).c_str(), read_shader(fragment_file).c_str(),
+                         "shaders " + vertex_file + " + " + fragment_file);
   HG_GL_CHECK();
 }
 

@@ -119,9 +119,9 @@ void remove_temporary(const char* path, Kind kind) {
             char name[1];
           };
           const auto* entry = reinterpret_cast<const Entry*>(buffer + at);
-          const bool dots = entry->name[0] == '.' &&
-                            (entry->name[1] == '\0' ||
-                             (entry->name[1] == '.' && entry->name[2] == '\0'));
+          const bool dots =
+              entry->name[0] == '.' &&
+              (entry->name[1] == '\0' || (entry->name[1] == '.' && entry->name[2] == '\0'));
           if (!dots && entry->type != DT_DIR) unlinkat(dir, entry->name, 0);
           at += entry->length;
         }

@@ -83,7 +83,7 @@ TEST_CASE("drivers: a framebuffer too big for memory exits 4 and says so") {
   CHECK(r.exit_code == 4);
   REQUIRE(r.err_lines().size() == 1);
   CHECK_MESSAGE(r.err_lines()[0].find(
-                    "not enough GPU memory for a 16384x16384 framebuffer with 4x MSAA") !=
+                    "not enough graphics memory for a 16384x16384 framebuffer with 4x MSAA") !=
                     std::string::npos,
                 r.err);
   CHECK(std::filesystem::is_empty(dir.path));

@@ -80,7 +80,9 @@ TEST_CASE("reliability: a full filesystem fails with exit 3 and leaves the old f
       "d=$(mktemp -d) && mount -t tmpfs -o size=256k none \"$d\" && cd \"$d\" && "
       "printf old > a.png && printf old > a.gif && printf old > a.json && "
       "(cat /dev/zero > filler 2>/dev/null; true) && truncate -s -4096 filler && "
-      "L=" + lesson(lesson_name) + " && "
+      "L=" +
+      lesson(lesson_name) +
+      " && "
       "$L --size 320x180 --out a.png; echo \"still $?\"; "
       "$L --size 320x180 --frames 3 --out a.png; echo \"animation $?\"; "
       "$L --size 64x36 --out b.png --json a.json --plain; echo \"json $?\"; "
@@ -203,9 +205,9 @@ TEST_CASE("reliability: a signal halfway through an animation leaves no temporar
 
 TEST_CASE("reliability: what a SIGKILL leaves is named .NAME.homogen-XXXXXX, as documented") {
   TempDir dir;
-  Started started({lesson(lesson_name), "--size", "320x180", "--frames", "600", "--out",
-                   "a.png"},
-                  dir.path.string());
+  Started started(
+      {lesson(lesson_name), "--size", "320x180", "--frames", "600", "--out", "a.png"},
+      dir.path.string());
   REQUIRE(appears([&] { return frames_started(dir.path); }));
   kill(started.pid(), SIGKILL);
   started.wait();

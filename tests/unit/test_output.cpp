@@ -146,7 +146,8 @@ TEST_CASE("output: two outputs on one path, or one inside another, are refused")
   fs::create_directory_symlink(dir.path / "sub", dir.path / "alias");
   CHECK(refusal(files({dir.path / "same.png", dir.path / "same.png"})).find("same file") !=
         std::string::npos);
-  CHECK_FALSE(refusal(files({dir.path / "sub" / "x.png", dir.path / "alias" / "x.png"})).empty());
+  CHECK_FALSE(
+      refusal(files({dir.path / "sub" / "x.png", dir.path / "alias" / "x.png"})).empty());
   CHECK_FALSE(refusal(files({dir.path / "x.png", dir.path / "sub" / ".." / "x.png"})).empty());
   hg::OutputPlan nested = animation(dir.path / "sub.gif", dir.path / "sub");
   nested.files.push_back({"--json", dir.path / "sub" / "x.json"});

@@ -49,7 +49,8 @@ TEST_CASE("soak: 300 frames that each draw meshes of their own leave no GL buffe
     meshes.push_back(frame_mesh(k));
     meshes.push_back(frame_mesh(k + 5));
     target.bind();
-    for (const hg::Mesh& mesh : meshes) renderer.draw(mesh, glm::dmat4(1.0), camera, {1, 1, 1, 1});
+    for (const hg::Mesh& mesh : meshes)
+      renderer.draw(mesh, glm::dmat4(1.0), camera, {1, 1, 1, 1});
     renderer.draw(hg::mesh::cube(), glm::dmat4(1.0), camera, {1, 1, 1, 1});
     target.read_rgb();
     renderer.end_frame();
