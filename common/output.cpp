@@ -172,8 +172,15 @@ void check_file(const OutputPath& output, const std::optional<fs::path>& may_cre
   const fs::path name = output.path.filename();
   if (name.empty() || name == "." || name == "..") fail(output.path, "it names no file");
   check_directory(output.path, may_create);
+  // Only a regular file is replaced: never a device such as /dev/null (root could write
+  // there), a FIFO, or a symbolic link (the link is the user's; its target may be anywhere).
   std::error_code error;
-  if (fs::is_directory(output.path, error)) fail(output.path, "it is a directory");
+  const fs::file_status status = fs::symlink_status(output.path, error);
+  if (fs::is_directory(status)) fail(output.path, "it is a directory");
+  if (fs::is_symlink(status))
+    fail(output.path, "it is a symbolic link (give the path of the file it points to)");
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    fail(output.path, "it is not a regular file");
 }
 
 // A frames folder is replaced only if it is new or holds nothing but frame_NNNN.png files.

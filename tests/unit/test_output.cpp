@@ -9,6 +9,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <csignal>
 
@@ -164,6 +165,18 @@ TEST_CASE("output: a directory in place of the file is an output error") {
   TempDir dir;
   fs::create_directory(dir.path / "x.png");
   CHECK(refusal(files({dir.path / "x.png"})).find("is a directory") != std::string::npos);
+}
+
+TEST_CASE("output: a device, a FIFO or a symbolic link in place of the file is refused") {
+  TempDir dir;
+  mkfifo((dir.path / "fifo.png").c_str(), 0600);  // as /dev/null would be: not a file
+  CHECK(refusal(files({dir.path / "fifo.png"})).find("not a regular file") != std::string::npos);
+  put(dir.path / "target.png", "the user's");
+  fs::create_symlink(dir.path / "target.png", dir.path / "link.png");
+  CHECK(refusal(files({dir.path / "link.png"})).find("symbolic link") != std::string::npos);
+  CHECK(slurp(dir.path / "target.png") == "the user's");
+  CHECK(fs::is_symlink(dir.path / "link.png"));
+  CHECK(entries(dir.path) == 3);
 }
 
 TEST_CASE("output: a directory the plan may create is removed again if nothing is committed") {
