@@ -23,11 +23,21 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO Imath)
 # OSMesa left Mesa in 25.1: the backend is built only where the library is found.
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 option(HOMOGEN_TESTS "Build the tests (needs doctest)" ON)
+option(HOMOGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Every homogen target compiles with the same warnings.
 add_library(homogen_warnings INTERFACE)
 target_compile_options(homogen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wconversion -Wno-sign-conversion)
+# The sanitizers ride on the same target, so every homogen target gets them. The first
+# report ends the program (no recovery): a test cannot pass past a finding.
+# -fno-omit-frame-pointer keeps the fast unwinder's stacks readable through our code.
+if(HOMOGEN_SANITIZE)
+  set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all
+                 -fno-omit-frame-pointer)
+  target_compile_options(homogen_warnings INTERFACE ${sanitizers})
+  target_link_options(homogen_warnings INTERFACE ${sanitizers})
+endif()
 
 set(HOMOGEN_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(HOMOGEN_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/golden")
