@@ -24,6 +24,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO Imath)
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 option(HOMOGEN_TESTS "Build the tests (needs doctest)" ON)
 option(HOMOGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HOMOGEN_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 # Every homogen target compiles with the same warnings.
 add_library(homogen_warnings INTERFACE)
@@ -32,11 +33,15 @@ target_compile_options(homogen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # The sanitizers ride on the same target, so every homogen target gets them. The first
 # report ends the program (no recovery): a test cannot pass past a finding.
 # -fno-omit-frame-pointer keeps the fast unwinder's stacks readable through our code.
-if(HOMOGEN_SANITIZE)
+if(HOMOGEN_SANITIZE OR HOMOGEN_FUZZ)
   set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all
                  -fno-omit-frame-pointer)
   target_compile_options(homogen_warnings INTERFACE ${sanitizers})
   target_link_options(homogen_warnings INTERFACE ${sanitizers})
+endif()
+# libFuzzer's coverage hooks in every library; only tests/fuzz links its main.
+if(HOMOGEN_FUZZ)
+  target_compile_options(homogen_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 set(HOMOGEN_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
@@ -49,4 +54,8 @@ add_subdirectory(bench)
 if(HOMOGEN_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HOMOGEN_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,0 +1,30 @@
+# libFuzzer targets (HOMOGEN_FUZZ=ON, clang; the `fuzz` preset), each with a bounded run
+# as a CTest test. A run reads corpus/<target>/ but writes only into the build folder:
+# new inputs go to the scratch corpus named first, crashes to its artifact prefix.
+set(HOMOGEN_FUZZ_SECONDS 60 CACHE STRING "How long each bounded fuzz run lasts, seconds")
+
+# homogen_fuzzer(NAME [ENV...]): NAME.cpp as a fuzzer, and its run with ENV set.
+function(homogen_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE homogen_common homogen_warnings)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/${name}.run)
+  file(MAKE_DIRECTORY ${work}/corpus ${work}/artifacts)
+  # -close_fd_mask=1: --help prints the usage to stdout on every input that has it.
+  add_test(NAME fuzz.${name}
+    COMMAND ${name} -max_total_time=${HOMOGEN_FUZZ_SECONDS} -timeout=5 -rss_limit_mb=2048
+            -close_fd_mask=1 -print_final_stats=1 -artifact_prefix=${work}/artifacts/
+            ${work}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
+    WORKING_DIRECTORY ${work})  # the parser makes out/ where --out is not given
+  math(EXPR limit "${HOMOGEN_FUZZ_SECONDS} + 120")
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${limit}
+    ENVIRONMENT "${ARGN}")
+endfunction()
+
+# Two known findings are let through in the bounded run until common/ fixes them (both
+# have a case in tests/unit/test_fuzz_findings.cpp); without that each run stops at its
+# finding within seconds and explores nothing else. Drop the variable with the fix.
+# fuzz_cli: an error quotes a value with a newline in it verbatim (cli.cpp).
+homogen_fuzzer(fuzz_cli HOMOGEN_FUZZ_ALLOW_MULTILINE=1)
+# fuzz_json: a bad \\u escape throws std::invalid_argument from std::stoi (json.cpp).
+homogen_fuzzer(fuzz_json HOMOGEN_FUZZ_ALLOW_INVALID_ARGUMENT=1)
