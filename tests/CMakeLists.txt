@@ -2,8 +2,9 @@ find_package(doctest REQUIRED)
 add_subdirectory(math)
 
 # Helper pieces: parsing, captions, atomic output, JSON, readback orientation (needs GL).
+# test_fuzz_findings: one regression case per finding of tests/fuzz.
 add_executable(unit_tests unit/main.cpp unit/test_captions.cpp unit/test_cli.cpp unit/test_json.cpp
-  unit/test_output.cpp unit/test_readback.cpp)
+  unit/test_output.cpp unit/test_readback.cpp unit/test_fuzz_findings.cpp)
 target_link_libraries(unit_tests PRIVATE homogen_common doctest::doctest homogen_warnings)
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS "unit;gl")
