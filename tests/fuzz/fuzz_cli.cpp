@@ -100,7 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   // A lesson's options, with defaults and ranges like 07_projection's and 12_slerp's.
   const hg::Range fovy_range{1, 179}, t_range{-5, 5}, frustum_range{-10, 10};
-  const hg::Range bend_range{-180, 180};
+  const hg::Range angle_range{-720, 720};     // degrees, as 12_slerp reads its keys
   double fovy = 60;                           // degrees
   int steps = 3;                              // a whole number with a range
   glm::dvec3 t{1, 0.5, 0};                    // a vector
@@ -116,12 +116,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   cli.option("--mode", "which projection", mode, {"ortho", "perspective", "both"});
   cli.flag("--wire", "wireframe", wire);
   cli.option("--keys", "K/K/K/...", "orientation keys",
-             [&keys, bend_range](std::string_view text) {
+             [&keys, angle_range](std::string_view text) {
                keys.clear();
                for (size_t start = 0; start <= text.size();) {
                  const size_t end = std::min(text.find('/', start), text.size());
                  keys.push_back(
-                     hg::parse_list(text.substr(start, end - start), "--keys", 4, bend_range));
+                     hg::parse_list(text.substr(start, end - start), "--keys", 4, angle_range));
                  start = end + 1;
                }
                if (keys.size() < 3) throw hg::UsageError("--keys: needs 3 or more keys");
