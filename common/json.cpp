@@ -140,32 +140,84 @@ struct Parser {
     at += w.size();
     return true;
   }
+  // Four hex digits of a \u escape.
+  unsigned hex4() {
+    if (at + 4 > text.size()) fail("short \\u escape");
+    unsigned code = 0;
+    const auto [end, error] = std::from_chars(text.data() + at, text.data() + at + 4, code, 16);
+    if (error != std::errc() || end != text.data() + at + 4) fail("bad \\u escape");
+    at += 4;
+    return code;
+  }
+  static void append_utf8(std::string& out, unsigned code) {
+    if (code < 0x80) {
+      out += char(code);
+    } else if (code < 0x800) {
+      out += char(0xC0 | (code >> 6));
+      out += char(0x80 | (code & 0x3F));
+    } else if (code < 0x10000) {
+      out += char(0xE0 | (code >> 12));
+      out += char(0x80 | ((code >> 6) & 0x3F));
+      out += char(0x80 | (code & 0x3F));
+    } else {
+      out += char(0xF0 | (code >> 18));
+      out += char(0x80 | ((code >> 12) & 0x3F));
+      out += char(0x80 | ((code >> 6) & 0x3F));
+      out += char(0x80 | (code & 0x3F));
+    }
+  }
   std::string string() {
     expect('"');
     std::string out;
     while (at < text.size() && text[at] != '"') {
-      if (text[at] == '\\') {
-        if (++at >= text.size()) fail("unfinished escape");
-        const char c = text[at++];
-        if (c == 'u') {
-          if (at + 4 > text.size()) fail("short \\u escape");
-          out += char(std::stoi(std::string(text.substr(at, 4)), nullptr, 16));
-          at += 4;
-        } else {
-          out += c == 'n' ? '\n' : c == 't' ? '\t' : c;
-        }
-      } else {
+      if (text[at] != '\\') {
         out += text[at++];
+        continue;
+      }
+      if (++at >= text.size()) fail("unfinished escape");
+      switch (const char c = text[at++]) {
+        case '"':
+        case '\\':
+        case '/': out += c; break;
+        case 'b': out += '\b'; break;
+        case 'f': out += '\f'; break;
+        case 'n': out += '\n'; break;
+        case 'r': out += '\r'; break;
+        case 't': out += '\t'; break;
+        case 'u': {
+          unsigned code = hex4();
+          if (code >= 0xD800 && code < 0xDC00) {  // a surrogate pair: one code point
+            if (!word("\\u")) fail("unpaired surrogate");
+            const unsigned low = hex4();
+            if (low < 0xDC00 || low >= 0xE000) fail("unpaired surrogate");
+            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+          } else if (code >= 0xDC00 && code < 0xE000) {
+            fail("unpaired surrogate");
+          }
+          append_utf8(out, code);
+          break;
+        }
+        default: fail("bad escape");
       }
     }
     if (at >= text.size()) fail("unterminated string");
     ++at;
     return out;
   }
+  // The parser recurses once per level: a limit keeps a hostile input off the stack's end.
+  static constexpr int max_depth = 256;
+  int depth = 0;
+
   Value value() {
     skip();
     if (at >= text.size()) fail("unexpected end");
     const char c = text[at];
+    if ((c == '{' || c == '[') && depth >= max_depth) fail("nested too deeply");
+    ++depth;  // undone on every way out, a throw included
+    struct Leave {
+      int& depth;
+      ~Leave() { --depth; }
+    } leave{depth};
     if (c == '{') {
       ++at;
       Object o;

@@ -3,7 +3,7 @@
 # new inputs go to the scratch corpus named first, crashes to its artifact prefix.
 set(HOMOGEN_FUZZ_SECONDS 60 CACHE STRING "How long each bounded fuzz run lasts, seconds")
 
-# homogen_fuzzer(NAME [ENV...]): NAME.cpp as a fuzzer, and its run with ENV set.
+# homogen_fuzzer(NAME): NAME.cpp as a fuzzer, and its bounded run.
 function(homogen_fuzzer name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE homogen_common homogen_warnings)
@@ -17,14 +17,9 @@ function(homogen_fuzzer name)
             ${work}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
     WORKING_DIRECTORY ${work})  # the parser makes out/ where --out is not given
   math(EXPR limit "${HOMOGEN_FUZZ_SECONDS} + 120")
-  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${limit}
-    ENVIRONMENT "${ARGN}")
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${limit})
 endfunction()
 
-# Two known findings are let through in the bounded run until common/ fixes them (both
-# have a case in tests/unit/test_fuzz_findings.cpp); without that each run stops at its
-# finding within seconds and explores nothing else. Drop the variable with the fix.
-# fuzz_cli: an error quotes a value with a newline in it verbatim (cli.cpp).
-homogen_fuzzer(fuzz_cli HOMOGEN_FUZZ_ALLOW_MULTILINE=1)
-# fuzz_json: a bad \\u escape throws std::invalid_argument from std::stoi (json.cpp).
-homogen_fuzzer(fuzz_json HOMOGEN_FUZZ_ALLOW_INVALID_ARGUMENT=1)
+# What each found is a case in tests/unit/test_fuzz_findings.cpp.
+homogen_fuzzer(fuzz_cli)
+homogen_fuzzer(fuzz_json)

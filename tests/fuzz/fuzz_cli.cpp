@@ -7,9 +7,6 @@
 // clean parse or an hg::UsageError: another exception, a crash, a hang, a value outside
 // its range, or an error message of more than one line (docs/LESSON_CONTRACT.md: "the
 // error is one line on stderr").
-//
-// HOMOGEN_FUZZ_ALLOW_MULTILINE=1 turns the one-line check off, so that a run can look
-// past that known finding (tests/unit/test_fuzz_findings.cpp) for others.
 #include "cli.hpp"    // hg::CommandLine, hg::parse_*: what is fuzzed
 #include "error.hpp"  // hg::UsageError: the only error the parser may throw
 
@@ -29,12 +26,11 @@ constexpr size_t max_arguments = 64;  // more only slows an iteration, finds not
   std::abort();
 }
 
-// The promise of docs/LESSON_CONTRACT.md, where it is not switched off.
+// The promise of docs/LESSON_CONTRACT.md.
 void check_usage_error(const hg::UsageError& e) {
-  static const bool allow_multiline = std::getenv("HOMOGEN_FUZZ_ALLOW_MULTILINE") != nullptr;
   const std::string what = e.what();
   if (what.empty()) finding("an empty error message");
-  if (!allow_multiline && what.find('\n') != std::string::npos)
+  if (what.find('\n') != std::string::npos)
     finding("an error message of more than one line: " + what);
 }
 

@@ -4,10 +4,6 @@
 // documented error); another exception or a crash is a finding. Whatever parses is
 // written back: dump, parse, dump must give the same text again (a fixed point), at the
 // lessons' indent and on one line.
-//
-// HOMOGEN_FUZZ_ALLOW_INVALID_ARGUMENT=1 lets std::invalid_argument pass as a rejection too,
-// so that a run can look past that known finding (a bad \u escape reaches std::stoi,
-// tests/unit/test_fuzz_findings.cpp) for others.
 #include "json.hpp"  // hg::json::parse, dump: what is fuzzed
 
 #include <cstdint>
@@ -46,10 +42,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     value = hg::json::parse(std::string_view(reinterpret_cast<const char*>(data), size));
   } catch (const std::runtime_error&) {
     return 0;  // malformed input, rejected as documented
-  } catch (const std::invalid_argument&) {
-    static const bool allow = std::getenv("HOMOGEN_FUZZ_ALLOW_INVALID_ARGUMENT") != nullptr;
-    if (!allow) throw;
-    return 0;
   }
   check_fixed_point(value, 2);
   check_fixed_point(value, 0);

@@ -1,6 +1,5 @@
 // What the fuzzers of tests/fuzz found, one case per finding, with the input they found
-// (reduced by hand). A case marked should_fail records a bug not fixed yet: it fails, as
-// expected, until the fix lands; then doctest reports it and the marker goes.
+// (reduced by hand).
 #include "cli.hpp"    // hg::parse_number, hg::CommandLine: the command line
 #include "error.hpp"  // hg::UsageError
 #include "json.hpp"   // hg::json::parse
@@ -21,8 +20,7 @@ bool one_line(const std::string& text) {
 // fuzz_cli: docs/LESSON_CONTRACT.md promises a one-line error, but the error quotes the
 // value verbatim, newline and all (cli.cpp, in_quotes). Found as the argv
 // "-s\n0,1,0,120/0.07,0.0.34,1\x03\0\0\00.4\n" (a NUL splits the arguments).
-TEST_CASE("fuzz finding: a value with a newline still gives a one-line error" *
-          doctest::should_fail()) {
+TEST_CASE("fuzz finding: a value with a newline still gives a one-line error") {
   try {
     hg::parse_number("0.4\n1", "--s", {-1, 1});
     FAIL("no error");
@@ -31,8 +29,7 @@ TEST_CASE("fuzz finding: a value with a newline still gives a one-line error" *
   }
 }
 
-TEST_CASE("fuzz finding: a lesson option's value with a newline gives a one-line error" *
-          doctest::should_fail()) {
+TEST_CASE("fuzz finding: a lesson option's value with a newline gives a one-line error") {
   double s = 0;
   hg::CommandLine cli("00_test", "test");
   cli.option("--s", "S", "shear factor", s, {-1, 1});
@@ -48,8 +45,7 @@ TEST_CASE("fuzz finding: a lesson option's value with a newline gives a one-line
 // fuzz_json: a \u escape that is not four hex digits reaches std::stoi (json.cpp,
 // Parser::string), whose std::invalid_argument is not the std::runtime_error parse
 // promises. Found as {"ubc\"\ul": "\u0000"}.
-TEST_CASE("fuzz finding: a bad \\u escape is a JSON error, not std::invalid_argument" *
-          doctest::should_fail()) {
+TEST_CASE("fuzz finding: a bad \\u escape is a JSON error, not std::invalid_argument") {
   CHECK_THROWS_AS(hg::json::parse(R"({"ubc\"\ul": "\u0000"})"), std::runtime_error);
   CHECK_THROWS_AS(hg::json::parse(R"(["\uzzzz"])"), std::runtime_error);
 }
@@ -57,8 +53,6 @@ TEST_CASE("fuzz finding: a bad \\u escape is a JSON error, not std::invalid_argu
 // fuzz_json: the parser recurses once per nesting level, so a deep enough input overflows
 // the stack (AddressSanitizer: stack-overflow in Parser::value, json.cpp). Found with 200000
 // '[' as the input; the bounded fuzz run keeps inputs under 4096 bytes and cannot reach it.
-// Skipped: until parse limits the depth this case ends the test program.
-TEST_CASE("fuzz finding: deep nesting is a JSON error, not a stack overflow" *
-          doctest::skip()) {
+TEST_CASE("fuzz finding: deep nesting is a JSON error, not a stack overflow") {
   CHECK_THROWS_AS(hg::json::parse(std::string(200000, '[')), std::runtime_error);
 }

@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include <stdexcept>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 using namespace hg;
@@ -35,4 +37,19 @@ TEST_CASE("json: malformed input is rejected") {
   CHECK_THROWS(json::parse("[1, 2"));
   CHECK_THROWS(json::parse("{} extra"));
   CHECK_THROWS(json::parse("[nan]"));
+}
+
+TEST_CASE("json: escapes read as JSON defines them, \\u as UTF-8") {
+  CHECK(hg::json::parse(R"("a\"b\\c\/d\b\f\n\r\t")").string() == "a\"b\\c/d\b\f\n\r\t");
+  CHECK(hg::json::parse(R"("Eltol\u00e1s")").string() == "Eltolás");     // 2 bytes
+  CHECK(hg::json::parse(R"("\u2192")").string() == "→");                 // 3 bytes
+  CHECK(hg::json::parse(R"("\ud83d\ude00")").string() == "\U0001F600");  // a pair, 4 bytes
+  for (const char* bad : {R"("\x")", R"("\u12")", R"("\ud83d")", R"("\ude00")", R"("\u+123")"})
+    CHECK_THROWS_AS(hg::json::parse(bad), std::runtime_error);
+}
+
+TEST_CASE("json: nesting is limited to 256 levels") {
+  CHECK_NOTHROW(hg::json::parse(std::string(256, '[') + std::string(256, ']')));
+  CHECK_THROWS_AS(hg::json::parse(std::string(257, '[') + std::string(257, ']')),
+                  std::runtime_error);
 }
