@@ -6,9 +6,10 @@
 #include "cli.hpp"
 #include "context.hpp"
 #include "gl.hpp"
+#include "meshes.hpp"
 #include "offscreen.hpp"
 #include "output.hpp"
-#include "scene.hpp"
+#include "renderer.hpp"
 #include "slides.hpp"
 
 #include <chrono>

@@ -1,13 +1,13 @@
 # homogen_common: the one shared library of the lessons (context, GL, target, images,
-# captions, command line, scene). homogen_math: the slides' formulas, no GL.
+# captions, command line, meshes, shader programs, cameras, renderer). homogen_math: the slides' formulas, no GL.
 add_library(homogen_math STATIC slides.cpp)
 target_include_directories(homogen_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(homogen_math PUBLIC glm::glm PRIVATE homogen_warnings)
 
 add_library(homogen_common STATIC
-  captions.cpp cli.cpp context.cpp context_osmesa.cpp gl.cpp json.cpp lesson.cpp
-  offscreen.cpp output.cpp scene.cpp signals.cpp)
+  camera.cpp captions.cpp cli.cpp context.cpp context_osmesa.cpp gl.cpp json.cpp lesson.cpp
+  mesh.cpp meshes.cpp offscreen.cpp output.cpp program.cpp renderer.cpp signals.cpp)
 target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(homogen_common
   PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>

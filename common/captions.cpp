@@ -1,7 +1,7 @@
 #include "captions.hpp"
 
 #include "error.hpp"
-#include "scene.hpp"
+#include "palette.hpp"
 
 #include <OpenImageIO/imagebufalgo.h>
 #include <ft2build.h>

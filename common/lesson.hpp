@@ -6,7 +6,9 @@
 #include "captions.hpp"
 #include "cli.hpp"
 #include "json.hpp"
-#include "scene.hpp"
+#include "meshes.hpp"
+#include "palette.hpp"
+#include "renderer.hpp"
 
 #include <deque>
 #include <functional>

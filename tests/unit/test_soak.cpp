@@ -2,8 +2,9 @@
 // own) must not pile up GL objects or memory.
 #include "context.hpp"
 #include "gl.hpp"
+#include "meshes.hpp"
 #include "offscreen.hpp"
-#include "scene.hpp"
+#include "renderer.hpp"
 
 #include <doctest/doctest.h>
 
