@@ -229,7 +229,6 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
       target.bind();
       frame.render();
       OIIO::ImageBuf image = target.read_rgb();
-      renderer.end_frame();
       if (!options.plain) {
         // "01  Translation": the lesson's number, then its title.
         const Caption caption{info_.id.substr(0, 2) + "  " + frame.tr(info_.title),

@@ -1,12 +1,60 @@
 #include "mesh.hpp"
 
+#include "gl.hpp"
 #include "slides.hpp"
 
 #include <glm/gtc/constants.hpp>
 
 #include <cmath>
+#include <utility>
 
 namespace hg {
+
+GpuMesh::GpuMesh(GpuMesh&& other) noexcept
+    : owner_(std::move(other.owner_)),
+      vao_(std::exchange(other.vao_, 0)),
+      vbo_(std::exchange(other.vbo_, 0)),
+      count_(std::exchange(other.count_, 0)),
+      revision_(std::exchange(other.revision_, 0)) {}
+
+GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
+  if (this != &other) {
+    release();
+    owner_ = std::move(other.owner_);
+    vao_ = std::exchange(other.vao_, 0);
+    vbo_ = std::exchange(other.vbo_, 0);
+    count_ = std::exchange(other.count_, 0);
+    revision_ = std::exchange(other.revision_, 0);
+  }
+  return *this;
+}
+
+void GpuMesh::release() noexcept {
+  if (vao_ && !owner_.expired()) {  // expired: the names died with their context
+    glDeleteVertexArrays(1, &vao_);
+    glDeleteBuffers(1, &vbo_);
+  }
+  owner_.reset();
+  vao_ = vbo_ = 0;
+  count_ = 0;
+  revision_ = 0;
+}
+
+Mesh::Mesh(const Mesh& other)
+    : vertices(other.vertices),
+      aabb_min(other.aabb_min),
+      aabb_max(other.aabb_max),
+      revision_(other.revision_) {}
+
+Mesh& Mesh::operator=(const Mesh& other) {
+  if (this != &other) {
+    vertices = other.vertices;
+    aabb_min = other.aabb_min;
+    aabb_max = other.aabb_max;
+    ++revision_;  // this mesh's GPU copy, if any, holds the old vertices
+  }
+  return *this;
+}
 
 void Mesh::add_triangle(Vertex a, Vertex b, Vertex c) {
   if (a.normal == glm::vec3(0.0f)) {
@@ -15,6 +63,7 @@ void Mesh::add_triangle(Vertex a, Vertex b, Vertex c) {
     a.normal = b.normal = c.normal = n;
   }
   vertices.insert(vertices.end(), {a, b, c});
+  ++revision_;
 }
 
 void Mesh::add_box(glm::vec3 center, glm::vec3 half, glm::vec3 colour) {
@@ -83,6 +132,7 @@ void Mesh::add_path(const std::vector<glm::vec3>& points, float radius, glm::vec
 }
 
 void Mesh::finish() {
+  ++revision_;                   // also marks vertices edited by hand
   if (vertices.empty()) return;  // an empty path: its box stays at the origin
   aabb_min = glm::dvec3(vertices.front().position);
   aabb_max = aabb_min;

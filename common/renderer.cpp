@@ -4,6 +4,7 @@
 #include "gl.hpp"
 #include "slides.hpp"
 
+#include <cstddef>
 #include <stdexcept>
 
 namespace hg {
@@ -19,10 +20,10 @@ glm::mat3 normal_matrix(const glm::dmat4& model) {
 }
 
 Renderer::Renderer() : lit_("lit.vert", "lit.frag"), flat_("flat.vert", "flat.frag") {
-  glGenVertexArrays(1, &lines_.vao);
-  glGenBuffers(1, &lines_.vbo);
-  glBindVertexArray(lines_.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, lines_.vbo);
+  glGenVertexArrays(1, &lines_vao_);
+  glGenBuffers(1, &lines_vbo_);
+  glBindVertexArray(lines_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, lines_vbo_);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
   glEnableVertexAttribArray(0);
   glEnable(GL_DEPTH_TEST);
@@ -31,54 +32,23 @@ Renderer::Renderer() : lit_("lit.vert", "lit.frag"), flat_("flat.vert", "flat.fr
 }
 
 Renderer::~Renderer() {
-  for (auto& [mesh, gpu] : meshes_) {
-    glDeleteVertexArrays(1, &gpu.vao);
-    glDeleteBuffers(1, &gpu.vbo);
-  }
-  glDeleteVertexArrays(1, &lines_.vao);
-  glDeleteBuffers(1, &lines_.vbo);
+  glDeleteVertexArrays(1, &lines_vao_);
+  glDeleteBuffers(1, &lines_vbo_);
 }
 
-void Renderer::end_frame() {
-  for (auto it = meshes_.begin(); it != meshes_.end();) {
-    Gpu& gpu = it->second;
-    if (gpu.drawn) {
-      gpu.drawn = false;
-      ++it;
-      continue;
-    }
-    glDeleteVertexArrays(1, &gpu.vao);
-    glDeleteBuffers(1, &gpu.vbo);
-    it = meshes_.erase(it);
+const GpuMesh& Renderer::upload(const Mesh& mesh) {
+  GpuMesh& gpu = mesh.gpu_;
+  const bool ours = gpu.owner_.lock() == self_;
+  if (ours && gpu.revision_ == mesh.revision()) return gpu;
+  if (!ours) {  // never uploaded, or by a renderer (and context) gone since
+    gpu.release();
+    glGenVertexArrays(1, &gpu.vao_);
+    glGenBuffers(1, &gpu.vbo_);
+    gpu.owner_ = self_;
   }
-}
-
-namespace {
-
-// FNV-1a over the vertex bytes: tells a changed mesh from the one uploaded before.
-size_t fingerprint(const Mesh& mesh) {
-  size_t hash = 1469598103934665603ull;
-  const auto* bytes = reinterpret_cast<const unsigned char*>(mesh.vertices.data());
-  for (size_t i = 0; i < mesh.vertices.size() * sizeof(Vertex); ++i)
-    hash = (hash ^ bytes[i]) * 1099511628211ull;
-  return hash;
-}
-
-}  // namespace
-
-const Renderer::Gpu& Renderer::upload(const Mesh& mesh) {
-  auto [it, added] = meshes_.try_emplace(&mesh);
-  Gpu& gpu = it->second;
-  gpu.drawn = true;
-  const size_t current = fingerprint(mesh);
-  if (!added && gpu.fingerprint == current) return gpu;
-  if (added) {
-    glGenVertexArrays(1, &gpu.vao);
-    glGenBuffers(1, &gpu.vbo);
-  }
-  gpu.fingerprint = current;
-  glBindVertexArray(gpu.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+  gpu.revision_ = mesh.revision();
+  glBindVertexArray(gpu.vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(Vertex)),
                mesh.vertices.data(), GL_STATIC_DRAW);
   auto attribute = [](GLuint location, int size, size_t offset) {
@@ -90,7 +60,7 @@ const Renderer::Gpu& Renderer::upload(const Mesh& mesh) {
   attribute(1, 3, offsetof(Vertex, normal));
   attribute(2, 3, offsetof(Vertex, color));
   attribute(3, 4, offsetof(Vertex, weights));
-  gpu.count = int(mesh.vertices.size());
+  gpu.count_ = int(mesh.vertices.size());
   HG_GL_CHECK();
   return gpu;
 }
@@ -117,7 +87,7 @@ void Renderer::draw(const Mesh& mesh, const glm::dmat4& model, const Camera& cam
                     glm::vec4 tint, const Program* program,
                     const std::function<void(const Program&)>& uniforms) {
   const Program& p = program ? *program : lit_;
-  const Gpu& gpu = upload(mesh);
+  const GpuMesh& gpu = upload(mesh);
   p.use();
   set_camera(p, camera);
   p.set("u_model", glm::mat4(model));
@@ -131,8 +101,8 @@ void Renderer::draw(const Mesh& mesh, const glm::dmat4& model, const Camera& cam
     glEnable(GL_BLEND);
     glDepthMask(GL_FALSE);
   }
-  glBindVertexArray(gpu.vao);
-  glDrawArrays(GL_TRIANGLES, 0, gpu.count);
+  glBindVertexArray(gpu.vao_);
+  glDrawArrays(GL_TRIANGLES, 0, gpu.count_);
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   HG_GL_CHECK();
@@ -144,8 +114,8 @@ void Renderer::lines(std::span<const glm::vec3> points, const Camera& camera, gl
   flat_.set("u_model", glm::mat4(1.0f));
   flat_.set("u_tint", tint);
   glEnable(GL_BLEND);
-  glBindVertexArray(lines_.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, lines_.vbo);
+  glBindVertexArray(lines_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, lines_vbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(points.size_bytes()), points.data(), GL_STREAM_DRAW);
   glDrawArrays(GL_LINES, 0, GLsizei(points.size()));
   glDisable(GL_BLEND);

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <span>
 #include <string>
 
@@ -23,8 +24,9 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Lit, with the tint's alpha (ghosts are translucent and drawn after opaque objects).
-  // The tint multiplies the mesh's vertex colours. A mesh is uploaded once and again
-  // only when its vertices change, so a lesson may rebuild a mesh between frames.
+  // The tint multiplies the mesh's vertex colours. A mesh is uploaded at its first draw
+  // and again only when its revision() changed, so a lesson may rebuild a mesh between
+  // frames; the upload is the mesh's own and is freed with it.
   // `program` replaces the lit program (it gets the same uniforms), e.g. for skinning.
   void draw(const Mesh& mesh, const glm::dmat4& model, const Camera& camera, glm::vec4 tint,
             const Program* program = nullptr,
@@ -35,23 +37,16 @@ class Renderer {
   // A program from shaders/, compiled on first use and kept for the run.
   const Program& program(const std::string& vertex_file, const std::string& fragment_file);
 
-  // After each frame: frees the GPU copies of meshes the frame did not draw (a frame's
-  // own meshes die with it; a later mesh at the same address is uploaded anew).
-  void end_frame();
-
  private:
-  struct Gpu {
-    unsigned vao = 0, vbo = 0;
-    int count = 0;
-    size_t fingerprint = 0;  // of the vertices last uploaded
-    bool drawn = false;      // since the last end_frame()
-  };
-  const Gpu& upload(const Mesh& mesh);
+  const GpuMesh& upload(const Mesh& mesh);
 
+  // Owns nothing; meshes' uploads point at it weakly, so that one outliving this renderer
+  // (and its context) sees that its GL names are gone. Meshes still alive then keep their
+  // objects until the context is destroyed, which frees them.
+  std::shared_ptr<const Renderer> self_{this, [](const Renderer*) {}};
   Program lit_, flat_;
   std::map<std::string, Program> programs_;
-  std::map<const Mesh*, Gpu> meshes_;
-  Gpu lines_;
+  unsigned lines_vao_ = 0, lines_vbo_ = 0;  // lines(): positions only, streamed
 };
 
 // The normal matrix the renderer gives the shaders: slide::normal_matrix_adjoint, i.e.

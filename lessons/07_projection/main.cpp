@@ -33,7 +33,7 @@ namespace {
 
 constexpr double deg = std::numbers::pi / 180;  // degrees → radians
 
-// Built once (the renderer keeps meshes by address): two rows of five identical columns
+// Built once, so uploaded once: two rows of five identical columns
 // and the floor strip under them, parallel lines along −z; the observed camera's body
 // with its lens along +y (turned to look down −z when drawn).
 struct Props {

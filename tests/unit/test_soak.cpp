@@ -27,8 +27,8 @@ int live_buffers(unsigned names = 4096) {
   return count;
 }
 
-// A mesh of its own for frame k, as a lesson builds a growing path or a bent skin; its
-// size changes with k, so it rarely lands where the last one was.
+// A mesh of its own for frame k, as a lesson builds a growing path or a bent skin: its
+// size changes with k. Its GPU copy must go with it when the frame ends.
 hg::Mesh frame_mesh(int k) {
   hg::Mesh mesh;
   for (int i = 0; i <= k % 17; ++i)
@@ -54,7 +54,6 @@ TEST_CASE("soak: 300 frames that each draw meshes of their own leave no GL buffe
       renderer.draw(mesh, glm::dmat4(1.0), camera, {1, 1, 1, 1});
     renderer.draw(hg::mesh::cube(), glm::dmat4(1.0), camera, {1, 1, 1, 1});
     target.read_rgb();
-    renderer.end_frame();
     if (k == 0) after_first = live_buffers();
   }
   CHECK(live_buffers() <= after_first);
