@@ -4,7 +4,7 @@
 // UsageErrors that name the option, so a typo never turns into a silent default.
 #pragma once
 
-#include "context.hpp"
+#include "backend.hpp"
 
 #include <glm/glm.hpp>
 

@@ -11,15 +11,6 @@
 
 namespace hg {
 
-std::optional<Backend> parse_backend(std::string_view name) {
-  if (name == "auto") return Backend::automatic;
-  if (name == "egl") return Backend::egl;
-  if (name == "egl-device") return Backend::egl_device;
-  if (name == "egl-surfaceless") return Backend::egl_surfaceless;
-  if (name == "osmesa") return Backend::osmesa;
-  return std::nullopt;
-}
-
 namespace {
 
 const char* egl_error_name(EGLint error) {

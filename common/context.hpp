@@ -5,6 +5,7 @@
 // the first that gives a current 3.3 core context; a named backend never falls back.
 #pragma once
 
+#include "backend.hpp"
 #include "error.hpp"
 
 #include <memory>
@@ -12,11 +13,6 @@
 #include <string>
 
 namespace hg {
-
-enum class Backend { automatic, egl, egl_device, egl_surfaceless, osmesa };
-
-// Parses "auto", "egl", "egl-device", "egl-surfaceless", "osmesa"; nullopt otherwise.
-std::optional<Backend> parse_backend(std::string_view name);
 
 // Every failure to make a context: names the backend, the call and the cause.
 struct ContextError : Error {

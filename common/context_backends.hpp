@@ -1,4 +1,6 @@
-// The backends behind GLContext (internal to common/).
+// The backends behind GLContext: private to context.cpp and context_osmesa.cpp, which
+// share GLContext::Impl; no header includes this one (the driver tests do, for
+// offers_device_enumeration).
 #pragma once
 
 #include "context.hpp"
