@@ -2,7 +2,6 @@
 
 #include "context.hpp"
 #include "error.hpp"
-#include "gl.hpp"
 #include "offscreen.hpp"
 #include "output.hpp"
 #include "signals.hpp"
@@ -160,8 +159,7 @@ json::Value Frame::to_json() const {
 }
 
 void Frame::render() const {
-  glClearColor(color::background.r, color::background.g, color::background.b, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  renderer_.clear();
   for (const Lines& l : line_sets_) renderer_.lines(l.points, l.camera, l.colour);
   // Opaque objects first; ghosts after them, so what is behind a ghost shows through.
   for (bool translucent : {false, true})

@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 #include "gl.hpp"
+#include "palette.hpp"
 #include "slides.hpp"
 
 #include <cstddef>
@@ -34,6 +35,11 @@ Renderer::Renderer() : lit_("lit.vert", "lit.frag"), flat_("flat.vert", "flat.fr
 Renderer::~Renderer() {
   glDeleteVertexArrays(1, &lines_vao_);
   glDeleteBuffers(1, &lines_vbo_);
+}
+
+void Renderer::clear() {
+  glClearColor(color::background.r, color::background.g, color::background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
 const GpuMesh& Renderer::upload(const Mesh& mesh) {

@@ -23,6 +23,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // Clears the bound target to color::background, and its depth: the start of a frame.
+  void clear();
+
   // Lit, with the tint's alpha (ghosts are translucent and drawn after opaque objects).
   // The tint multiplies the mesh's vertex colours. A mesh is uploaded at its first draw
   // and again only when its revision() changed, so a lesson may rebuild a mesh between
