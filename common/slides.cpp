@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <ostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -118,14 +117,6 @@ void require_weights(const std::vector<Bone>& bones, const std::vector<double>& 
     }
     if (std::abs(sum - 1.0) > 1e-9)
         bad_argument("blend", "weights sum to " + number(sum) + ", not 1 (Σ w_i = 1)");
-}
-
-Closeness compare(double difference, double tol, const std::string& a, const std::string& b)
-{
-    const bool ok = difference <= tol;  // false for NaN too
-    std::string report = "max |a − b| = " + number(difference) + (ok ? " ≤ " : " > ")
-                         + number(tol) + "\n  a = " + a + "\n  b = " + b;
-    return {ok, report};
 }
 
 }  // namespace
@@ -1029,7 +1020,7 @@ vec3 blend(const std::vector<Bone>& bones, const std::vector<double>& w, const v
 }
 
 // =======================================================================================
-// Comparing and printing
+// Comparing
 // =======================================================================================
 
 namespace {
@@ -1076,67 +1067,6 @@ double max_abs_diff(const vec3& a, const vec3& b)
 double max_abs_diff(const Quat& a, const Quat& b)
 {
     return worse(max_abs_diff(a.v, b.v), a.w - b.w);
-}
-
-namespace {
-
-// "[[m00, m01, ...], [m10, ...], ...]": an n×n matrix as its rows.
-template <typename Matrix>
-std::string rows_text(const Matrix& M, int n)
-{
-    std::string s = "[";
-    for (int i = 0; i < n; ++i) {
-        s += i ? ", [" : "[";
-        for (int j = 0; j < n; ++j) s += (j ? ", " : "") + number(at(M, i, j));
-        s += "]";
-    }
-    return s + "]";
-}
-
-}  // namespace
-
-std::string to_string(const mat4& M) { return rows_text(M, 4); }
-
-std::string to_string(const mat3& M) { return rows_text(M, 3); }
-
-std::string to_string(const vec4& v)
-{
-    return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ", " + number(v.w)
-           + "]";
-}
-
-std::string to_string(const vec3& v)
-{
-    return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]";
-}
-
-std::string to_string(const Quat& q) { return to_string(vec4(q.v, q.w)); }
-
-std::ostream& operator<<(std::ostream& os, const Closeness& c) { return os << c.report; }
-
-Closeness close(const mat4& A, const mat4& B, double tol)
-{
-    return compare(max_abs_diff(A, B), tol, to_string(A), to_string(B));
-}
-
-Closeness close(const mat3& A, const mat3& B, double tol)
-{
-    return compare(max_abs_diff(A, B), tol, to_string(A), to_string(B));
-}
-
-Closeness close(const vec4& a, const vec4& b, double tol)
-{
-    return compare(max_abs_diff(a, b), tol, to_string(a), to_string(b));
-}
-
-Closeness close(const vec3& a, const vec3& b, double tol)
-{
-    return compare(max_abs_diff(a, b), tol, to_string(a), to_string(b));
-}
-
-Closeness close(const Quat& a, const Quat& b, double tol)
-{
-    return compare(max_abs_diff(a, b), tol, to_string(a), to_string(b));
 }
 
 }  // namespace slide

@@ -20,7 +20,6 @@
 #include <glm/gtc/quaternion.hpp>      // glm::dquat, only for to_glm / from_glm
 
 #include <array>
-#include <iosfwd>
 #include <string>
 #include <utility>
 #include <vector>
@@ -612,7 +611,7 @@ vec3 blend(const std::vector<Bone>& bones, const std::vector<double>& w, const v
 mat4 blend_matrix(const std::vector<Bone>& bones, const std::vector<double>& w);
 
 // ---------------------------------------------------------------------------------------
-// Comparing and printing (tests and lesson output)
+// Comparing
 // ---------------------------------------------------------------------------------------
 
 // max_ij |a_ij − b_ij|, entry by entry.
@@ -621,28 +620,5 @@ double max_abs_diff(const mat3& A, const mat3& B);
 double max_abs_diff(const vec4& a, const vec4& b);
 double max_abs_diff(const vec3& a, const vec3& b);
 double max_abs_diff(const Quat& a, const Quat& b);
-
-// Row by row, 17 significant digits: "[[1, 0, 0, 2], [0, 1, 0, 1], ...]".
-std::string to_string(const mat4& M);
-std::string to_string(const mat3& M);
-std::string to_string(const vec4& v);
-std::string to_string(const vec3& v);
-std::string to_string(const Quat& q);  // "[x, y, z, w]"
-
-// The outcome of close(a, b, tol): true when max_abs_diff(a, b) ≤ tol; streaming it
-// prints both values and the difference, so CHECK(close(A, B, 1e-12)) shows the
-// matrices when it fails.
-struct Closeness {
-    bool ok;
-    std::string report;
-    explicit operator bool() const { return ok; }
-};
-std::ostream& operator<<(std::ostream& os, const Closeness& c);
-
-Closeness close(const mat4& A, const mat4& B, double tol);
-Closeness close(const mat3& A, const mat3& B, double tol);
-Closeness close(const vec4& a, const vec4& b, double tol);
-Closeness close(const vec3& a, const vec3& b, double tol);
-Closeness close(const Quat& a, const Quat& b, double tol);
 
 }  // namespace slide

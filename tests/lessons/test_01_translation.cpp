@@ -34,8 +34,8 @@ TEST_CASE("01_translation: the animation runs t from 0 to --t") {
       lesson_json("01_translation", dir, {"--t", "2,0,-4", "--frames", "5"});
   for (size_t k = 0; k < 5; ++k) {
     const double t = double(k) / 4;  // frame k of N = 5 has t = k/(N-1)
-    CHECK(max_difference(hg::json::to_mat4(doc["frames"][k]["values"]["T"]),
-                         slide::T({2 * t, 0, -4 * t})) < 1e-15);
+    CHECK(slide::max_abs_diff(hg::json::to_mat4(doc["frames"][k]["values"]["T"]),
+                              slide::T({2 * t, 0, -4 * t})) < 1e-15);
   }
 }
 

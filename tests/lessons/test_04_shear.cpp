@@ -69,8 +69,8 @@ TEST_CASE("04_shear: --t gives H'_im(s, t) = H_ij(s) H_mj(t), the slide's H'_xy 
   CHECK(H == slide::from_rows({{{1, 0, 0.8, 0}, {0, 1, -0.5, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}}));
   CHECK(H == slide::H2(slide::Axis::x, slide::Axis::y, 0.8, -0.5));
   CHECK(H == slide::H_xz(0.8) * slide::H_yz(-0.5));
-  CHECK(max_difference(hg::json::to_mat4(doc["frames"][0]["values"]["H_inv"]) * H,
-                       glm::dmat4(1.0)) < 1e-15);
+  CHECK(slide::max_abs_diff(hg::json::to_mat4(doc["frames"][0]["values"]["H_inv"]) * H,
+                            glm::dmat4(1.0)) < 1e-15);
 }
 
 TEST_CASE("04_shear: --t with another pair shears the third coordinate by the same j") {
@@ -115,8 +115,9 @@ TEST_CASE("04_shear: the animation runs s (and t) from 0 to the given values") {
     const double t = double(k) / 4;  // frame k of N = 5 has t = k/(N-1)
     const hg::json::Value& values = doc["frames"][k]["values"];
     CHECK(values["s"].number() == doctest::Approx(-1.2 * t));
-    CHECK(max_difference(hg::json::to_mat4(values["H"]),
-                         slide::H2(slide::Axis::x, slide::Axis::y, -1.2 * t, 0.4 * t)) < 1e-15);
+    CHECK(slide::max_abs_diff(hg::json::to_mat4(values["H"]),
+                              slide::H2(slide::Axis::x, slide::Axis::y, -1.2 * t, 0.4 * t)) <
+          1e-15);
   }
   CHECK(hg::json::to_mat4(doc["frames"][0]["values"]["H"]) == glm::dmat4(1.0));  // s = 0
 }

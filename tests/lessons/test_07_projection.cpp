@@ -40,13 +40,14 @@ TEST_CASE(
     const auto& frame = doc["frames"][0];
     const slide::Frustum p = slide::frustum_from_fovy(fovy * deg, aspect, 0.5);
     INFO("fovy " << fovy);
-    CHECK(slide::close(value(frame, "P_p"), slide::P_p_gl(p.l, p.r, p.b, p.t, 0.5, 30), 1e-12));
+    CHECK(slide::test::close(value(frame, "P_p"), slide::P_p_gl(p.l, p.r, p.b, p.t, 0.5, 30),
+                             1e-12));
     // Erratum 5: the signed-plane form with n = −N, f = −F is the same matrix.
-    CHECK(slide::close(value(frame, "P_p_slide"), slide::P_p(p.l, p.r, p.b, p.t, -0.5, -30),
-                       1e-12));
+    CHECK(slide::test::close(value(frame, "P_p_slide"),
+                             slide::P_p(p.l, p.r, p.b, p.t, -0.5, -30), 1e-12));
     // An independent oracle: glm::perspective is the symmetric frustum of fovy (errata notes).
-    CHECK(slide::close(value(frame, "P_p"), glm::perspective(fovy * deg, aspect, 0.5, 30.0),
-                       1e-12));
+    CHECK(slide::test::close(value(frame, "P_p"),
+                             glm::perspective(fovy * deg, aspect, 0.5, 30.0), 1e-12));
     CHECK(frame["values"]["fovy"].number() == doctest::Approx(fovy).epsilon(1e-12));
   }
 }
@@ -57,8 +58,8 @@ TEST_CASE("07_projection: P_p_printed is the slide as printed, −P_p (erratum 4
   const auto& frame = doc["frames"][0];
   const glm::dmat4 printed = value(frame, "P_p_printed"), P_p = value(frame, "P_p");
   const slide::Frustum p = slide::frustum_from_fovy(45 * deg, aspect, 2);
-  CHECK(slide::close(printed, slide::P_p_printed(p.l, p.r, p.b, p.t, -2, -9), 1e-12));
-  CHECK(slide::close(printed, -P_p, 1e-12));
+  CHECK(slide::test::close(printed, slide::P_p_printed(p.l, p.r, p.b, p.t, -2, -9), 1e-12));
+  CHECK(slide::test::close(printed, -P_p, 1e-12));
   // A visible point between the planes: the printed matrix gives w < 0, the drawn one w > 0.
   const glm::dvec4 point{0.1, 0.2, -5, 1};
   CHECK((printed * point).w < 0);
@@ -71,12 +72,13 @@ TEST_CASE("07_projection: --frustum gives the asymmetric P_p of l,r,b,t at the n
       "07_projection", dir, {"--frustum", "-0.3,0.9,-0.4,0.5", "--near", "1", "--far", "16"});
   const auto& frame = doc["frames"][0];
   const glm::dmat4 P_p = value(frame, "P_p");
-  CHECK(slide::close(P_p, slide::P_p_gl(-0.3, 0.9, -0.4, 0.5, 1, 16), 1e-12));
-  CHECK(slide::close(P_p, glm::frustum(-0.3, 0.9, -0.4, 0.5, 1.0, 16.0), 1e-12));  // RH_NO
+  CHECK(slide::test::close(P_p, slide::P_p_gl(-0.3, 0.9, -0.4, 0.5, 1, 16), 1e-12));
+  CHECK(
+      slide::test::close(P_p, glm::frustum(-0.3, 0.9, -0.4, 0.5, 1.0, 16.0), 1e-12));  // RH_NO
   CHECK(slide::at(P_p, 0, 2) == doctest::Approx(0.5));  // (r + l)/(r − l) ≠ 0: off-centre
   // The near rectangle's corners land on the corners of NDC (l,b,−N) → (−1,−1,−1).
-  CHECK(slide::close(slide::transform_point(P_p, {-0.3, -0.4, -1}), {-1, -1, -1}, 1e-12));
-  CHECK(slide::close(slide::transform_point(P_p, {0.9, 0.5, -1}), {1, 1, -1}, 1e-12));
+  CHECK(slide::test::close(slide::transform_point(P_p, {-0.3, -0.4, -1}), {-1, -1, -1}, 1e-12));
+  CHECK(slide::test::close(slide::transform_point(P_p, {0.9, 0.5, -1}), {1, 1, -1}, 1e-12));
 }
 
 TEST_CASE("07_projection: P_o is S(s)T(t) of the box with the frustum's section at d") {
@@ -94,9 +96,10 @@ TEST_CASE("07_projection: P_o is S(s)T(t) of the box with the frustum's section 
     const double l = k * f[0].number(), r = k * f[1].number(), b = k * f[2].number(),
                  t = k * f[3].number();
     const glm::dmat4 P_o = value(frame, "P_o");
-    CHECK(slide::close(P_o, slide::P_o(l, r, b, t, -1.5, -20), 1e-12));
-    CHECK(slide::close(P_o, value(frame, "S") * value(frame, "T"), 1e-12));  // P_o = S(s)T(t)
-    CHECK(slide::close(P_o, glm::ortho(l, r, b, t, 1.5, 20.0), 1e-12));
+    CHECK(slide::test::close(P_o, slide::P_o(l, r, b, t, -1.5, -20), 1e-12));
+    CHECK(slide::test::close(P_o, value(frame, "S") * value(frame, "T"),
+                             1e-12));  // P_o = S(s)T(t)
+    CHECK(slide::test::close(P_o, glm::ortho(l, r, b, t, 1.5, 20.0), 1e-12));
     CHECK_FALSE(frame["values"].contains("P_p"));  // --mode ortho shows only the box
   }
 }
@@ -128,7 +131,8 @@ TEST_CASE("07_projection: the near and far planes drawn are P⁻¹ of the cube's
     const std::string name = std::string(plane) + " plane: perspective (perspective, outside)";
     const glm::dmat4 M = hg::json::to_mat4(object(frame, name)["model"]);
     for (glm::dvec3 c : {glm::dvec3(-0.5, -0.5, 0), {0.5, -0.5, 0}, {0.5, 0.5, 0}})
-      CHECK(slide::close(slide::transform_point(P_p * V * M, c), {2 * c.x, 2 * c.y, z}, 1e-6));
+      CHECK(slide::test::close(slide::transform_point(P_p * V * M, c), {2 * c.x, 2 * c.y, z},
+                               1e-6));
   }
 }
 
@@ -142,14 +146,15 @@ TEST_CASE("07_projection: --mode stereo draws two off-axis frusta, eyes --separa
   for (const auto& [key, offset] : {std::pair{"P_p_left", -0.4}, std::pair{"P_p_right", 0.4}}) {
     const slide::Frustum e = slide::stereo_frustum(50 * deg, aspect, 0.5, 6, offset);
     CHECK(e.r != doctest::Approx(-e.l));  // asymmetric
-    CHECK(slide::close(value(frame, key), slide::P_p_gl(e.l, e.r, e.b, e.t, 0.5, 20), 1e-12));
+    CHECK(slide::test::close(value(frame, key), slide::P_p_gl(e.l, e.r, e.b, e.t, 0.5, 20),
+                             1e-12));
   }
   const glm::dmat4 V_left =
       hg::json::to_mat4(object(frame, "columns (left eye, camera)")["view"]);
   const glm::dmat4 V_right =
       hg::json::to_mat4(object(frame, "columns (right eye, camera)")["view"]);
   // Each eye's view is T(−offset, 0, 0) V, so V_left V_right⁻¹ = T(0.8, 0, 0).
-  CHECK(slide::close(V_left * slide::rigid_inverse(V_right), slide::T(0.8, 0, 0), 1e-12));
+  CHECK(slide::test::close(V_left * slide::rigid_inverse(V_right), slide::T(0.8, 0, 0), 1e-12));
   CHECK(hg::json::to_mat4(object(frame, "columns (left eye, camera)")["projection"]) ==
         value(frame, "P_p_left"));
 }
@@ -161,8 +166,8 @@ TEST_CASE("07_projection: the animation widens fovy from fovy/3 to --fovy") {
     const double t = double(k) / 3, fovy = 60 * (1 + 2 * t) / 3;  // frame k: t = k/(N−1)
     const auto& frame = doc["frames"][k];
     CHECK(frame["values"]["fovy"].number() == doctest::Approx(fovy).epsilon(1e-12));
-    CHECK(slide::close(value(frame, "P_p"), glm::perspective(fovy * deg, aspect, 1.0, 16.0),
-                       1e-12));
+    CHECK(slide::test::close(value(frame, "P_p"),
+                             glm::perspective(fovy * deg, aspect, 1.0, 16.0), 1e-12));
   }
 }
 
@@ -205,6 +210,6 @@ TEST_CASE("07_projection: --separation 0 gives both eyes the camera's own symmet
       hg::json::to_mat4(object(frame, "columns (left eye, camera)")["view"]);
   CHECK(V_left == hg::json::to_mat4(object(frame, "columns (right eye, camera)")["view"]));
   // With no offset stereo_frustum is the symmetric frustum of fovy: glm::perspective.
-  CHECK(slide::close(value(frame, "P_p_left"), glm::perspective(45 * deg, aspect, 1.0, 16.0),
-                     1e-12));
+  CHECK(slide::test::close(value(frame, "P_p_left"),
+                           glm::perspective(45 * deg, aspect, 1.0, 16.0), 1e-12));
 }

@@ -53,8 +53,8 @@ TEST_CASE("08_gimbal_lock: E in the JSON is slide::E(h, p, r) for --h --p --r") 
     const hg::json::Value values = lesson_json(name, dir, args(a))["frames"][0]["values"];
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     // std::to_string prints 6 decimals: exact for every case above.
-    CHECK(max_difference(hg::json::to_mat4(values["E"]),
-                         slide::E(rad(a.h), rad(a.p), rad(a.r))) < 1e-15);
+    CHECK(slide::max_abs_diff(hg::json::to_mat4(values["E"]),
+                              slide::E(rad(a.h), rad(a.p), rad(a.r))) < 1e-15);
   }
 }
 
@@ -103,10 +103,11 @@ TEST_CASE("08_gimbal_lock: at p = ±90 the lock branch gives h = 0 and r = r ± 
     CHECK(std::remainder(found.z - (a.r + sin_p * a.h), 360.0) ==
           doctest::Approx(0).epsilon(1e-9));
     const glm::dmat4 E = hg::json::to_mat4(values["E"]);
-    CHECK(max_difference(hg::json::to_mat4(values["E_gimbal_lock"]),
-                         slide::E_gimbal_lock(rad(a.h), rad(a.r), sin_p)) < 1e-15);
-    CHECK(max_difference(E, slide::E_gimbal_lock(rad(a.h), rad(a.r), sin_p)) < 1e-12);
-    CHECK(max_difference(E, slide::Rz(rad(a.r + sin_p * a.h)) * slide::Rx(rad(a.p))) < 1e-12);
+    CHECK(slide::max_abs_diff(hg::json::to_mat4(values["E_gimbal_lock"]),
+                              slide::E_gimbal_lock(rad(a.h), rad(a.r), sin_p)) < 1e-15);
+    CHECK(slide::max_abs_diff(E, slide::E_gimbal_lock(rad(a.h), rad(a.r), sin_p)) < 1e-12);
+    CHECK(slide::max_abs_diff(E, slide::Rz(rad(a.r + sin_p * a.h)) * slide::Rx(rad(a.p))) <
+          1e-12);
   }
 }
 
@@ -129,11 +130,11 @@ TEST_CASE("08_gimbal_lock: rings drawn with Rz(r), Rz(r) Rx(p), E; the airplane 
     const hg::json::Value frame = lesson_json(name, dir, args(a))["frames"][0];
     const double h = rad(a.h), p = rad(a.p), r = rad(a.r);
     const glm::dmat4 E = slide::E(h, p, r);
-    CHECK(max_difference(model_of(frame, "outer ring r (about z)"), slide::Rz(r)) < 1e-15);
-    CHECK(max_difference(model_of(frame, "middle ring p (about x)"),
-                         slide::Rz(r) * slide::Rx(p)) < 1e-15);
-    CHECK(max_difference(model_of(frame, "inner ring h (about y)"), E) < 1e-15);
-    CHECK(max_difference(model_of(frame, "airplane"), E) < 1e-15);
+    CHECK(slide::max_abs_diff(model_of(frame, "outer ring r (about z)"), slide::Rz(r)) < 1e-15);
+    CHECK(slide::max_abs_diff(model_of(frame, "middle ring p (about x)"),
+                              slide::Rz(r) * slide::Rx(p)) < 1e-15);
+    CHECK(slide::max_abs_diff(model_of(frame, "inner ring h (about y)"), E) < 1e-15);
+    CHECK(slide::max_abs_diff(model_of(frame, "airplane"), E) < 1e-15);
   }
 }
 
@@ -147,8 +148,8 @@ TEST_CASE("08_gimbal_lock: the animation turns h in the first half, then r") {
     const hg::json::Value& frame = doc["frames"][k];
     INFO("frame " << k);
     const glm::dmat4 E = slide::E(rad(h[k]), rad(60), rad(r[k]));
-    CHECK(max_difference(hg::json::to_mat4(frame["values"]["E"]), E) < 1e-15);
-    CHECK(max_difference(model_of(frame, "outer ring r (about z)"), slide::Rz(rad(r[k]))) <
+    CHECK(slide::max_abs_diff(hg::json::to_mat4(frame["values"]["E"]), E) < 1e-15);
+    CHECK(slide::max_abs_diff(model_of(frame, "outer ring r (about z)"), slide::Rz(rad(r[k]))) <
           1e-15);
   }
 }
@@ -163,11 +164,11 @@ TEST_CASE("08_gimbal_lock: at p = 90 turning h and turning r are the same motion
   TempDir locked, unlocked;
   const hg::json::Value lock =
       lesson_json(name, locked, {"--h", "40", "--p", "90", "--r", "40", "--frames", "5"});
-  CHECK(max_difference(step(lock, 0), step(lock, 2)) < 1e-12);  // h step = r step
-  CHECK(max_difference(step(lock, 0), slide::Rz(rad(20))) < 1e-12);
+  CHECK(slide::max_abs_diff(step(lock, 0), step(lock, 2)) < 1e-12);  // h step = r step
+  CHECK(slide::max_abs_diff(step(lock, 0), slide::Rz(rad(20))) < 1e-12);
   const hg::json::Value no_lock =
       lesson_json(name, unlocked, {"--h", "40", "--p", "0", "--r", "40", "--frames", "5"});
-  CHECK(max_difference(step(no_lock, 0), step(no_lock, 2)) > 0.1);  // Ry(20°) vs Rz(20°)
+  CHECK(slide::max_abs_diff(step(no_lock, 0), step(no_lock, 2)) > 0.1);  // Ry(20°) vs Rz(20°)
 }
 
 TEST_CASE("08_gimbal_lock: angles out of range, NaN and junk exit 2 and touch no file") {

@@ -41,8 +41,8 @@ TEST_CASE("12_slerp: q0 and q1 in the JSON are the keys of --from and --to") {
   for (const Case& c : cases) {
     TempDir dir;
     const hg::json::Value values = lesson_json("12_slerp", dir, c.args)["frames"][0]["values"];
-    CHECK(slide::close(quat(values["q0"]), c.q0, 1e-15));
-    CHECK(slide::close(quat(values["q1"]), c.q1, 1e-15));
+    CHECK(slide::test::close(quat(values["q0"]), c.q0, 1e-15));
+    CHECK(slide::test::close(quat(values["q1"]), c.q1, 1e-15));
     CHECK(values["cos_phi"].number() == doctest::Approx(slide::dot(c.q0, c.q1)));
   }
 }
@@ -55,9 +55,9 @@ TEST_CASE("12_slerp: q in the JSON is slide::slerp(q0, q1, t) for --t") {
           lesson_json("12_slerp", dir, {"--to", to, "--t", t})["frames"][0]["values"];
       const Quat expected = slide::slerp(quat(values["q0"]), quat(values["q1"]), std::stod(t));
       INFO("--to " << to << " --t " << t);
-      CHECK(slide::close(quat(values["q"]), expected, 1e-12));
-      CHECK(slide::close(hg::json::to_mat4(values["M_q"]), slide::to_matrix_unit(expected),
-                         1e-12));
+      CHECK(slide::test::close(quat(values["q"]), expected, 1e-12));
+      CHECK(slide::test::close(hg::json::to_mat4(values["M_q"]),
+                               slide::to_matrix_unit(expected), 1e-12));
     }
 }
 
@@ -68,7 +68,7 @@ TEST_CASE("12_slerp: keys more than 90 degrees apart take the short path (q1 -> 
       lesson_json("12_slerp", dir, {"--t", "1"})["frames"][0]["values"];
   CHECK(values["cos_phi"].number() < 0);
   CHECK(std::get<bool>(values["short_path"].data));
-  CHECK(slide::close(quat(values["q"]), -quat(values["q1"]), 1e-12));
+  CHECK(slide::test::close(quat(values["q"]), -quat(values["q1"]), 1e-12));
 }
 
 TEST_CASE("12_slerp: antipodal keys (angle + 360) are one orientation: nothing moves") {
@@ -78,10 +78,10 @@ TEST_CASE("12_slerp: antipodal keys (angle + 360) are one orientation: nothing m
   const glm::dmat4 M0 = slide::to_matrix_unit(key(1, 2, 3, 40));
   for (size_t k = 0; k < 5; ++k) {
     const hg::json::Value& frame = doc["frames"][k];
-    CHECK(slide::close(quat(frame["values"]["q1"]), -quat(frame["values"]["q0"]), 1e-12));
-    CHECK(slide::close(hg::json::to_mat4(frame["values"]["M_q"]), M0, 1e-12));
-    CHECK(slide::close(model_of(frame, "airplane"), M0, 1e-12));
-    CHECK(slide::close(hg::json::to_mat4(frame["values"]["M_naive"]), M0, 1e-12));
+    CHECK(slide::test::close(quat(frame["values"]["q1"]), -quat(frame["values"]["q0"]), 1e-12));
+    CHECK(slide::test::close(hg::json::to_mat4(frame["values"]["M_q"]), M0, 1e-12));
+    CHECK(slide::test::close(model_of(frame, "airplane"), M0, 1e-12));
+    CHECK(slide::test::close(hg::json::to_mat4(frame["values"]["M_naive"]), M0, 1e-12));
   }
 }
 
@@ -90,7 +90,7 @@ TEST_CASE("12_slerp: equal keys give the key itself, no division by sin 0") {
   const hg::json::Value values = lesson_json(
       "12_slerp", dir,
       {"--from", "0,0,1,70", "--to", "0,0,1,70", "--t", "0.3"})["frames"][0]["values"];
-  CHECK(slide::close(quat(values["q"]), key(0, 0, 1, 70), 1e-12));
+  CHECK(slide::test::close(quat(values["q"]), key(0, 0, 1, 70), 1e-12));
 }
 
 TEST_CASE("12_slerp: keys 180 degrees apart: slerp turns by 90 at t = 0.5, the mix is flat") {
@@ -98,9 +98,9 @@ TEST_CASE("12_slerp: keys 180 degrees apart: slerp turns by 90 at t = 0.5, the m
   const hg::json::Value values = lesson_json(
       "12_slerp", dir, {"--from", "0,1,0,0", "--to", "0,1,0,180"})["frames"][0]["values"];
   // Expected: Ry(90°), the halfway rotation; (I + Ry(180°))/2 = diag(0, 1, 0, 1).
-  CHECK(
-      slide::close(hg::json::to_mat4(values["M_q"]), slide::Ry(glm::half_pi<double>()), 1e-12));
-  CHECK(slide::close(
+  CHECK(slide::test::close(hg::json::to_mat4(values["M_q"]), slide::Ry(glm::half_pi<double>()),
+                           1e-12));
+  CHECK(slide::test::close(
       hg::json::to_mat4(values["M_naive"]),
       slide::from_rows({{{0, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 1}}}), 1e-12));
 }
@@ -113,14 +113,14 @@ TEST_CASE("12_slerp: M_naive is (1-t)M0 + tM1 for --naive matrix, E(mixed h, p, 
   TempDir dir;
   std::vector<std::string> args = keys;
   const hg::json::Value matrix = lesson_json("12_slerp", dir, args)["frames"][0];
-  CHECK(
-      slide::close(hg::json::to_mat4(matrix["values"]["M_naive"]), 0.7 * M0 + 0.3 * M1, 1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(matrix["values"]["M_naive"]), 0.7 * M0 + 0.3 * M1,
+                           1e-12));
   args.insert(args.end(), {"--naive", "euler"});
   const hg::json::Value euler = lesson_json("12_slerp", dir, args)["frames"][0];
   const slide::Euler a = slide::extract_euler(M0), b = slide::extract_euler(M1);
   const glm::dmat4 E =
       slide::E(0.7 * a.h + 0.3 * b.h, 0.7 * a.p + 0.3 * b.p, 0.7 * a.r + 0.3 * b.r);
-  CHECK(slide::close(hg::json::to_mat4(euler["values"]["M_naive"]), E, 1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(euler["values"]["M_naive"]), E, 1e-12));
   // The slerp side is the same in both.
   CHECK(hg::json::to_mat4(euler["values"]["M_q"]) ==
         hg::json::to_mat4(matrix["values"]["M_q"]));
@@ -130,22 +130,23 @@ TEST_CASE("12_slerp: the airplanes are drawn with M(q) and M_naive, the keys at 
   TempDir dir;
   const hg::json::Value frame = lesson_json("12_slerp", dir, {"--t", "0.4"})["frames"][0];
   const hg::json::Value& values = frame["values"];
-  CHECK(slide::close(model_of(frame, "airplane"), hg::json::to_mat4(values["M_q"]), 1e-12));
-  CHECK(slide::close(model_of(frame, "airplane (naive)"), hg::json::to_mat4(values["M_naive"]),
-                     1e-12));
+  CHECK(
+      slide::test::close(model_of(frame, "airplane"), hg::json::to_mat4(values["M_q"]), 1e-12));
+  CHECK(slide::test::close(model_of(frame, "airplane (naive)"),
+                           hg::json::to_mat4(values["M_naive"]), 1e-12));
   // A small ghost of key i, turned by M(q_i), sits where its nose points: M(q_i)(0, 0, −1.2).
   for (const char* name : {"q0", "q1"}) {
     const glm::dmat4 M_i = slide::to_matrix_unit(quat(values[name]));
     const glm::dvec3 tip = slide::transform_point(M_i, {0, 0, -1.2});
     const glm::dmat4 expected = slide::T(tip) * M_i * slide::S(0.3, 0.3, 0.3);
-    CHECK(slide::close(model_of(frame, std::string("key ") + name), expected, 1e-12));
-    CHECK(slide::close(model_of(frame, std::string("key ") + name + " (naive)"), expected,
-                       1e-12));
+    CHECK(slide::test::close(model_of(frame, std::string("key ") + name), expected, 1e-12));
+    CHECK(slide::test::close(model_of(frame, std::string("key ") + name + " (naive)"), expected,
+                             1e-12));
   }
   // The red dot is at the nose of the interpolated airplane.
   const glm::dvec3 dot = slide::transform_point(hg::json::to_mat4(values["M_q"]), {0, 0, -1.2});
-  CHECK(slide::close(slide::transform_point(model_of(frame, "nose at t"), {0, 0, 0}), dot,
-                     1e-12));
+  CHECK(slide::test::close(slide::transform_point(model_of(frame, "nose at t"), {0, 0, 0}), dot,
+                           1e-12));
 }
 
 TEST_CASE("12_slerp: the animation runs t from 0 to 1, ignoring --t") {
@@ -154,15 +155,15 @@ TEST_CASE("12_slerp: the animation runs t from 0 to 1, ignoring --t") {
   for (size_t k = 0; k < 5; ++k) {
     const hg::json::Value& values = doc["frames"][k]["values"];
     const double t = double(k) / 4;  // frame k of N = 5 has t = k/(N-1)
-    CHECK(slide::close(quat(values["q"]),
-                       slide::slerp(quat(values["q0"]), quat(values["q1"]), t), 1e-12));
+    CHECK(slide::test::close(quat(values["q"]),
+                             slide::slerp(quat(values["q0"]), quat(values["q1"]), t), 1e-12));
   }
   const hg::json::Value& first = doc["frames"][0]["values"];
   const hg::json::Value& last = doc["frames"][4]["values"];
-  CHECK(slide::close(hg::json::to_mat4(first["M_q"]), slide::to_matrix_unit(quat(first["q0"])),
-                     1e-12));
-  CHECK(slide::close(hg::json::to_mat4(last["M_q"]), slide::to_matrix_unit(quat(last["q1"])),
-                     1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(first["M_q"]),
+                           slide::to_matrix_unit(quat(first["q0"])), 1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(last["M_q"]),
+                           slide::to_matrix_unit(quat(last["q1"])), 1e-12));
 }
 
 TEST_CASE("12_slerp: --keys runs squad through every key, with the slide's control points") {
@@ -183,22 +184,22 @@ TEST_CASE("12_slerp: --keys runs squad through every key, with the slide's contr
     INFO("frame " << k);
     REQUIRE(values["keys"].array().size() == 4);
     for (size_t j = 0; j < 4; ++j) {
-      CHECK(slide::close(quat(values["keys"][j]), q[j], 1e-12));
-      CHECK(slide::close(quat(values["a"][j]), a[j], 1e-12));
+      CHECK(slide::test::close(quat(values["keys"][j]), q[j], 1e-12));
+      CHECK(slide::test::close(quat(values["a"][j]), a[j], 1e-12));
     }
     CHECK(values["segment"].number() == double(i));
-    CHECK(slide::close(quat(values["q0"]), q[i], 1e-12));
-    CHECK(slide::close(quat(values["q1"]), q[i + 1], 1e-12));
-    CHECK(slide::close(quat(values["q"]), slide::squad(q[i], q[i + 1], a[i], a[i + 1], u),
-                       1e-12));
+    CHECK(slide::test::close(quat(values["q0"]), q[i], 1e-12));
+    CHECK(slide::test::close(quat(values["q1"]), q[i + 1], 1e-12));
+    CHECK(slide::test::close(quat(values["q"]), slide::squad(q[i], q[i + 1], a[i], a[i + 1], u),
+                             1e-12));
     // The right view: slerp on the same segment.
-    CHECK(slide::close(hg::json::to_mat4(values["M_naive"]),
-                       slide::to_matrix_unit(slide::slerp(q[i], q[i + 1], u)), 1e-12));
-    CHECK(slide::close(model_of(doc["frames"][k], "airplane (per segment)"),
-                       hg::json::to_mat4(values["M_naive"]), 1e-12));
+    CHECK(slide::test::close(hg::json::to_mat4(values["M_naive"]),
+                             slide::to_matrix_unit(slide::slerp(q[i], q[i + 1], u)), 1e-12));
+    CHECK(slide::test::close(model_of(doc["frames"][k], "airplane (per segment)"),
+                             hg::json::to_mat4(values["M_naive"]), 1e-12));
     if (k % 4 == 0)  // t = 0, 1/3, 2/3, 1: squad passes through key k/4
-      CHECK(slide::close(hg::json::to_mat4(values["M_q"]), slide::to_matrix_unit(q[k / 4]),
-                         1e-9));
+      CHECK(slide::test::close(hg::json::to_mat4(values["M_q"]),
+                               slide::to_matrix_unit(q[k / 4]), 1e-9));
   }
 }
 

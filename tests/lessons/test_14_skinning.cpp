@@ -89,8 +89,8 @@ TEST_CASE("14_skinning: bones in the JSON are B_i(t) and M_i⁻¹ for --bend and
     CHECK(bones[0]["name"].string() == "upper arm");
     CHECK(bones[1]["name"].string() == "forearm");
     for (size_t i = 0; i < 2; ++i) {
-      CHECK(slide::close(hg::json::to_mat4(bones[i]["B"]), expected[i].B, 1e-12));
-      CHECK(slide::close(hg::json::to_mat4(bones[i]["M_inv"]), expected[i].M_inv, 1e-12));
+      CHECK(slide::test::close(hg::json::to_mat4(bones[i]["B"]), expected[i].B, 1e-12));
+      CHECK(slide::test::close(hg::json::to_mat4(bones[i]["M_inv"]), expected[i].M_inv, 1e-12));
     }
   }
 }
@@ -102,11 +102,11 @@ TEST_CASE("14_skinning: the panel's matrices are B_1 M_1⁻¹ and the mid-elbow 
   const hg::json::Value& values = doc["frames"][0]["values"];
   const std::vector<slide::Bone> bones = slide_bones(70, 40);
   // What the shader gets as u_bones[1]: the slide's concatenation B_1(t) M_1⁻¹.
-  CHECK(slide::close(hg::json::to_mat4(values["B_1_M_1_inv"]), bones[1].B * bones[1].M_inv,
-                     1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(values["B_1_M_1_inv"]),
+                           bones[1].B * bones[1].M_inv, 1e-12));
   // Σ w_i B_i M_i⁻¹ with w = (1/2, 1/2), by the slide's blend_matrix.
-  CHECK(slide::close(hg::json::to_mat4(values["elbow_blend"]),
-                     slide::blend_matrix(bones, {0.5, 0.5}), 1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(values["elbow_blend"]),
+                           slide::blend_matrix(bones, {0.5, 0.5}), 1e-12));
 }
 
 TEST_CASE("14_skinning: each bone arrow lies on its frame's x axis, within the bone") {
@@ -164,12 +164,12 @@ TEST_CASE("14_skinning: the animation runs from the bind pose to --bend and --tw
     const hg::json::Value& values = doc["frames"][k]["values"];
     CHECK(values["bend"].number() == doctest::Approx(120 * t));
     CHECK(values["twist"].number() == doctest::Approx(-60 * t));
-    CHECK(slide::close(hg::json::to_mat4(values["bones"][1]["B"]),
-                       slide_bones(120 * t, -60 * t)[1].B, 1e-12));
+    CHECK(slide::test::close(hg::json::to_mat4(values["bones"][1]["B"]),
+                             slide_bones(120 * t, -60 * t)[1].B, 1e-12));
   }
   // t = 0 is the bind pose: B_i = M_i, so every B_i M_i⁻¹ is the identity.
-  CHECK(slide::close(hg::json::to_mat4(doc["frames"][0]["values"]["B_1_M_1_inv"]),
-                     glm::dmat4(1.0), 1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(doc["frames"][0]["values"]["B_1_M_1_inv"]),
+                           glm::dmat4(1.0), 1e-12));
 }
 
 TEST_CASE("14_skinning: the GPU skin puts the forearm where B_1 M_1⁻¹ moves it") {
@@ -182,7 +182,7 @@ TEST_CASE("14_skinning: the GPU skin puts the forearm where B_1 M_1⁻¹ moves i
   const glm::dvec3 p(x, radius * std::cos(glm::radians(45.0)),
                      radius * std::sin(glm::radians(45.0)));
   const glm::dvec3 u = slide::blend(slide_bones(90, 0), {0.0, 1.0}, p);  // u = B_1 M_1⁻¹ p
-  CHECK(slide::close(u, slide::transform_point(forearm.B * forearm.M_inv, p), 1e-12));
+  CHECK(slide::test::close(u, slide::transform_point(forearm.B * forearm.M_inv, p), 1e-12));
   const glm::vec3 there = colour_at(r.image, pixel(skin, 270, u));
   CHECK_MESSAGE(there.r > there.b + 0.15f,
                 "no orange forearm at u: " << there.r << " " << there.b);

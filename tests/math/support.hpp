@@ -1,6 +1,7 @@
-// What the math tests share: the tolerance of exact identities and random inputs.
+// What the math tests share: the tolerance of exact identities, random inputs, close().
 #pragma once
 
+#include "../support/close.hpp"
 #include "slides.hpp"
 
 #include <numbers>

@@ -1,6 +1,7 @@
 // Checks shared by the lesson tests: run a lesson, read its JSON, reject bad input.
 #pragma once
 
+#include "close.hpp"
 #include "json.hpp"
 #include "run.hpp"
 
@@ -57,14 +58,6 @@ inline int gif_frames(const std::filesystem::path& gif) {
   int count = 0;
   while (in->seek_subimage(count, 0)) ++count;
   return count;
-}
-
-// max |a_ij - b_ij|.
-inline double max_difference(const glm::dmat4& a, const glm::dmat4& b) {
-  double m = 0;
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) m = std::max(m, std::abs(a[j][i] - b[j][i]));
-  return m;
 }
 
 }  // namespace hg::test
