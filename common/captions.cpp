@@ -147,6 +147,14 @@ std::string format_point(const glm::dvec3& p) {
   return "(" + format_entry(p.x) + ", " + format_entry(p.y) + ", " + format_entry(p.z) + ")";
 }
 
+std::string format_degrees(double radians, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  const double steps = std::round(glm::degrees(radians) * scale);
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f°", decimals, steps == 0 ? 0.0 : steps / scale);
+  return text;
+}
+
 void draw_caption(OIIO::ImageBuf& image, const Caption& caption) {
   const int width = image.spec().width, height = image.spec().height;
   Painter paint{image, height / 720.0};

@@ -45,5 +45,8 @@ void draw_caption(OIIO::ImageBuf& image, const Caption& caption);
 std::string format_entry(double value);
 // A point as the panel prints it: "(2.50, 1.50, -1.00)".
 std::string format_point(const glm::dvec3& p);
+// An angle in radians as the notes print it, in degrees: "40.0°" with one decimal, "25°"
+// with none; halves round away from zero, and there is no "-0.0°".
+std::string format_degrees(double radians, int decimals);
 
 }  // namespace hg

@@ -76,14 +76,6 @@ void name_ring(hg::Frame& f, const glm::dmat4& M, double R, glm::dvec3 a, glm::d
   f.label(best * (1 + 0.28 / R), text, colour);
 }
 
-// "h = 40.0°" from radians, with no "-0.0°".
-std::string degrees(const char* name, double radians) {
-  const double tenths = std::round(glm::degrees(radians) * 10);
-  char text[48];
-  std::snprintf(text, sizeof text, "%s = %.1f°", name, tenths == 0 ? 0.0 : tenths / 10);
-  return text;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -149,19 +141,20 @@ int main(int argc, char** argv) {
 
     const std::string turning = "  ◀";  // marks the ring the animation turns now
     const bool turning_h = f.animated && f.t <= 0.5, turning_r = f.animated && f.t > 0.5;
-    f.note(f.tr({"outer ring (z): ", "külső gyűrű (z): "}) + degrees("r", r_now) +
-           (turning_r ? turning : ""), hg::color::z);
-    f.note(f.tr({"middle ring (x): ", "középső gyűrű (x): "}) + degrees("p", p_now),
-           hg::color::x);
-    f.note(f.tr({"inner ring (y): ", "belső gyűrű (y): "}) + degrees("h", h_now) +
-           (turning_h ? turning : ""), hg::color::y);
+    f.note(f.tr({"outer ring (z): ", "külső gyűrű (z): "}) + "r = " +
+           hg::format_degrees(r_now, 1) + (turning_r ? turning : ""), hg::color::z);
+    f.note(f.tr({"middle ring (x): ", "középső gyűrű (x): "}) + "p = " +
+           hg::format_degrees(p_now, 1), hg::color::x);
+    f.note(f.tr({"inner ring (y): ", "belső gyűrű (y): "}) + "h = " +
+           hg::format_degrees(h_now, 1) + (turning_h ? turning : ""), hg::color::y);
     f.note("");
     f.matrix("E", {"E(h, p, r) =", "E(h, p, r) ="}, E);
     f.value("extracted", hg::json::Array{glm::degrees(found.h), glm::degrees(found.p),
                                          glm::degrees(found.r)});
     f.value("gimbal_lock", found.gimbal_lock);
     f.note(f.tr({"extracted from E:", "E-ből kinyerve:"}));
-    f.note(degrees("h", found.h) + "  " + degrees("p", found.p) + "  " + degrees("r", found.r));
+    f.note("h = " + hg::format_degrees(found.h, 1) + "  p = " + hg::format_degrees(found.p, 1) +
+           "  r = " + hg::format_degrees(found.r, 1));
     if (found.gimbal_lock) {
       const int sin_p = found.p > 0 ? 1 : -1;
       // POI slide: E(h, ±π/2, r) = Rz(r ± h) Rx(±π/2), only r ± h is left (errata 7, 8)

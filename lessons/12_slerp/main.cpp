@@ -75,9 +75,6 @@ std::string quat_text(const Quat& q) {  // [x, y, z, w], as in the JSON
   return "[" + hg::format_entry(q.v.x) + ", " + hg::format_entry(q.v.y) + ", " +
          hg::format_entry(q.v.z) + ", " + hg::format_entry(q.w) + "]";
 }
-std::string degrees(double radians) {  // "25°"
-  return std::to_string(std::lround(glm::degrees(radians))) + "°";
-}
 std::string sub(size_t i) {  // ₀, ₁, ...
   const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
   return i < 10 ? digits[i] : std::to_string(i);
@@ -155,8 +152,8 @@ int main(int argc, char** argv) {
                hg::color::accent);
       if (naive == "euler")  // the angles that were mixed
         for (const auto& [i, e] : {std::pair{0, a}, std::pair{1, b}})
-          f.note("(h,p,r)" + sub(i) + " = (" + degrees(e.h) + ", " + degrees(e.p) + ", " +
-                 degrees(e.r) + ")");
+          f.note("(h,p,r)" + sub(i) + " = (" + hg::format_degrees(e.h, 0) + ", " +
+                 hg::format_degrees(e.p, 0) + ", " + hg::format_degrees(e.r, 0) + ")");
     } else {
       q = slide::align_signs(*keys);  // q_i·q_i+1 ≥ 0: squad's short way
       std::vector<Quat> a;  // the control points a_i; at the ends the key itself
