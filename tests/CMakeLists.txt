@@ -3,7 +3,7 @@ add_subdirectory(math)
 
 # Helper pieces: parsing, captions, atomic output, JSON, readback orientation (needs GL).
 add_executable(unit_tests unit/main.cpp unit/test_captions.cpp unit/test_cli.cpp unit/test_json.cpp
-  unit/test_output.cpp unit/test_readback.cpp unit/test_soak.cpp)
+  unit/test_output.cpp unit/test_readback.cpp unit/test_soak.cpp unit/test_uploads.cpp)
 target_link_libraries(unit_tests PRIVATE homogen_common doctest::doctest homogen_warnings)
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS "unit;gl")
