@@ -25,28 +25,10 @@ std::vector<std::string> lessons() {
 }  // namespace
 
 TEST_CASE("contract: bad common options exit 2 with one line and touch no file") {
-  const std::vector<std::vector<std::string>> cases = {{"--bogus"},
-                                                       {"--size", "100"},
-                                                       {"--size", "10x10"},
-                                                       {"--size", "1,5x9"},
-                                                       {"--samples", "-1"},
-                                                       {"--samples", "65"},
-                                                       {"--samples", "12abc"},
-                                                       {"--frames", "0"},
-                                                       {"--frames", "nan"},
-                                                       {"--fps", "inf"},
-                                                       {"--fps", "0"},
-                                                       {"--lang", "de"},
-                                                       {"--backend", "vulkan"},
-                                                       {"--backend", "osmesa", "--device", "0"},
-                                                       {"--device", "-1"},
-                                                       {"--out", "picture.jpg"},
-                                                       {"--out", ""},
-                                                       {"--json", ""},
-                                                       {"--json", "--plain"},
-                                                       {"--lang", "en\nhu"},
-                                                       {"--fps", "1e-400"},
-                                                       {"positional"}};
+  // A few as programs (the whole list is checked in-process in tests/unit/test_cli.cpp):
+  // the exit code, the one line on stderr, the untouched folder.
+  const std::vector<std::vector<std::string>> cases = {
+      {"--bogus"}, {"--size", "10x10"}, {"--lang", "en\nhu"}, {"--json", "--plain"}};
   for (const std::string& name : lessons())
     for (const auto& args : cases) check_rejected(name, args, 2);
 }

@@ -114,3 +114,44 @@ TEST_CASE("cli: --out must name a .png") {
   const char* argv[] = {"00_test", "--out", "picture.jpg"};
   CHECK_THROWS_AS(cli.parse(3, argv), hg::UsageError);
 }
+
+TEST_CASE("cli: every bad common option is a one-line UsageError naming the option") {
+  // The whole list, in-process: the parser is common to every lesson. The lessons'
+  // contract test runs a few of them as programs (exit code, stderr, files).
+  const std::vector<std::vector<const char*>> cases = {{"--bogus"},
+                                                       {"--size", "100"},
+                                                       {"--size", "10x10"},
+                                                       {"--size", "1,5x9"},
+                                                       {"--samples", "-1"},
+                                                       {"--samples", "65"},
+                                                       {"--samples", "12abc"},
+                                                       {"--frames", "0"},
+                                                       {"--frames", "nan"},
+                                                       {"--fps", "inf"},
+                                                       {"--fps", "0"},
+                                                       {"--fps", "1e-400"},
+                                                       {"--lang", "de"},
+                                                       {"--lang", "en\nhu"},
+                                                       {"--backend", "vulkan"},
+                                                       {"--backend", "osmesa", "--device", "0"},
+                                                       {"--device", "-1"},
+                                                       {"--out", "picture.jpg"},
+                                                       {"--out", ""},
+                                                       {"--json", ""},
+                                                       {"--json", "--plain"},
+                                                       {"positional"}};
+  for (const auto& args : cases) {
+    std::vector<const char*> argv = {"00_test"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    INFO(args[0] << (args.size() > 1 ? std::string(" ") + args[1] : ""));
+    hg::CommandLine cli("00_test", "test");
+    try {
+      cli.parse(int(argv.size()), argv.data());
+      FAIL("accepted");
+    } catch (const hg::UsageError& e) {
+      const std::string what = e.what();
+      CHECK(what.find('\n') == std::string::npos);
+      if (std::string(args[0]) != "positional") CHECK(what.find(args[0]) != std::string::npos);
+    }
+  }
+}
