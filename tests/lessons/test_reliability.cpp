@@ -236,5 +236,10 @@ TEST_CASE("reliability: 400 frames keep resident memory flat") {
   }
   INFO("peak resident memory: " << peak[0] << " kB for 40 frames, " << peak[1]
                                 << " kB for 400");
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer holds freed memory in quarantine (256 MB): peaks grow by design.
+  MESSAGE("peak memory not compared under AddressSanitizer");
+  return;
+#endif
   CHECK(peak[1] < peak[0] + 16 * 1024);  // 16 MB: far less than 360 frames of anything
 }
