@@ -82,9 +82,11 @@ int main(int argc, char** argv) {
   }
   // result.error only says that some pixel passed failthresh; the verdict is below.
   const IBA::CompareResults result = IBA::compare(got, expected, max_threshold, 0.0f);
+  // As Magnum's CompareImage: where the worst pixel is, and how many are over the limit.
   std::cout << name << " on " << backend << ": max " << result.maxerror << " (limit "
-            << max_threshold << "), mean " << result.meanerror << " (limit " << mean_threshold
-            << ")\n";
+            << max_threshold << ") at pixel (" << result.maxx << ", " << result.maxy
+            << ") channel " << result.maxc << ", " << result.nfail << " pixel(s) over it, mean "
+            << result.meanerror << " (limit " << mean_threshold << ")\n";
   if (result.maxerror <= max_threshold && result.meanerror <= mean_threshold) return 0;
   const fs::path diff = work_dir / (name + "." + backend + ".diff.png");
   OIIO::ImageBuf difference = IBA::absdiff(got, expected);

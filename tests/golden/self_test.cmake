@@ -12,9 +12,13 @@ endif()
 
 file(COPY_FILE ${WRONG} ${WORK}/goldens/sample.png)
 execute_process(COMMAND ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
-                RESULT_VARIABLE wrong OUTPUT_QUIET ERROR_VARIABLE said)
+                RESULT_VARIABLE wrong OUTPUT_VARIABLE measured ERROR_VARIABLE said)
 if(NOT wrong EQUAL 1)
   message(FATAL_ERROR "a wrong golden should fail (exit 1), got ${wrong}: ${said}")
+endif()
+if(NOT measured MATCHES "at pixel \\([0-9]+, [0-9]+\\) channel [0-9], [1-9][0-9]* pixel")
+  message(FATAL_ERROR "a failed golden check should name the worst pixel and count the "
+                      "pixels over the limit: ${measured}")
 endif()
 foreach(image sample.egl-device.png sample.egl-device.diff.png)
   if(NOT EXISTS ${WORK}/${image})
