@@ -16,8 +16,8 @@
 //     No function returns NaN silently.
 #pragma once
 
-#include <glm/glm.hpp>                 // dvec3, dvec4, dmat3, dmat4
-#include <glm/gtc/quaternion.hpp>      // glm::dquat, only for to_glm / from_glm
+#include <glm/glm.hpp>             // dvec3, dvec4, dmat3, dmat4
+#include <glm/gtc/quaternion.hpp>  // glm::dquat, only for to_glm / from_glm
 
 #include <array>
 #include <string>
@@ -38,7 +38,7 @@ using Rows3 = std::array<std::array<double, 3>, 3>;
 // Tolerances used by the checks below (all relative to entries of size ~1).
 inline constexpr double singular_tol = 1e-12;  // |det| ≤ this · Π‖row_i‖: singular
 inline constexpr double rotation_tol = 1e-9;   // |RᵀR − I|, |det R − 1|: still a rotation
-inline constexpr double unit_tol     = 1e-9;   // |n(q)² − 1|: still a unit quaternion
+inline constexpr double unit_tol = 1e-9;       // |n(q)² − 1|: still a unit quaternion
 
 // ---------------------------------------------------------------------------------------
 // Rows and entries
@@ -54,8 +54,12 @@ mat4 from_rows(const Rows4& rows);
 mat3 from_rows3(const Rows3& rows);  // the 3×3 form (a separate name: {{...}} is ambiguous)
 
 // Slide entry m_ij (row i, column j), i.e. GLM's M[j][i].
-inline double at(const mat4& M, int i, int j) { return M[j][i]; }
-inline double at(const mat3& M, int i, int j) { return M[j][i]; }
+inline double at(const mat4& M, int i, int j) {
+  return M[j][i];
+}
+inline double at(const mat3& M, int i, int j) {
+  return M[j][i];
+}
 
 // The rows of M, m_ij = rows(M)[i][j] (for JSON output and printing).
 Rows4 rows(const mat4& M);
@@ -79,8 +83,12 @@ double det4(const mat4& M);
 
 // (x, y, z) → (x, y, z, 1), a point; (x, y, z) → (x, y, z, 0), a direction
 // ("w = 0: a point at infinity").
-inline vec4 point(const vec3& p) { return vec4(p, 1.0); }
-inline vec4 direction(const vec3& v) { return vec4(v, 0.0); }
+inline vec4 point(const vec3& p) {
+  return vec4(p, 1.0);
+}
+inline vec4 direction(const vec3& v) {
+  return vec4(v, 0.0);
+}
 
 // Homogén osztás (homogeneous divide): (x, y, z, w) → (x/w, y/w, z/w, 1).
 // Throws std::domain_error when w = 0 (a point at infinity has no Cartesian form).
@@ -99,7 +107,9 @@ vec3 transform_direction(const mat4& M, const vec3& v);
 //        ( 0 0 1 t_z )
 //        ( 0 0 0 1   )
 mat4 T(const vec3& t);
-inline mat4 T(double t_x, double t_y, double t_z) { return T(vec3(t_x, t_y, t_z)); }
+inline mat4 T(double t_x, double t_y, double t_z) {
+  return T(vec3(t_x, t_y, t_z));
+}
 
 // ---------------------------------------------------------------------------------------
 // Forgatás (rotation), angle φ counter-clockwise by the right-hand rule
@@ -131,7 +141,9 @@ mat4 rotate_about_point(const vec3& p, double phi);
 // the lessons show what that does to normals. A reflection ("tükröző mátrix") needs an
 // ODD number of negative factors (erratum 1); two negatives are a rotation by π.
 mat4 S(const vec3& s);
-inline mat4 S(double s_x, double s_y, double s_z) { return S(vec3(s_x, s_y, s_z)); }
+inline mat4 S(double s_x, double s_y, double s_z) {
+  return S(vec3(s_x, s_y, s_z));
+}
 
 // Uniform scaling by s through w:
 //   S_w(s) = ( 1 0 0 0   )
@@ -157,8 +169,10 @@ mat4 scale_along(const vec3& u, double k);
 // ---------------------------------------------------------------------------------------
 
 enum class Axis { x, y, z };
-inline int index(Axis a) { return static_cast<int>(a); }  // x → 0, y → 1, z → 2
-char name(Axis a);                                           // x → 'x', ...
+inline int index(Axis a) {
+  return static_cast<int>(a);
+}  // x → 0, y → 1, z → 2
+char name(Axis a);  // x → 'x', ...
 
 // H_ij(s): i = the coordinate changed, j = the coordinate it depends on; s at row i,
 // column j. The slide's example:
@@ -168,12 +182,24 @@ char name(Axis a);                                           // x → 'x', ...
 //             ( 0 0 0 1 )
 // Throws std::invalid_argument if i = j.
 mat4 H(Axis i, Axis j, double s);
-inline mat4 H_xy(double s) { return H(Axis::x, Axis::y, s); }
-inline mat4 H_xz(double s) { return H(Axis::x, Axis::z, s); }
-inline mat4 H_yx(double s) { return H(Axis::y, Axis::x, s); }
-inline mat4 H_yz(double s) { return H(Axis::y, Axis::z, s); }
-inline mat4 H_zx(double s) { return H(Axis::z, Axis::x, s); }
-inline mat4 H_zy(double s) { return H(Axis::z, Axis::y, s); }
+inline mat4 H_xy(double s) {
+  return H(Axis::x, Axis::y, s);
+}
+inline mat4 H_xz(double s) {
+  return H(Axis::x, Axis::z, s);
+}
+inline mat4 H_yx(double s) {
+  return H(Axis::y, Axis::x, s);
+}
+inline mat4 H_yz(double s) {
+  return H(Axis::y, Axis::z, s);
+}
+inline mat4 H_zx(double s) {
+  return H(Axis::z, Axis::x, s);
+}
+inline mat4 H_zy(double s) {
+  return H(Axis::z, Axis::y, s);
+}
 
 // Two coordinates sheared by the third, k:
 //   H'_ij(s, t) = H_ik(s) H_jk(t)
@@ -218,8 +244,10 @@ mat4 adjoint(const mat4& A);
 // Throws std::domain_error "inverse_adjoint: matrix is singular (det = ...)" when
 // |det| ≤ singular_tol · Π‖row_i‖ (the Hadamard bound, so the test is scale-free).
 mat4 inverse_adjoint(const mat4& M);
-mat3 inverse(const mat3& A);                      // the same method, 3×3
-inline mat4 inverse(const mat4& M) { return inverse_adjoint(M); }
+mat3 inverse(const mat3& A);  // the same method, 3×3
+inline mat4 inverse(const mat4& M) {
+  return inverse_adjoint(M);
+}
 
 // Normal matrix N = (M⁻¹)ᵀ, built from the upper-left 3×3 of M only (a 4×4 (M⁻¹)ᵀ
 // applied to (n, 0) leaves a stray w). N n stays perpendicular to every transformed
@@ -309,7 +337,7 @@ double fov(double w, double d);
 
 // The planes of a frustum at the near plane (x and y values).
 struct Frustum {
-    double l, r, b, t;
+  double l, r, b, t;
 };
 
 // Symmetric frustum from a vertical field of view (radians), aspect = width/height and
@@ -341,8 +369,8 @@ Frustum stereo_frustum(double fovy, double aspect, double N, double convergence_
 // Throws std::domain_error unless w > 0 and h > 0.
 mat4 viewport(double x, double y, double w, double h, double n_d = 0.0, double f_d = 1.0);
 double depth_range(double z_ndc, double n_d = 0.0, double f_d = 1.0);
-vec3 ndc_to_window(const vec3& ndc, double x, double y, double w, double h,
-                   double n_d = 0.0, double f_d = 1.0);
+vec3 ndc_to_window(const vec3& ndc, double x, double y, double w, double h, double n_d = 0.0,
+                   double f_d = 1.0);
 
 // ---------------------------------------------------------------------------------------
 // Euler-transzformáció (Euler transform): head h, pitch p, roll r
@@ -368,8 +396,8 @@ mat4 E_inverse(double h, double p, double r);
 mat4 E_gimbal_lock(double h, double r, int sin_p);
 
 struct Euler {
-    double h, p, r;    // head, pitch, roll, radians; p ∈ [−π/2, π/2], h, r ∈ [−π, π]
-    bool gimbal_lock;  // true when cos p ≈ 0 and h was set to 0
+  double h, p, r;    // head, pitch, roll, radians; p ∈ [−π/2, π/2], h, r ∈ [−π, π]
+  bool gimbal_lock;  // true when cos p ≈ 0 and h was set to 0
 };
 
 // Paraméterek kinyerése (extracting h, p, r from F = E(h, p, r)), errata 6–9:
@@ -416,7 +444,7 @@ mat4 rotation_without_shear(const mat4& M);
 // ---------------------------------------------------------------------------------------
 
 struct Basis {
-    vec3 r, s, t;  // orthonormal and right-handed: t = r × s
+  vec3 r, s, t;  // orthonormal and right-handed: t = r × s
 };
 
 // The slide's stable basis: r normalised; s̄ = r with its smallest-|.| component set to
@@ -447,22 +475,24 @@ mat4 R_goldman(const vec3& r, double phi);
 // real part w LAST, as on the slides and in the lessons' JSON [x, y, z, w]. Build one as
 // Quat{vec3(x, y, z), w}; never as four bare numbers.
 struct Quat {
-    vec3 v;    // q_v = (q_x, q_y, q_z), the imaginary part
-    double w;  // q_w, the real part
+  vec3 v;    // q_v = (q_x, q_y, q_z), the imaginary part
+  double w;  // q_w, the real part
 };
 
-inline Quat identity_quat() { return {vec3(0.0), 1.0}; }  // "Egység": î = (0, 1)
+inline Quat identity_quat() {
+  return {vec3(0.0), 1.0};
+}  // "Egység": î = (0, 1)
 
 // q̂ r̂ = (q_v × r_v + r_w q_v + q_w r_v,  q_w r_w − q_v · r_v)   (not commutative)
 Quat operator*(const Quat& q, const Quat& r);
-Quat operator+(const Quat& q, const Quat& r);   // (q_v + r_v, q_w + r_w)
+Quat operator+(const Quat& q, const Quat& r);  // (q_v + r_v, q_w + r_w)
 Quat operator-(const Quat& q, const Quat& r);
-Quat operator-(const Quat& q);                  // −q̂: the same rotation (erratum 12)
+Quat operator-(const Quat& q);  // −q̂: the same rotation (erratum 12)
 Quat operator*(double s, const Quat& q);
 Quat operator*(const Quat& q, double s);
 
-Quat conj(const Quat& q);                  // q̂* = (−q_v, q_w)
-double n(const Quat& q);                   // n(q̂) = √(q̂ q̂*) = √(q_v·q_v + q_w²), the norm
+Quat conj(const Quat& q);  // q̂* = (−q_v, q_w)
+double n(const Quat& q);   // n(q̂) = √(q̂ q̂*) = √(q_v·q_v + q_w²), the norm
 double dot(const Quat& q, const Quat& r);  // q_x r_x + q_y r_y + q_z r_z + q_w r_w
 
 // q̂⁻¹ = q̂* / n(q̂)². Throws std::domain_error for q̂ = 0.
@@ -498,7 +528,9 @@ Quat pow_q(const Quat& q, double t);
 vec3 rotate(const Quat& q, const vec3& p);
 
 // First q̂, then r̂: r̂ (q̂ p̂ q̂*) r̂* = (r̂ q̂) p̂ (r̂ q̂)*, so the composition is c = r̂ q̂.
-inline Quat compose(const Quat& r, const Quat& q) { return r * q; }
+inline Quat compose(const Quat& r, const Quat& q) {
+  return r * q;
+}
 
 // Quaternion → matrix, any q̂ ≠ 0, s = 2/n(q̂)² (erratum 13: the slide prints 2/n(q̂)):
 //   M^q = ( 1 − s(q_y² + q_z²)  s(q_x q_y − q_w q_z)  s(q_x q_z + q_w q_y)  0 )
@@ -565,8 +597,7 @@ Quat squad_control(const Quat& q_prev, const Quat& q_i, const Quat& q_next);
 // inside would tear the curve between segments. Align the keys once beforehand
 // (align_signs) and build â_i with squad_control. Passes through q̂_i at t = 0 and
 // q̂_{i+1} at t = 1.
-Quat squad(const Quat& q_i, const Quat& q_ip1, const Quat& a_i, const Quat& a_ip1,
-           double t);
+Quat squad(const Quat& q_i, const Quat& q_ip1, const Quat& a_i, const Quat& a_ip1, double t);
 
 // The unit quaternion turning direction s into direction t (both normalised first):
 //   e = s·t = cos 2φ (erratum 18: the slide prints a·t),
@@ -595,8 +626,8 @@ Quat from_glm(const glm::dquat& q);
 // ---------------------------------------------------------------------------------------
 
 struct Bone {
-    mat4 B;      // B_i(t): the bone's world transform in the current frame
-    mat4 M_inv;  // M_i⁻¹: from model space into the bone's own space (bind pose inverse)
+  mat4 B;      // B_i(t): the bone's world transform in the current frame
+  mat4 M_inv;  // M_i⁻¹: from model space into the bone's own space (bind pose inverse)
 };
 
 // u(t) = Σ_i w_i B_i(t) M_i⁻¹ p,   Σ w_i = 1, w_i ≥ 0.

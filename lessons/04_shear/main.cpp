@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
                      .title = {"Shear", "Nyírás"},
                      .formula = {formula, formula},
                      .summary = "a deck of cards sheared by H_ij(s): i slides by s·j"});
-  lesson.option("--shear", "IJ of H_ij(s): coordinate i changes by s times coordinate j",
-                shear, {"xy", "xz", "yx", "yz", "zx", "zy"});
+  lesson.option("--shear", "IJ of H_ij(s): coordinate i changes by s times coordinate j", shear,
+                {"xy", "xz", "yx", "yz", "zx", "zy"});
   lesson.option("--s", "S", "shear factor s", s, {-3, 3});
   lesson.option("--t", "T",
                 "second factor t; t ≠ 0 also shears the third coordinate m by t·j: "
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     const std::string ij = std::string(1, I) + J, mj = std::string(1, M) + J;
     const std::string im = std::string(1, I) + M;
 
-    const double s_now = f.t * s, t_now = f.t * t;  // the animation runs s, t from 0
+    const double s_now = f.t * s, t_now = f.t * t;            // the animation runs s, t from 0
     const glm::dmat4 H = two ? slide::H2(i, m, s_now, t_now)  // POI slide: H'_im = H_ij H_mj
                              : slide::H(i, j, s_now);         // POI slide: H_ij(s)
     const glm::dmat4 H_inv = two ? slide::H2(i, m, -s_now, -t_now)  // slide: H_ij(−s)
@@ -124,7 +124,8 @@ int main(int argc, char** argv) {
                                                   : face + 0.75 * out + 0.15 * right;
     };
     const glm::dvec3 top_right = glm::dot(shift, right) < -0.5 * glm::length(shift)
-                                     ? top : top + shift;  // the arrow end further right
+                                     ? top
+                                     : top + shift;  // the arrow end further right
     std::string kept = std::string(1, J) + " = 0:  " + I + "′ = " + I;
     if (two) kept += std::string(",  ") + M + "′ = " + M;
     f.label(beyond(bottom, -e_j, 1.0), kept, hg::color::muted);
@@ -133,12 +134,14 @@ int main(int argc, char** argv) {
     f.label(beyond(top_right, e_j, -0.6), moved, hg::color::accent);
 
     if (two)
-      f.matrix("H", {"H′_" + im + "(s, t) = H_" + ij + "(s) H_" + mj + "(t) =",
-                     "H′_" + im + "(s, t) = H_" + ij + "(s) H_" + mj + "(t) ="}, H);
+      f.matrix("H",
+               {"H′_" + im + "(s, t) = H_" + ij + "(s) H_" + mj + "(t) =",
+                "H′_" + im + "(s, t) = H_" + ij + "(s) H_" + mj + "(t) ="},
+               H);
     else
       f.matrix("H", {"H_" + ij + "(s) =", "H_" + ij + "(s) ="}, H);
-    const std::string inverse = two ? "H′(s, t)⁻¹ = H′(−s, −t) ="
-                                    : "H_" + ij + "(s)⁻¹ = H_" + ij + "(−s) =";
+    const std::string inverse =
+        two ? "H′(s, t)⁻¹ = H′(−s, −t) =" : "H_" + ij + "(s)⁻¹ = H_" + ij + "(−s) =";
     f.matrix("H_inv", {inverse, inverse}, H_inv);
     for (const slide::Axis a : {slide::Axis::x, slide::Axis::y, slide::Axis::z}) {
       const char A = slide::name(a);

@@ -71,28 +71,29 @@ std::vector<glm::vec3> volume_edges(const glm::dmat4& to_world) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mode = "both";                // which projections are shown
-  double fovy = 45;                         // vertical field of view φ, degrees
-  double N = 1;                             // near plane distance (n = −N), scene units
-  double F = 16;                            // far plane distance (f = −F), scene units
+  std::string mode = "both";                   // which projections are shown
+  double fovy = 45;                            // vertical field of view φ, degrees
+  double N = 1;                                // near plane distance (n = −N), scene units
+  double F = 16;                               // far plane distance (f = −F), scene units
   std::optional<std::vector<double>> frustum;  // l,r,b,t at the near plane; none: from fovy
-  double separation = 1.2;                  // stereo: distance between the eyes, scene units
-  double convergence = 9.8;                 // stereo: distance of the shared screen
+  double separation = 1.2;                     // stereo: distance between the eyes, scene units
+  double convergence = 9.8;                    // stereo: distance of the shared screen
 
-  hg::Lesson lesson({.id = "07_projection",
-                     .title = {"Orthographic and perspective",
-                               "Ortogonális és perspektív vetítés"},
-                     .formula = {"P_o = S(s)T(t): box → [−1,1]³     "
-                                 "P_p: frustum → [−1,1]³, then ÷ w",
-                                 "P_o = S(s)T(t): téglatest → [−1,1]³     "
-                                 "P_p: csonka gúla → [−1,1]³, majd ÷ w"},
-                     .summary = "the view volumes of P_o and P_p, from outside and through"});
+  hg::Lesson lesson(
+      {.id = "07_projection",
+       .title = {"Orthographic and perspective", "Ortogonális és perspektív vetítés"},
+       .formula = {"P_o = S(s)T(t): box → [−1,1]³     "
+                   "P_p: frustum → [−1,1]³, then ÷ w",
+                   "P_o = S(s)T(t): téglatest → [−1,1]³     "
+                   "P_p: csonka gúla → [−1,1]³, majd ÷ w"},
+       .summary = "the view volumes of P_o and P_p, from outside and through"});
   lesson.option("--mode", "ortho, perspective, both side by side, or a stereo pair", mode,
                 {"ortho", "perspective", "both", "stereo"});
   lesson.option("--fovy", "DEG", "vertical field of view φ", fovy, {1, 179});
   lesson.option("--near", "N", "near plane distance N > 0 (n = −N)", N, {0.01, 50});
   lesson.option("--far", "F", "far plane distance F > N (f = −F)", F, {0.02, 100});
-  lesson.option("--frustum", "L,R,B,T", "asymmetric frustum at the near plane, each in "
+  lesson.option("--frustum", "L,R,B,T",
+                "asymmetric frustum at the near plane, each in "
                 "[-50, 50], instead of the symmetric one from --fovy (default off)",
                 [&](std::string_view text) {
                   frustum = hg::parse_list(text, "--frustum", 4, {-50, 50});
@@ -116,15 +117,16 @@ int main(int argc, char** argv) {
     // The camera being projected, above the floor and looking down the rows (−z in eye).
     const glm::dvec3 eye{0, 7, 2}, middle{0, 0.4, -6};
     const glm::dmat4 V = glm::lookAt(eye, middle, {0, 1, 0});  // world → eye
-    const double d = glm::length(middle - eye);  // distance of the scene's middle
-    const double widen = (1 + 2 * f.t) / 3;      // the animation widens the view: 1/3 → 1
-    const double phi = widen * fovy * deg;       // φ of this frame, radians
-    const double aspect = 4.0 / 3.0;             // of the camera's screen, symmetric case
-    const slide::Frustum p = symmetric ? slide::frustum_from_fovy(phi, aspect, N)
-        : slide::Frustum{widen * (*frustum)[0], widen * (*frustum)[1], widen * (*frustum)[2],
-                         widen * (*frustum)[3]};
+    const double d = glm::length(middle - eye);                // distance of the scene's middle
+    const double widen = (1 + 2 * f.t) / 3;  // the animation widens the view: 1/3 → 1
+    const double phi = widen * fovy * deg;   // φ of this frame, radians
+    const double aspect = 4.0 / 3.0;         // of the camera's screen, symmetric case
+    const slide::Frustum p = symmetric
+                                 ? slide::frustum_from_fovy(phi, aspect, N)
+                                 : slide::Frustum{widen * (*frustum)[0], widen * (*frustum)[1],
+                                                  widen * (*frustum)[2], widen * (*frustum)[3]};
 
-    const glm::dmat4 P_p = slide::P_p_gl(p.l, p.r, p.b, p.t, N, F);  // drawn (OpenGL)
+    const glm::dmat4 P_p = slide::P_p_gl(p.l, p.r, p.b, p.t, N, F);       // drawn (OpenGL)
     const glm::dmat4 P_p_slide = slide::P_p(p.l, p.r, p.b, p.t, -N, -F);  // POI slide: P_p
     const glm::dmat4 P_printed = slide::P_p_printed(p.l, p.r, p.b, p.t, -N, -F);
     const double k = d / N;  // the box has the frustum's cross-section at distance d
@@ -140,24 +142,30 @@ int main(int argc, char** argv) {
     };
     std::vector<Volume> volumes;
     if (mode == "ortho" || mode == "both")
-      volumes.push_back({"orthographic", V, P_o, hg::color::accent,
+      volumes.push_back({"orthographic",
+                         V,
+                         P_o,
+                         hg::color::accent,
                          {"orthographic: the box", "ortogonális: téglatest"},
                          {"the camera's view through P_o", "a kamera képe P_o-val"}});
     if (mode == "perspective" || mode == "both")
-      volumes.push_back({"perspective", V, P_p, hg::color::accent,
+      volumes.push_back({"perspective",
+                         V,
+                         P_p,
+                         hg::color::accent,
                          {"perspective: the frustum", "perspektív: csonka gúla"},
                          {"the camera's view through P_p", "a kamera képe P_p-vel"}});
     for (int side : {-1, 1}) {  // left, right
       if (!stereo) break;
       const double offset = side * separation / 2;  // the eye's x in the camera's frame
       const slide::Frustum e = slide::stereo_frustum(phi, aspect, N, convergence, offset);
-      volumes.push_back({side < 0 ? "left eye" : "right eye",
-                         slide::T(-offset, 0, 0) * V,  // POI slide: the eye moved by offset
-                         slide::P_p_gl(e.l, e.r, e.b, e.t, N, F),
-                         side < 0 ? hg::color::x : hg::color::z,
-                         {"stereo: two asymmetric frusta", "sztereó: két aszimmetrikus gúla"},
-                         side < 0 ? hg::Text{"left eye", "bal szem"}
-                                  : hg::Text{"right eye", "jobb szem"}});
+      volumes.push_back(
+          {side < 0 ? "left eye" : "right eye",
+           slide::T(-offset, 0, 0) * V,  // POI slide: the eye moved by offset
+           slide::P_p_gl(e.l, e.r, e.b, e.t, N, F),
+           side < 0 ? hg::color::x : hg::color::z,
+           {"stereo: two asymmetric frusta", "sztereó: két aszimmetrikus gúla"},
+           side < 0 ? hg::Text{"left eye", "bal szem"} : hg::Text{"right eye", "jobb szem"}});
     }
 
     // Layout: views from outside on top, the cameras' own views below, under the title.
@@ -187,8 +195,8 @@ int main(int argc, char** argv) {
       framing.insert(framing.end(), {eye + 1.2, eye - 1.2});
     }
     const glm::dmat4 V_inv = slide::rigid_inverse(V);  // eye → world
-    const glm::dvec3 from = stereo ? slide::transform_direction(V_inv, {0, 1, 0})
-                                   : glm::dvec3(1, 0.6, 0.45);
+    const glm::dvec3 from =
+        stereo ? slide::transform_direction(V_inv, {0, 1, 0}) : glm::dvec3(1, 0.6, 0.45);
     const glm::dvec3 image_up = stereo ? glm::dvec3(-1, 0, 0) : glm::dvec3(0, 1, 0);
     const size_t outside_cells = mode == "both" ? 2 : 1;
     for (size_t i = 0; i < volumes.size(); ++i) {
@@ -217,10 +225,9 @@ int main(int argc, char** argv) {
       if (stereo && first) {  // the screen both eyes share, at distance D
         const double h = convergence * std::tan(phi / 2), a = aspect * h;
         std::vector<glm::vec3> screen;
-        for (glm::dvec2 c : {glm::dvec2(-a, -h), {a, -h}, {a, -h}, {a, h}, {a, h}, {-a, h},
-                             {-a, h}, {-a, -h}})
-          screen.push_back(glm::vec3(slide::transform_point(V_inv,
-                                                            {c.x, c.y, -convergence})));
+        for (glm::dvec2 c :
+             {glm::dvec2(-a, -h), {a, -h}, {a, -h}, {a, h}, {a, h}, {-a, h}, {-a, h}, {-a, -h}})
+          screen.push_back(glm::vec3(slide::transform_point(V_inv, {c.x, c.y, -convergence})));
         f.lines(screen, glm::vec4(hg::color::accent, 1));
         f.label(glm::dvec3(screen[4]), f.tr({"shared screen", "közös ernyő"}),
                 hg::color::accent);
@@ -235,8 +242,15 @@ int main(int argc, char** argv) {
       heading(cell(i, volumes.size(), false), v.through);
       if (!f.options.plain) {  // the screen's border, drawn straight in NDC
         f.camera = {glm::dmat4(1.0), glm::dmat4(1.0), f.camera.viewport};
-        f.lines({{-1, -1, 0}, {1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {1, 1, 0}, {-1, 1, 0},
-                 {-1, 1, 0}, {-1, -1, 0}}, glm::vec4(v.colour, 1));
+        f.lines({{-1, -1, 0},
+                 {1, -1, 0},
+                 {1, -1, 0},
+                 {1, 1, 0},
+                 {1, 1, 0},
+                 {-1, 1, 0},
+                 {-1, 1, 0},
+                 {-1, -1, 0}},
+                glm::vec4(v.colour, 1));
       }
     }
 
@@ -263,8 +277,9 @@ int main(int argc, char** argv) {
       f.matrix("P_p", {"P_p drawn (= glm::frustum):", "P_p, ezzel rajzolunk:"}, P_p);
       f.value("P_p_slide", hg::json::rows(P_p_slide));
       f.matrix("P_p_printed", {"P_p as printed (w < 0!):", "P_p a dián (w < 0!):"}, P_printed);
-      f.note(f.tr({"printed: w = z_eye < 0, all clipped",
-                   "dián: w = z_szem < 0, mind levágva"}), hg::color::x);
+      f.note(
+          f.tr({"printed: w = z_eye < 0, all clipped", "dián: w = z_szem < 0, mind levágva"}),
+          hg::color::x);
       f.note(f.tr({"drawn: −P_p = P_p(N,F)·S(1,1,−1)", "rajzolt: −P_p = P_p(N,F)·S(1,1,−1)"}));
     }
     if (stereo) {

@@ -52,8 +52,9 @@ hg::Mesh gimbal_ring(float R, int pivot, int other, float pin_to) {
   pins.add_tube(-pin_to, -R, pin, pin, glm::vec3(1.0f), 12);
   for (hg::Vertex v : pins.vertices) {
     for (glm::vec3* w : {&v.position, &v.normal})
-      *w = pivot == 0 ? glm::vec3(w->y, w->z, w->x)
-         : pivot == 2 ? glm::vec3(w->z, w->x, w->y) : *w;
+      *w = pivot == 0   ? glm::vec3(w->y, w->z, w->x)
+           : pivot == 2 ? glm::vec3(w->z, w->x, w->y)
+                        : *w;
     ring.vertices.push_back(v);
   }
   ring.finish();
@@ -86,11 +87,11 @@ int main(int argc, char** argv) {
 
   const std::string formula =
       "E(h, p, r) = Rz(r) Rx(p) Ry(h);   p = ±90°:  E = Rz(r ± h) Rx(±90°)";
-  hg::Lesson lesson({.id = "08_gimbal_lock",
-                     .title = {"Euler transform, gimbal lock",
-                               "Euler-transzformáció, gimbal lock"},
-                     .formula = {formula, formula},
-                     .summary = "an airplane in three gimbal rings: E(h, p, r) and its lock"});
+  hg::Lesson lesson(
+      {.id = "08_gimbal_lock",
+       .title = {"Euler transform, gimbal lock", "Euler-transzformáció, gimbal lock"},
+       .formula = {formula, formula},
+       .summary = "an airplane in three gimbal rings: E(h, p, r) and its lock"});
   lesson.option("--h", "DEG", "head h, about y, applied first", h, {-180, 180});
   lesson.option("--p", "DEG", "pitch p, about x; ±90 locks the gimbal", p, {-90, 90});
   lesson.option("--r", "DEG", "roll r, about z, applied last", r, {-180, 180});
@@ -112,8 +113,8 @@ int main(int argc, char** argv) {
 
     // From above the left front, so no ring is seen edge-on; --plain has no title to avoid.
     const bool plain = f.options.plain;
-    f.camera = hg::look_at({-3.4, 5.0, 7.6}, {-0.1, plain ? 0.1 : 0.5, 0}, f.scene(),
-                           plain ? 28 : 37);
+    f.camera =
+        hg::look_at({-3.4, 5.0, 7.6}, {-0.1, plain ? 0.1 : 0.5, 0}, f.scene(), plain ? 28 : 37);
     f.axes(2.4);
     f.draw("outer ring r (about z)", ring_r, outer, hg::color::z);
     f.draw("middle ring p (about x)", ring_p, middle, hg::color::x);
@@ -141,12 +142,15 @@ int main(int argc, char** argv) {
 
     const std::string turning = "  ◀";  // marks the ring the animation turns now
     const bool turning_h = f.animated && f.t <= 0.5, turning_r = f.animated && f.t > 0.5;
-    f.note(f.tr({"outer ring (z): ", "külső gyűrű (z): "}) + "r = " +
-           hg::format_degrees(r_now, 1) + (turning_r ? turning : ""), hg::color::z);
-    f.note(f.tr({"middle ring (x): ", "középső gyűrű (x): "}) + "p = " +
-           hg::format_degrees(p_now, 1), hg::color::x);
-    f.note(f.tr({"inner ring (y): ", "belső gyűrű (y): "}) + "h = " +
-           hg::format_degrees(h_now, 1) + (turning_h ? turning : ""), hg::color::y);
+    f.note(f.tr({"outer ring (z): ", "külső gyűrű (z): "}) +
+               "r = " + hg::format_degrees(r_now, 1) + (turning_r ? turning : ""),
+           hg::color::z);
+    f.note(f.tr({"middle ring (x): ", "középső gyűrű (x): "}) +
+               "p = " + hg::format_degrees(p_now, 1),
+           hg::color::x);
+    f.note(f.tr({"inner ring (y): ", "belső gyűrű (y): "}) +
+               "h = " + hg::format_degrees(h_now, 1) + (turning_h ? turning : ""),
+           hg::color::y);
     f.note("");
     f.matrix("E", {"E(h, p, r) =", "E(h, p, r) ="}, E);
     f.value("extracted", hg::json::Array{glm::degrees(found.h), glm::degrees(found.p),

@@ -65,7 +65,9 @@ std::vector<glm::vec3> circle(glm::dvec3 n, double R) {
   return points;
 }
 
-hg::json::Value quat_json(const Quat& q) { return hg::json::Array{q.v.x, q.v.y, q.v.z, q.w}; }
+hg::json::Value quat_json(const Quat& q) {
+  return hg::json::Array{q.v.x, q.v.y, q.v.z, q.w};
+}
 hg::json::Value quats_json(const std::vector<Quat>& qs) {
   hg::json::Array list;
   for (const Quat& q : qs) list.push_back(quat_json(q));
@@ -83,12 +85,12 @@ std::string sub(size_t i) {  // ₀, ₁, ...
 }  // namespace
 
 int main(int argc, char** argv) {
-  Key from{0, 1, 0, 150};           // key q̂0: axis x,y,z and rotation angle, degrees
-  Key to{0.46, -0.61, -0.65, 130};  // key q̂1
-  double t = 0.5;                   // slerp parameter of a still; animations run 0 → 1
-  std::string naive = "matrix";     // the interpolation shown beside slerp
+  Key from{0, 1, 0, 150};                 // key q̂0: axis x,y,z and rotation angle, degrees
+  Key to{0.46, -0.61, -0.65, 130};        // key q̂1
+  double t = 0.5;                         // slerp parameter of a still; animations run 0 → 1
+  std::string naive = "matrix";           // the interpolation shown beside slerp
   std::optional<std::vector<Quat>> keys;  // --keys: three or more keys, for squad
-  const double R = 1.2;             // radius of the sphere the nose path is drawn on
+  const double R = 1.2;                   // radius of the sphere the nose path is drawn on
 
   const std::string formula =
       "slerp(q, r, t) = sin(φ(1−t))/sin φ · q + sin(φt)/sin φ · r,   cos φ = q·r";
@@ -102,8 +104,10 @@ int main(int argc, char** argv) {
   lesson.option("--to", "X,Y,Z,DEG", "key q1 (DEG + 360 gives -q1, the same orientation)", to,
                 {-720, 720});
   lesson.option("--t", "T", "slerp parameter t of a still", t, {0, 1});
-  lesson.option("--naive", "the interpolation beside slerp: matrix = (1-t)M0 + tM1, euler = "
-                "E(h, p, r) of the mixed angles", naive, {"matrix", "euler"});
+  lesson.option("--naive",
+                "the interpolation beside slerp: matrix = (1-t)M0 + tM1, euler = "
+                "E(h, p, r) of the mixed angles",
+                naive, {"matrix", "euler"});
   lesson.option("--keys", "X,Y,Z,DEG/X,Y,Z,DEG/X,Y,Z,DEG/...",
                 "three or more keys instead of --from/--to: squad beside slerp per segment; "
                 "t runs over the segments in equal shares (default off)",
@@ -112,9 +116,9 @@ int main(int argc, char** argv) {
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
     const double t_now = f.animated ? f.t : t;
-    std::vector<Quat> q;                           // the keys q_i
-    std::function<Quat(double)> interpolated;      // left: slerp or squad, t → q
-    std::function<slide::mat4(double)> compared;   // right: t → model matrix
+    std::vector<Quat> q;                          // the keys q_i
+    std::function<Quat(double)> interpolated;     // left: slerp or squad, t → q
+    std::function<slide::mat4(double)> compared;  // right: t → model matrix
     hg::Text heading[2], compared_label;
     f.note("t = " + hg::format_entry(t_now));
     if (!keys) {
@@ -156,7 +160,7 @@ int main(int argc, char** argv) {
                  hg::format_degrees(e.p, 0) + ", " + hg::format_degrees(e.r, 0) + ")");
     } else {
       q = slide::align_signs(*keys);  // q_i·q_i+1 ≥ 0: squad's short way
-      std::vector<Quat> a;  // the control points a_i; at the ends the key itself
+      std::vector<Quat> a;            // the control points a_i; at the ends the key itself
       for (size_t i = 0, n = q.size(); i < n; ++i)
         a.push_back(slide::squad_control(q[i ? i - 1 : 0], q[i], q[std::min(i + 1, n - 1)]));
       auto segment = [n = q.size()](double s) {  // global t → segment i and its own t′
@@ -181,8 +185,8 @@ int main(int argc, char** argv) {
       f.value("t_segment", u);
       f.value("q0", quat_json(q[i]));  // the keys of this segment
       f.value("q1", quat_json(q[i + 1]));
-      f.note(f.tr({"segment i = ", "szakasz: i = "}) + std::to_string(i) + ", t′ = " +
-             hg::format_entry(u));
+      f.note(f.tr({"segment i = ", "szakasz: i = "}) + std::to_string(i) +
+             ", t′ = " + hg::format_entry(u));
       for (size_t k = 0; k < q.size() && k < 6; ++k)  // the panel has room for six
         f.note("q" + sub(k) + " = " + quat_text(q[k]));
     }
@@ -215,8 +219,10 @@ int main(int argc, char** argv) {
                 slide::T(tip) * M_i * slide::S(0.3, 0.3, 0.3));
         auto same = std::find_if(tips.begin(), tips.end(),
                                  [&](auto& l) { return glm::length(l.first - tip) < 1e-3; });
-        if (same == tips.end()) tips.push_back({tip, "q" + sub(i)});
-        else same->second += " = q" + sub(i);
+        if (same == tips.end())
+          tips.push_back({tip, "q" + sub(i)});
+        else
+          same->second += " = q" + sub(i);
       }
       for (const auto& [tip, text] : tips) f.label(tip * 1.22, text);
       const slide::mat4 M = model(side, t_now);
@@ -234,8 +240,8 @@ int main(int argc, char** argv) {
     f.matrix("M_q", {"M(q) =", "M(q) ="}, slide::to_matrix_unit(q_t));
     f.matrix("M_naive", compared_label, M_compared);
     if (!keys && naive == "matrix")
-      f.note("det = " + hg::format_entry(slide::det4(M_compared)) +
-             (slide::is_rigid(M_compared) ? ""
-                                          : f.tr({" (not a rotation)", " (nem forgatás)"})));
+      f.note(
+          "det = " + hg::format_entry(slide::det4(M_compared)) +
+          (slide::is_rigid(M_compared) ? "" : f.tr({" (not a rotation)", " (nem forgatás)"})));
   });
 }

@@ -92,7 +92,7 @@ hg::Mesh skin(bool rigid) {
 // fraction of the view kept free for the title and heading.
 hg::Camera fit(double from, double to, hg::Viewport view, double top) {
   glm::dvec3 lo(-0.4, -0.4, -0.4), hi(l_0 + 0.4, 0.4, 0.4);  // the upper arm and margins
-  for (int k = 0; k <= 16; ++k) {  // the wrist's path
+  for (int k = 0; k <= 16; ++k) {                            // the wrist's path
     const double angle = from + (to - from) * k / 16;
     const glm::dvec3 wrist(l_0 + l_1 * std::cos(angle), l_1 * std::sin(angle), 0);
     lo = glm::min(lo, wrist - 0.4), hi = glm::max(hi, wrist + 0.4);
@@ -110,8 +110,8 @@ hg::Camera fit(double from, double to, hg::Viewport view, double top) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  double bend = 90;          // elbow bend θ about z, degrees
-  double twist = 0;          // forearm twist τ about its own axis (x), degrees
+  double bend = 90;           // elbow bend θ about z, degrees
+  double twist = 0;           // forearm twist τ about its own axis (x), degrees
   std::string mode = "both";  // rigid | blend | both (side by side)
 
   hg::Lesson lesson({.id = "14_skinning",
@@ -161,10 +161,9 @@ int main(int argc, char** argv) {
              glm::vec3(1.0f), skinning, set_bones);
       // The bones on top of the skin (x-ray): the same camera with depth squeezed to the
       // near end, z_ndc' = 0.01 z_ndc − 0.99, so the skin never hides them.
-      f.camera.projection = slide::from_rows({{{1, 0, 0, 0},
-                                               {0, 1, 0, 0},
-                                               {0, 0, 0.01, -0.99},
-                                               {0, 0, 0, 1}}}) * f.camera.projection;
+      f.camera.projection =
+          slide::from_rows({{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0.01, -0.99}, {0, 0, 0, 1}}}) *
+          f.camera.projection;
       // Bone b runs along its frame's x axis; the arrows stop short of the joints.
       for (size_t b = 0; b < bones.size(); ++b)
         f.arrow("bone " + std::to_string(b) + " " + names[b] + " (" + kind + ")",

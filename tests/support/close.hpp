@@ -64,10 +64,20 @@ Closeness compare(const T& a, const T& b, double tol) {
 }
 
 // One overload per type, so that arguments convert as they would for max_abs_diff.
-inline Closeness close(const mat4& A, const mat4& B, double tol) { return compare(A, B, tol); }
-inline Closeness close(const mat3& A, const mat3& B, double tol) { return compare(A, B, tol); }
-inline Closeness close(const vec4& a, const vec4& b, double tol) { return compare(a, b, tol); }
-inline Closeness close(const vec3& a, const vec3& b, double tol) { return compare(a, b, tol); }
-inline Closeness close(const Quat& a, const Quat& b, double tol) { return compare(a, b, tol); }
+inline Closeness close(const mat4& A, const mat4& B, double tol) {
+  return compare(A, B, tol);
+}
+inline Closeness close(const mat3& A, const mat3& B, double tol) {
+  return compare(A, B, tol);
+}
+inline Closeness close(const vec4& a, const vec4& b, double tol) {
+  return compare(a, b, tol);
+}
+inline Closeness close(const vec3& a, const vec3& b, double tol) {
+  return compare(a, b, tol);
+}
+inline Closeness close(const Quat& a, const Quat& b, double tol) {
+  return compare(a, b, tol);
+}
 
 }  // namespace slide::test

@@ -9,7 +9,6 @@
 
 #include <OpenImageIO/imageio.h>
 
-
 namespace hg::test {
 
 // The built lesson executable (HOMOGEN_LESSON_DIR comes from tests/CMakeLists.txt).

@@ -170,7 +170,8 @@ TEST_CASE("output: a directory in place of the file is an output error") {
 TEST_CASE("output: a device, a FIFO or a symbolic link in place of the file is refused") {
   TempDir dir;
   mkfifo((dir.path / "fifo.png").c_str(), 0600);  // as /dev/null would be: not a file
-  CHECK(refusal(files({dir.path / "fifo.png"})).find("not a regular file") != std::string::npos);
+  CHECK(refusal(files({dir.path / "fifo.png"})).find("not a regular file") !=
+        std::string::npos);
   put(dir.path / "target.png", "the user's");
   fs::create_symlink(dir.path / "target.png", dir.path / "link.png");
   CHECK(refusal(files({dir.path / "link.png"})).find("symbolic link") != std::string::npos);
