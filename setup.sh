@@ -13,6 +13,8 @@ packages="cmake ninja-build g++ pkg-config
 # their runtimes (libclang_rt.fuzzer, asan, ubsan), which clang-14 pulls in only as a
 # recommendation, skipped by --no-install-recommends. g++ brings gcc's for `asan`.
 packages="$packages clang-14 libclang-rt-14-dev"
+# The `format` test: clang-format-14 over the files git tracks.
+packages="$packages clang-format-14 git"
 
 missing=""
 for p in $packages; do

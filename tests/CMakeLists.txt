@@ -95,3 +95,9 @@ add_custom_target(update-goldens ${golden_updates} DEPENDS golden ${HOMOGEN_LESS
 add_test(NAME readme COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
   "-DLESSONS=${lesson_names}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake)
 set_tests_properties(readme PROPERTIES LABELS docs)
+
+# The house style, checked: clang-format-14 (Debian's clang-format) on every C++ file.
+find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
+add_test(NAME format COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+  -DCLANG_FORMAT=${CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/format.cmake)
+set_tests_properties(format PROPERTIES LABELS docs)
