@@ -14,6 +14,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # --json: writes and reads the lessons' numbers
 find_package(Freetype REQUIRED)  # captions: OIIO 2.4 garbles UTF-8 text (captions.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

@@ -9,6 +9,8 @@ cd "$(dirname "$0")"
 packages="cmake ninja-build g++ pkg-config
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libosmesa6-dev
   libglm-dev libopenimageio-dev libfreetype-dev fonts-dejavu-core doctest-dev"
+# nlohmann/json writes and parses the --json files (escaping, exact numbers, strictness).
+packages="$packages nlohmann-json3-dev"
 # The fuzz preset (CI): clang-14 builds the libFuzzer targets; libclang-rt-14-dev holds
 # their runtimes (libclang_rt.fuzzer, asan, ubsan), which clang-14 pulls in only as a
 # recommendation, skipped by --no-install-recommends. g++ brings gcc's for `asan`.

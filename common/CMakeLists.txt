@@ -14,7 +14,7 @@ target_compile_definitions(homogen_common
   PRIVATE HOMOGEN_SHADER_DIR="${HOMOGEN_SHADER_DIR}")
 # EGL is linked; GL itself never is: every GL function comes from the backend (gl.hpp).
 target_link_libraries(homogen_common
-  PUBLIC homogen_math PkgConfig::OIIO
+  PUBLIC homogen_math PkgConfig::OIIO nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::EGL Freetype::Freetype homogen_warnings)
 if(OSMESA_FOUND)
   target_compile_definitions(homogen_common PRIVATE HOMOGEN_HAVE_OSMESA)
