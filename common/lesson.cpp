@@ -27,7 +27,7 @@ glm::dmat4 arrow_model(glm::dvec3 from, glm::dvec3 to) {
 }
 
 json::Value viewport_json(const Viewport& v) {
-  return json::Array{v.x, v.y, v.width, v.height};
+  return json::Value::array({v.x, v.y, v.width, v.height});
 }
 
 }  // namespace
@@ -116,7 +116,7 @@ void Frame::matrix(const std::string& key, const Text& label, const glm::dmat4& 
 }
 
 void Frame::value(const std::string& key, json::Value v) {
-  values_.emplace_back(key, std::move(v));
+  values_[key] = std::move(v);
 }
 
 void Frame::note(const std::string& text, glm::vec3 colour) {
@@ -143,19 +143,20 @@ void Frame::heading(const Viewport& view, const std::string& text, glm::vec3 col
 }
 
 json::Value Frame::to_json() const {
-  json::Array objects;
+  json::Value objects = json::Value::array();
   for (const Draw& d : draws_) {
     if (d.name.empty()) continue;
-    objects.push_back(json::Object{
-        {"name", d.name},
-        {"model", json::rows(d.model)},
-        {"view", json::rows(d.camera.view)},
-        {"projection", json::rows(d.camera.projection)},
-        {"viewport", viewport_json(d.camera.viewport)},
-        {"aabb", json::Array{json::vec(d.mesh->aabb_min), json::vec(d.mesh->aabb_max)}}});
+    objects.push_back(json::Value::object(
+        {{"name", d.name},
+         {"model", json::rows(d.model)},
+         {"view", json::rows(d.camera.view)},
+         {"projection", json::rows(d.camera.projection)},
+         {"viewport", viewport_json(d.camera.viewport)},
+         {"aabb",
+          json::Value::array({json::vec(d.mesh->aabb_min), json::vec(d.mesh->aabb_max)})}}));
   }
-  return json::Object{
-      {"index", index}, {"t", t}, {"objects", std::move(objects)}, {"values", values_}};
+  return json::Value::object(
+      {{"index", index}, {"t", t}, {"objects", std::move(objects)}, {"values", values_}});
 }
 
 void Frame::render() const {
@@ -216,7 +217,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     const Viewport scene{0, 0, options.width - panel, options.height};
     std::optional<Outputs::Gif> gif;
     if (animated) gif.emplace(outputs.gif(plan.files[0].path, options.fps));
-    json::Array frames_json;
+    json::Value frames_json = json::Value::array();
     for (int k = 0; k < options.frames; ++k) {
       Frame frame(options, scene, renderer);
       frame.index = k;
@@ -244,14 +245,14 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     if (gif) gif->close();
 
     if (options.json) {
-      const json::Value document =
-          json::Object{{"lesson", info_.id},
-                       {"renderer", json::Object{{"backend", context.backend_name()},
-                                                 {"gl_renderer", context.gl_renderer()},
-                                                 {"gl_version", context.gl_version()}}},
-                       {"size", json::Array{options.width, options.height}},
-                       {"samples", samples},
-                       {"frames", std::move(frames_json)}};
+      const json::Value document = json::Value::object(
+          {{"lesson", info_.id},
+           {"renderer", json::Value::object({{"backend", context.backend_name()},
+                                             {"gl_renderer", context.gl_renderer()},
+                                             {"gl_version", context.gl_version()}})},
+           {"size", json::Value::array({options.width, options.height})},
+           {"samples", samples},
+           {"frames", std::move(frames_json)}});
       outputs.write_text(*options.json, json::dump(document));
     }
     outputs.commit();

@@ -111,7 +111,7 @@ class Frame {
   std::vector<Lines> line_sets_;
   std::vector<PanelItem> panel_;
   std::vector<Label> labels_;
-  json::Object values_;
+  json::Value values_ = json::Value::object();  // in the order the lesson gave them
 };
 
 // A lesson is its command line (option() and flag() bind the lesson's own options to

@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
     f.value("near", N);
     f.value("far", F);
     f.value("d", d);
-    f.value("frustum", hg::json::Array{p.l, p.r, p.b, p.t});
+    f.value("frustum", hg::json::Value::array({p.l, p.r, p.b, p.t}));
     if (mode == "ortho") {  // the two factors of P_o, signed planes n = −N, f = −F
       const glm::dvec3 t{-(o.r + o.l) / 2, -(o.t + o.b) / 2, (N + F) / 2};  // −box centre
       f.matrix("T", {"T(t), t = −box centre:", "T(t), t = −a doboz közepe:"}, slide::T(t));

@@ -153,8 +153,8 @@ int main(int argc, char** argv) {
            hg::color::y);
     f.note("");
     f.matrix("E", {"E(h, p, r) =", "E(h, p, r) ="}, E);
-    f.value("extracted", hg::json::Array{glm::degrees(found.h), glm::degrees(found.p),
-                                         glm::degrees(found.r)});
+    f.value("extracted", hg::json::Value::array({glm::degrees(found.h), glm::degrees(found.p),
+                                                 glm::degrees(found.r)}));
     f.value("gimbal_lock", found.gimbal_lock);
     f.note(f.tr({"extracted from E:", "E-ből kinyerve:"}));
     f.note("h = " + hg::format_degrees(found.h, 1) + "  p = " + hg::format_degrees(found.p, 1) +

@@ -66,10 +66,10 @@ std::vector<glm::vec3> circle(glm::dvec3 n, double R) {
 }
 
 hg::json::Value quat_json(const Quat& q) {
-  return hg::json::Array{q.v.x, q.v.y, q.v.z, q.w};
+  return hg::json::Value::array({q.v.x, q.v.y, q.v.z, q.w});
 }
 hg::json::Value quats_json(const std::vector<Quat>& qs) {
-  hg::json::Array list;
+  hg::json::Value list = hg::json::Value::array();
   for (const Quat& q : qs) list.push_back(quat_json(q));
   return list;
 }

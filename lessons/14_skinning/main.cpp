@@ -174,11 +174,12 @@ int main(int argc, char** argv) {
                             : f.tr({"linear blend", "Vertex keveredés"}));
     }
 
-    hg::json::Array bones_json;  // what u_bones is made of, bone by bone
+    hg::json::Value bones_json = hg::json::Value::array();  // what u_bones is made of
     for (size_t b = 0; b < bones.size(); ++b)
-      bones_json.push_back(hg::json::Object{{"name", names[b]},
-                                            {"B", hg::json::rows(bones[b].B)},
-                                            {"M_inv", hg::json::rows(bones[b].M_inv)}});
+      bones_json.push_back(
+          hg::json::Value::object({{"name", names[b]},
+                                   {"B", hg::json::rows(bones[b].B)},
+                                   {"M_inv", hg::json::rows(bones[b].M_inv)}}));
     f.value("bones", bones_json);
     f.value("bend", glm::degrees(theta));
     f.value("twist", glm::degrees(tau));

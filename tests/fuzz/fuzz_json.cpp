@@ -1,4 +1,4 @@
-// libFuzzer target: the JSON reader and writer (common/json.hpp).
+// libFuzzer target: the JSON reader and writer (common/json.hpp over nlohmann/json).
 //
 // Any input: hg::json::parse either returns a value or throws std::runtime_error (its
 // documented error); another exception or a crash is a finding. Whatever parses is

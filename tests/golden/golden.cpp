@@ -55,9 +55,9 @@ int main(int argc, char** argv) {
     std::cerr << "FAIL: " << lesson << " exited with " << run.exit_code << ": " << run.err;
     return 1;
   }
-  const hg::json::Value renderer = hg::json::parse(hg::test::slurp(json_file))["renderer"];
-  const std::string made_with =
-      renderer["gl_renderer"].string() + " | " + renderer["gl_version"].string();
+  const hg::json::Value renderer = hg::json::parse(hg::test::slurp(json_file)).at("renderer");
+  const std::string made_with = renderer.at("gl_renderer").get<std::string>() + " | " +
+                                renderer.at("gl_version").get<std::string>();
   const fs::path golden = golden_dir / (name + ".png");
   const fs::path info = golden_dir / (name + ".txt");
   if (update) {

@@ -10,13 +10,13 @@ using namespace hg::test;
 namespace {
 
 const hg::json::Value* object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame["objects"].array())
-    if (o["name"].string() == name) return &o;
+  for (const hg::json::Value& o : frame.at("objects"))
+    if (o.at("name").get<std::string>() == name) return &o;
   return nullptr;
 }
 
 glm::dvec3 vec3_of(const hg::json::Value& v) {
-  return {v[0].number(), v[1].number(), v[2].number()};
+  return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
 }
 
 }  // namespace
@@ -28,11 +28,11 @@ TEST_CASE("04_shear: H in the JSON is H_ij(s) for --shear and --s") {
     TempDir dir;
     const hg::json::Value doc =
         lesson_json("04_shear", dir, {"--shear", ij, "--s", std::to_string(s)});
-    const hg::json::Value& values = doc["frames"][0]["values"];
+    const hg::json::Value& values = doc.at("frames").at(0).at("values");
     const auto [i, j] = slide::shear_pair(ij);
     INFO("--shear " << ij << " --s " << s);
-    CHECK(hg::json::to_mat4(values["H"]) == slide::H(i, j, s));
-    CHECK(hg::json::to_mat4(values["H_inv"]) == slide::H(i, j, -s));  // H_ij(s)⁻¹ = H_ij(−s)
+    CHECK(hg::json::to_mat4(values.at("H")) == slide::H(i, j, s));
+    CHECK(hg::json::to_mat4(values.at("H_inv")) == slide::H(i, j, -s));  // H_ij(s)⁻¹ = H_ij(−s)
   }
 }
 
@@ -42,7 +42,7 @@ TEST_CASE("04_shear: --shear xz puts s at row 0, column 2, as the slide's H_xz(s
   // Expected: the slide's matrix written out; P' = (p_x + s p_z, p_y, p_z).
   const glm::dmat4 expected =
       slide::from_rows({{{1, 0, 0.5, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}});
-  CHECK(hg::json::to_mat4(doc["frames"][0]["values"]["H"]) == expected);
+  CHECK(hg::json::to_mat4(doc.at("frames").at(0).at("values").at("H")) == expected);
 }
 
 TEST_CASE("04_shear: det in the JSON is |H| = 1 (shear keeps volume)") {
@@ -53,10 +53,10 @@ TEST_CASE("04_shear: det in the JSON is |H| = 1 (shear keeps volume)") {
     TempDir dir;
     const hg::json::Value doc =
         lesson_json("04_shear", dir, {"--shear", ij, "--s", s, "--t", t});
-    const hg::json::Value& values = doc["frames"][0]["values"];
+    const hg::json::Value& values = doc.at("frames").at(0).at("values");
     INFO(args);
-    CHECK(values["det"].number() == doctest::Approx(1.0).epsilon(1e-15));
-    CHECK(values["det"].number() == slide::det4(hg::json::to_mat4(values["H"])));
+    CHECK(values.at("det").get<double>() == doctest::Approx(1.0).epsilon(1e-15));
+    CHECK(values.at("det").get<double>() == slide::det4(hg::json::to_mat4(values.at("H"))));
   }
 }
 
@@ -64,13 +64,14 @@ TEST_CASE("04_shear: --t gives H'_im(s, t) = H_ij(s) H_mj(t), the slide's H'_xy 
   TempDir dir;
   const hg::json::Value doc =
       lesson_json("04_shear", dir, {"--shear", "xz", "--s", "0.8", "--t", "-0.5"});
-  const glm::dmat4 H = hg::json::to_mat4(doc["frames"][0]["values"]["H"]);
+  const glm::dmat4 H = hg::json::to_mat4(doc.at("frames").at(0).at("values").at("H"));
   // Expected: the slide's H'_xy(s, t), rows [1 0 s 0], [0 1 t 0], [0 0 1 0].
   CHECK(H == slide::from_rows({{{1, 0, 0.8, 0}, {0, 1, -0.5, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}}));
   CHECK(H == slide::H2(slide::Axis::x, slide::Axis::y, 0.8, -0.5));
   CHECK(H == slide::H_xz(0.8) * slide::H_yz(-0.5));
-  CHECK(slide::max_abs_diff(hg::json::to_mat4(doc["frames"][0]["values"]["H_inv"]) * H,
-                            glm::dmat4(1.0)) < 1e-15);
+  CHECK(slide::max_abs_diff(
+            hg::json::to_mat4(doc.at("frames").at(0).at("values").at("H_inv")) * H,
+            glm::dmat4(1.0)) < 1e-15);
 }
 
 TEST_CASE("04_shear: --t with another pair shears the third coordinate by the same j") {
@@ -78,32 +79,32 @@ TEST_CASE("04_shear: --t with another pair shears the third coordinate by the sa
   const hg::json::Value doc =
       lesson_json("04_shear", dir, {"--shear", "zy", "--s", "-1", "--t", "0.6"});
   // i = z, j = y, m = x: H'_zx(s, t) = H_zy(s) H_xy(t).
-  CHECK(hg::json::to_mat4(doc["frames"][0]["values"]["H"]) ==
+  CHECK(hg::json::to_mat4(doc.at("frames").at(0).at("values").at("H")) ==
         slide::H_zy(-1) * slide::H_xy(0.6));
 }
 
 TEST_CASE("04_shear: the deck is drawn with H, its ghost with the identity") {
   TempDir dir;
   const hg::json::Value doc = lesson_json("04_shear", dir, {"--shear", "yx", "--s", "-1.2"});
-  const hg::json::Value& frame = doc["frames"][0];
+  const hg::json::Value& frame = doc.at("frames").at(0);
   const hg::json::Value* deck = object(frame, "deck");
   const hg::json::Value* ghost = object(frame, "deck (object space)");
   REQUIRE(deck);
   REQUIRE(ghost);
-  CHECK(hg::json::to_mat4((*deck)["model"]) == slide::H_yx(-1.2));
-  CHECK(hg::json::to_mat4((*ghost)["model"]) == glm::dmat4(1.0));
+  CHECK(hg::json::to_mat4((*deck).at("model")) == slide::H_yx(-1.2));
+  CHECK(hg::json::to_mat4((*ghost).at("model")) == glm::dmat4(1.0));
   // The deck fills the unit cube with its first card on the fixed plane j = x = 0.
-  CHECK(vec3_of((*deck)["aabb"][0]) == glm::dvec3(0, 0, -0.5));
-  CHECK(vec3_of((*deck)["aabb"][1]) == glm::dvec3(1, 1, 0.5));
+  CHECK(vec3_of((*deck).at("aabb").at(0)) == glm::dvec3(0, 0, -0.5));
+  CHECK(vec3_of((*deck).at("aabb").at(1)) == glm::dvec3(1, 1, 0.5));
 }
 
 TEST_CASE("04_shear: the arrow is the top card's shift s along i") {
   TempDir dir;
   const hg::json::Value doc = lesson_json("04_shear", dir, {"--shear", "xy", "--s", "2"});
-  const hg::json::Value* arrow = object(doc["frames"][0], "shift of the top card");
+  const hg::json::Value* arrow = object(doc.at("frames").at(0), "shift of the top card");
   REQUIRE(arrow);
   // The arrow mesh runs along +y from 0 to 1, so the model's column 1 is the arrow vector.
-  const glm::dmat4 model = hg::json::to_mat4((*arrow)["model"]);
+  const glm::dmat4 model = hg::json::to_mat4((*arrow).at("model"));
   CHECK(glm::length(glm::dvec3(model[1]) - glm::dvec3(2, 0, 0)) < 1e-12);
 }
 
@@ -113,13 +114,14 @@ TEST_CASE("04_shear: the animation runs s (and t) from 0 to the given values") {
       "04_shear", dir, {"--shear", "xz", "--s", "-1.2", "--t", "0.4", "--frames", "5"});
   for (size_t k = 0; k < 5; ++k) {
     const double t = double(k) / 4;  // frame k of N = 5 has t = k/(N-1)
-    const hg::json::Value& values = doc["frames"][k]["values"];
-    CHECK(values["s"].number() == doctest::Approx(-1.2 * t));
-    CHECK(slide::max_abs_diff(hg::json::to_mat4(values["H"]),
+    const hg::json::Value& values = doc.at("frames").at(k).at("values");
+    CHECK(values.at("s").get<double>() == doctest::Approx(-1.2 * t));
+    CHECK(slide::max_abs_diff(hg::json::to_mat4(values.at("H")),
                               slide::H2(slide::Axis::x, slide::Axis::y, -1.2 * t, 0.4 * t)) <
           1e-15);
   }
-  CHECK(hg::json::to_mat4(doc["frames"][0]["values"]["H"]) == glm::dmat4(1.0));  // s = 0
+  CHECK(hg::json::to_mat4(doc.at("frames").at(0).at("values").at("H")) ==
+        glm::dmat4(1.0));  // s = 0
 }
 
 TEST_CASE("04_shear: bad --shear, --s and --t values exit 2 and touch no file") {

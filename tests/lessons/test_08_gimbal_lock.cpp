@@ -25,17 +25,17 @@ std::vector<std::string> args(Angles a) {
 }
 
 glm::dvec3 extracted(const hg::json::Value& values) {
-  const hg::json::Value& e = values["extracted"];
-  return {e[0].number(), e[1].number(), e[2].number()};
+  const hg::json::Value& e = values.at("extracted");
+  return {e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>()};
 }
 
 bool gimbal_lock(const hg::json::Value& values) {
-  return std::get<bool>(values["gimbal_lock"].data);
+  return values.at("gimbal_lock").get<bool>();
 }
 
 glm::dmat4 model_of(const hg::json::Value& frame, const std::string& object) {
-  for (const hg::json::Value& o : frame["objects"].array())
-    if (o["name"].string() == object) return hg::json::to_mat4(o["model"]);
+  for (const hg::json::Value& o : frame.at("objects"))
+    if (o.at("name").get<std::string>() == object) return hg::json::to_mat4(o.at("model"));
   FAIL("no object " << object);
   return glm::dmat4(0.0);
 }
@@ -50,10 +50,11 @@ const std::vector<Angles> cases = {{40, 90, 30},   {40, -90, 30},     {40, 89.99
 TEST_CASE("08_gimbal_lock: E in the JSON is slide::E(h, p, r) for --h --p --r") {
   for (const Angles a : cases) {
     TempDir dir;
-    const hg::json::Value values = lesson_json(name, dir, args(a))["frames"][0]["values"];
+    const hg::json::Value values =
+        lesson_json(name, dir, args(a)).at("frames").at(0).at("values");
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     // std::to_string prints 6 decimals: exact for every case above.
-    CHECK(slide::max_abs_diff(hg::json::to_mat4(values["E"]),
+    CHECK(slide::max_abs_diff(hg::json::to_mat4(values.at("E")),
                               slide::E(rad(a.h), rad(a.p), rad(a.r))) < 1e-15);
   }
 }
@@ -61,7 +62,8 @@ TEST_CASE("08_gimbal_lock: E in the JSON is slide::E(h, p, r) for --h --p --r") 
 TEST_CASE("08_gimbal_lock: extracted is slide::extract_euler(E) in degrees") {
   for (const Angles a : cases) {
     TempDir dir;
-    const hg::json::Value values = lesson_json(name, dir, args(a))["frames"][0]["values"];
+    const hg::json::Value values =
+        lesson_json(name, dir, args(a)).at("frames").at(0).at("values");
     const slide::Euler expected = slide::extract_euler(slide::E(rad(a.h), rad(a.p), rad(a.r)));
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     const glm::dvec3 found = extracted(values);
@@ -77,7 +79,8 @@ TEST_CASE("08_gimbal_lock: away from the lock the extraction gives back h, p, r"
   for (const Angles a : {Angles{40, 0, 30}, Angles{180, 45, -179.5}, Angles{-135, 60, 170},
                          Angles{-100, -30, -120}}) {
     TempDir dir;
-    const hg::json::Value values = lesson_json(name, dir, args(a))["frames"][0]["values"];
+    const hg::json::Value values =
+        lesson_json(name, dir, args(a)).at("frames").at(0).at("values");
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     const glm::dvec3 found = extracted(values);
     // h = 180 may come back as -180: the same angle (SLIDE_ERRATA convention 4).
@@ -93,7 +96,8 @@ TEST_CASE("08_gimbal_lock: at p = ±90 the lock branch gives h = 0 and r = r ± 
   // Slide "cos p = 0": h := 0, r = atan2(f10, f00); E(h, ±π/2, r) = Rz(r ± h) Rx(±π/2).
   for (const Angles a : {Angles{40, 90, 30}, Angles{40, -90, 30}, Angles{-150, 90, 120}}) {
     TempDir dir;
-    const hg::json::Value values = lesson_json(name, dir, args(a))["frames"][0]["values"];
+    const hg::json::Value values =
+        lesson_json(name, dir, args(a)).at("frames").at(0).at("values");
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     const int sin_p = a.p > 0 ? 1 : -1;
     const glm::dvec3 found = extracted(values);
@@ -102,8 +106,8 @@ TEST_CASE("08_gimbal_lock: at p = ±90 the lock branch gives h = 0 and r = r ± 
     CHECK(found.y == doctest::Approx(a.p).epsilon(1e-9));
     CHECK(std::remainder(found.z - (a.r + sin_p * a.h), 360.0) ==
           doctest::Approx(0).epsilon(1e-9));
-    const glm::dmat4 E = hg::json::to_mat4(values["E"]);
-    CHECK(slide::max_abs_diff(hg::json::to_mat4(values["E_gimbal_lock"]),
+    const glm::dmat4 E = hg::json::to_mat4(values.at("E"));
+    CHECK(slide::max_abs_diff(hg::json::to_mat4(values.at("E_gimbal_lock")),
                               slide::E_gimbal_lock(rad(a.h), rad(a.r), sin_p)) < 1e-15);
     CHECK(slide::max_abs_diff(E, slide::E_gimbal_lock(rad(a.h), rad(a.r), sin_p)) < 1e-12);
     CHECK(slide::max_abs_diff(E, slide::Rz(rad(a.r + sin_p * a.h)) * slide::Rx(rad(a.p))) <
@@ -116,7 +120,7 @@ TEST_CASE("08_gimbal_lock: near the lock (p = 89.99999) h and r stay apart") {
   TempDir dir;
   const hg::json::Value doc =
       lesson_json(name, dir, {"--h", "40", "--p", "89.99999", "--r", "30"});
-  const hg::json::Value& values = doc["frames"][0]["values"];
+  const hg::json::Value& values = doc.at("frames").at(0).at("values");
   const glm::dvec3 found = extracted(values);
   CHECK_FALSE(gimbal_lock(values));
   CHECK(found.x == doctest::Approx(40).epsilon(1e-6));
@@ -127,7 +131,7 @@ TEST_CASE("08_gimbal_lock: near the lock (p = 89.99999) h and r stay apart") {
 TEST_CASE("08_gimbal_lock: rings drawn with Rz(r), Rz(r) Rx(p), E; the airplane with E") {
   for (const Angles a : {Angles{40, 90, 30}, Angles{-135, 60, 170}}) {
     TempDir dir;
-    const hg::json::Value frame = lesson_json(name, dir, args(a))["frames"][0];
+    const hg::json::Value frame = lesson_json(name, dir, args(a)).at("frames").at(0);
     const double h = rad(a.h), p = rad(a.p), r = rad(a.r);
     const glm::dmat4 E = slide::E(h, p, r);
     CHECK(slide::max_abs_diff(model_of(frame, "outer ring r (about z)"), slide::Rz(r)) < 1e-15);
@@ -145,10 +149,10 @@ TEST_CASE("08_gimbal_lock: the animation turns h in the first half, then r") {
   // t = k/4: h = 40·min(2t, 1), r = −20·max(2t − 1, 0), p stays 60.
   const double h[5] = {0, 20, 40, 40, 40}, r[5] = {0, 0, 0, -10, -20};
   for (size_t k = 0; k < 5; ++k) {
-    const hg::json::Value& frame = doc["frames"][k];
+    const hg::json::Value& frame = doc.at("frames").at(k);
     INFO("frame " << k);
     const glm::dmat4 E = slide::E(rad(h[k]), rad(60), rad(r[k]));
-    CHECK(slide::max_abs_diff(hg::json::to_mat4(frame["values"]["E"]), E) < 1e-15);
+    CHECK(slide::max_abs_diff(hg::json::to_mat4(frame.at("values").at("E")), E) < 1e-15);
     CHECK(slide::max_abs_diff(model_of(frame, "outer ring r (about z)"), slide::Rz(rad(r[k]))) <
           1e-15);
   }
@@ -158,8 +162,8 @@ TEST_CASE("08_gimbal_lock: at p = 90 turning h and turning r are the same motion
   // Each quarter of the animation turns one angle by 20°. In the lock both steps are the
   // same world rotation Rz(20°) (erratum 10): E_{k+1} E_kᵀ is equal for the h and r steps.
   auto step = [](const hg::json::Value& doc, size_t k) {
-    return hg::json::to_mat4(doc["frames"][k + 1]["values"]["E"]) *
-           glm::transpose(hg::json::to_mat4(doc["frames"][k]["values"]["E"]));
+    return hg::json::to_mat4(doc.at("frames").at(k + 1).at("values").at("E")) *
+           glm::transpose(hg::json::to_mat4(doc.at("frames").at(k).at("values").at("E")));
   };
   TempDir locked, unlocked;
   const hg::json::Value lock =

@@ -11,7 +11,8 @@ using slide::Quat;
 namespace {
 
 Quat quat(const hg::json::Value& v) {  // JSON [x, y, z, w]
-  return Quat{{v[0].number(), v[1].number(), v[2].number()}, v[3].number()};
+  return Quat{{v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()},
+              v.at(3).get<double>()};
 }
 
 Quat key(double x, double y, double z, double degrees) {
@@ -20,8 +21,9 @@ Quat key(double x, double y, double z, double degrees) {
 
 // The model matrix of the object called `name` in a frame.
 glm::dmat4 model_of(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& object : frame["objects"].array())
-    if (object["name"].string() == name) return hg::json::to_mat4(object["model"]);
+  for (const hg::json::Value& object : frame.at("objects"))
+    if (object.at("name").get<std::string>() == name)
+      return hg::json::to_mat4(object.at("model"));
   FAIL("no object " << name);
   return {};
 }
@@ -40,10 +42,11 @@ TEST_CASE("12_slerp: q0 and q1 in the JSON are the keys of --from and --to") {
   };
   for (const Case& c : cases) {
     TempDir dir;
-    const hg::json::Value values = lesson_json("12_slerp", dir, c.args)["frames"][0]["values"];
-    CHECK(slide::test::close(quat(values["q0"]), c.q0, 1e-15));
-    CHECK(slide::test::close(quat(values["q1"]), c.q1, 1e-15));
-    CHECK(values["cos_phi"].number() == doctest::Approx(slide::dot(c.q0, c.q1)));
+    const hg::json::Value values =
+        lesson_json("12_slerp", dir, c.args).at("frames").at(0).at("values");
+    CHECK(slide::test::close(quat(values.at("q0")), c.q0, 1e-15));
+    CHECK(slide::test::close(quat(values.at("q1")), c.q1, 1e-15));
+    CHECK(values.at("cos_phi").get<double>() == doctest::Approx(slide::dot(c.q0, c.q1)));
   }
 }
 
@@ -52,11 +55,12 @@ TEST_CASE("12_slerp: q in the JSON is slide::slerp(q0, q1, t) for --t") {
     for (const char* to : {"0.46,-0.61,-0.65,130", "1,1,0,-170", "0,1,0,330"}) {
       TempDir dir;
       const hg::json::Value values =
-          lesson_json("12_slerp", dir, {"--to", to, "--t", t})["frames"][0]["values"];
-      const Quat expected = slide::slerp(quat(values["q0"]), quat(values["q1"]), std::stod(t));
+          lesson_json("12_slerp", dir, {"--to", to, "--t", t}).at("frames").at(0).at("values");
+      const Quat expected =
+          slide::slerp(quat(values.at("q0")), quat(values.at("q1")), std::stod(t));
       INFO("--to " << to << " --t " << t);
-      CHECK(slide::test::close(quat(values["q"]), expected, 1e-12));
-      CHECK(slide::test::close(hg::json::to_mat4(values["M_q"]),
+      CHECK(slide::test::close(quat(values.at("q")), expected, 1e-12));
+      CHECK(slide::test::close(hg::json::to_mat4(values.at("M_q")),
                                slide::to_matrix_unit(expected), 1e-12));
     }
 }
@@ -65,10 +69,10 @@ TEST_CASE("12_slerp: keys more than 90 degrees apart take the short path (q1 -> 
   TempDir dir;
   // The defaults: q0·q1 < 0, so slerp runs towards −q1 and at t = 1 ends at −q1.
   const hg::json::Value values =
-      lesson_json("12_slerp", dir, {"--t", "1"})["frames"][0]["values"];
-  CHECK(values["cos_phi"].number() < 0);
-  CHECK(std::get<bool>(values["short_path"].data));
-  CHECK(slide::test::close(quat(values["q"]), -quat(values["q1"]), 1e-12));
+      lesson_json("12_slerp", dir, {"--t", "1"}).at("frames").at(0).at("values");
+  CHECK(values.at("cos_phi").get<double>() < 0);
+  CHECK(values.at("short_path").get<bool>());
+  CHECK(slide::test::close(quat(values.at("q")), -quat(values.at("q1")), 1e-12));
 }
 
 TEST_CASE("12_slerp: antipodal keys (angle + 360) are one orientation: nothing moves") {
@@ -77,31 +81,37 @@ TEST_CASE("12_slerp: antipodal keys (angle + 360) are one orientation: nothing m
       "12_slerp", dir, {"--from", "1,2,3,40", "--to", "1,2,3,400", "--frames", "5"});
   const glm::dmat4 M0 = slide::to_matrix_unit(key(1, 2, 3, 40));
   for (size_t k = 0; k < 5; ++k) {
-    const hg::json::Value& frame = doc["frames"][k];
-    CHECK(slide::test::close(quat(frame["values"]["q1"]), -quat(frame["values"]["q0"]), 1e-12));
-    CHECK(slide::test::close(hg::json::to_mat4(frame["values"]["M_q"]), M0, 1e-12));
+    const hg::json::Value& frame = doc.at("frames").at(k);
+    CHECK(slide::test::close(quat(frame.at("values").at("q1")),
+                             -quat(frame.at("values").at("q0")), 1e-12));
+    CHECK(slide::test::close(hg::json::to_mat4(frame.at("values").at("M_q")), M0, 1e-12));
     CHECK(slide::test::close(model_of(frame, "airplane"), M0, 1e-12));
-    CHECK(slide::test::close(hg::json::to_mat4(frame["values"]["M_naive"]), M0, 1e-12));
+    CHECK(slide::test::close(hg::json::to_mat4(frame.at("values").at("M_naive")), M0, 1e-12));
   }
 }
 
 TEST_CASE("12_slerp: equal keys give the key itself, no division by sin 0") {
   TempDir dir;
-  const hg::json::Value values = lesson_json(
-      "12_slerp", dir,
-      {"--from", "0,0,1,70", "--to", "0,0,1,70", "--t", "0.3"})["frames"][0]["values"];
-  CHECK(slide::test::close(quat(values["q"]), key(0, 0, 1, 70), 1e-12));
+  const hg::json::Value values =
+      lesson_json("12_slerp", dir, {"--from", "0,0,1,70", "--to", "0,0,1,70", "--t", "0.3"})
+          .at("frames")
+          .at(0)
+          .at("values");
+  CHECK(slide::test::close(quat(values.at("q")), key(0, 0, 1, 70), 1e-12));
 }
 
 TEST_CASE("12_slerp: keys 180 degrees apart: slerp turns by 90 at t = 0.5, the mix is flat") {
   TempDir dir;
-  const hg::json::Value values = lesson_json(
-      "12_slerp", dir, {"--from", "0,1,0,0", "--to", "0,1,0,180"})["frames"][0]["values"];
+  const hg::json::Value values =
+      lesson_json("12_slerp", dir, {"--from", "0,1,0,0", "--to", "0,1,0,180"})
+          .at("frames")
+          .at(0)
+          .at("values");
   // Expected: Ry(90°), the halfway rotation; (I + Ry(180°))/2 = diag(0, 1, 0, 1).
-  CHECK(slide::test::close(hg::json::to_mat4(values["M_q"]), slide::Ry(glm::half_pi<double>()),
-                           1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(values.at("M_q")),
+                           slide::Ry(glm::half_pi<double>()), 1e-12));
   CHECK(slide::test::close(
-      hg::json::to_mat4(values["M_naive"]),
+      hg::json::to_mat4(values.at("M_naive")),
       slide::from_rows({{{0, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 1}}}), 1e-12));
 }
 
@@ -112,31 +122,31 @@ TEST_CASE("12_slerp: M_naive is (1-t)M0 + tM1 for --naive matrix, E(mixed h, p, 
   const glm::dmat4 M1 = slide::to_matrix_unit(key(1, -1, 0.5, 120));
   TempDir dir;
   std::vector<std::string> args = keys;
-  const hg::json::Value matrix = lesson_json("12_slerp", dir, args)["frames"][0];
-  CHECK(slide::test::close(hg::json::to_mat4(matrix["values"]["M_naive"]), 0.7 * M0 + 0.3 * M1,
-                           1e-12));
+  const hg::json::Value matrix = lesson_json("12_slerp", dir, args).at("frames").at(0);
+  CHECK(slide::test::close(hg::json::to_mat4(matrix.at("values").at("M_naive")),
+                           0.7 * M0 + 0.3 * M1, 1e-12));
   args.insert(args.end(), {"--naive", "euler"});
-  const hg::json::Value euler = lesson_json("12_slerp", dir, args)["frames"][0];
+  const hg::json::Value euler = lesson_json("12_slerp", dir, args).at("frames").at(0);
   const slide::Euler a = slide::extract_euler(M0), b = slide::extract_euler(M1);
   const glm::dmat4 E =
       slide::E(0.7 * a.h + 0.3 * b.h, 0.7 * a.p + 0.3 * b.p, 0.7 * a.r + 0.3 * b.r);
-  CHECK(slide::test::close(hg::json::to_mat4(euler["values"]["M_naive"]), E, 1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(euler.at("values").at("M_naive")), E, 1e-12));
   // The slerp side is the same in both.
-  CHECK(hg::json::to_mat4(euler["values"]["M_q"]) ==
-        hg::json::to_mat4(matrix["values"]["M_q"]));
+  CHECK(hg::json::to_mat4(euler.at("values").at("M_q")) ==
+        hg::json::to_mat4(matrix.at("values").at("M_q")));
 }
 
 TEST_CASE("12_slerp: the airplanes are drawn with M(q) and M_naive, the keys at their noses") {
   TempDir dir;
-  const hg::json::Value frame = lesson_json("12_slerp", dir, {"--t", "0.4"})["frames"][0];
-  const hg::json::Value& values = frame["values"];
-  CHECK(
-      slide::test::close(model_of(frame, "airplane"), hg::json::to_mat4(values["M_q"]), 1e-12));
+  const hg::json::Value frame = lesson_json("12_slerp", dir, {"--t", "0.4"}).at("frames").at(0);
+  const hg::json::Value& values = frame.at("values");
+  CHECK(slide::test::close(model_of(frame, "airplane"), hg::json::to_mat4(values.at("M_q")),
+                           1e-12));
   CHECK(slide::test::close(model_of(frame, "airplane (naive)"),
-                           hg::json::to_mat4(values["M_naive"]), 1e-12));
+                           hg::json::to_mat4(values.at("M_naive")), 1e-12));
   // A small ghost of key i, turned by M(q_i), sits where its nose points: M(q_i)(0, 0, −1.2).
   for (const char* name : {"q0", "q1"}) {
-    const glm::dmat4 M_i = slide::to_matrix_unit(quat(values[name]));
+    const glm::dmat4 M_i = slide::to_matrix_unit(quat(values.at(name)));
     const glm::dvec3 tip = slide::transform_point(M_i, {0, 0, -1.2});
     const glm::dmat4 expected = slide::T(tip) * M_i * slide::S(0.3, 0.3, 0.3);
     CHECK(slide::test::close(model_of(frame, std::string("key ") + name), expected, 1e-12));
@@ -144,7 +154,8 @@ TEST_CASE("12_slerp: the airplanes are drawn with M(q) and M_naive, the keys at 
                              1e-12));
   }
   // The red dot is at the nose of the interpolated airplane.
-  const glm::dvec3 dot = slide::transform_point(hg::json::to_mat4(values["M_q"]), {0, 0, -1.2});
+  const glm::dvec3 dot =
+      slide::transform_point(hg::json::to_mat4(values.at("M_q")), {0, 0, -1.2});
   CHECK(slide::test::close(slide::transform_point(model_of(frame, "nose at t"), {0, 0, 0}), dot,
                            1e-12));
 }
@@ -153,17 +164,18 @@ TEST_CASE("12_slerp: the animation runs t from 0 to 1, ignoring --t") {
   TempDir dir;
   const hg::json::Value doc = lesson_json("12_slerp", dir, {"--frames", "5", "--t", "0.9"});
   for (size_t k = 0; k < 5; ++k) {
-    const hg::json::Value& values = doc["frames"][k]["values"];
+    const hg::json::Value& values = doc.at("frames").at(k).at("values");
     const double t = double(k) / 4;  // frame k of N = 5 has t = k/(N-1)
-    CHECK(slide::test::close(quat(values["q"]),
-                             slide::slerp(quat(values["q0"]), quat(values["q1"]), t), 1e-12));
+    CHECK(slide::test::close(quat(values.at("q")),
+                             slide::slerp(quat(values.at("q0")), quat(values.at("q1")), t),
+                             1e-12));
   }
-  const hg::json::Value& first = doc["frames"][0]["values"];
-  const hg::json::Value& last = doc["frames"][4]["values"];
-  CHECK(slide::test::close(hg::json::to_mat4(first["M_q"]),
-                           slide::to_matrix_unit(quat(first["q0"])), 1e-12));
-  CHECK(slide::test::close(hg::json::to_mat4(last["M_q"]),
-                           slide::to_matrix_unit(quat(last["q1"])), 1e-12));
+  const hg::json::Value& first = doc.at("frames").at(0).at("values");
+  const hg::json::Value& last = doc.at("frames").at(4).at("values");
+  CHECK(slide::test::close(hg::json::to_mat4(first.at("M_q")),
+                           slide::to_matrix_unit(quat(first.at("q0"))), 1e-12));
+  CHECK(slide::test::close(hg::json::to_mat4(last.at("M_q")),
+                           slide::to_matrix_unit(quat(last.at("q1"))), 1e-12));
 }
 
 TEST_CASE("12_slerp: --keys runs squad through every key, with the slide's control points") {
@@ -176,29 +188,29 @@ TEST_CASE("12_slerp: --keys runs squad through every key, with the slide's contr
   TempDir dir;
   const hg::json::Value doc = lesson_json("12_slerp", dir, {"--keys", keys, "--frames", "13"});
   for (size_t k = 0; k < 13; ++k) {
-    const hg::json::Value& values = doc["frames"][k]["values"];
+    const hg::json::Value& values = doc.at("frames").at(k).at("values");
     const double t = double(k) / 12;
     // Three segments in equal shares: segment i = floor(3t) (the last holds t = 1).
     const size_t i = std::min<size_t>(size_t(3 * t), 2);
     const double u = 3 * t - double(i);
     INFO("frame " << k);
-    REQUIRE(values["keys"].array().size() == 4);
+    REQUIRE(values.at("keys").size() == 4);
     for (size_t j = 0; j < 4; ++j) {
-      CHECK(slide::test::close(quat(values["keys"][j]), q[j], 1e-12));
-      CHECK(slide::test::close(quat(values["a"][j]), a[j], 1e-12));
+      CHECK(slide::test::close(quat(values.at("keys").at(j)), q[j], 1e-12));
+      CHECK(slide::test::close(quat(values.at("a").at(j)), a[j], 1e-12));
     }
-    CHECK(values["segment"].number() == double(i));
-    CHECK(slide::test::close(quat(values["q0"]), q[i], 1e-12));
-    CHECK(slide::test::close(quat(values["q1"]), q[i + 1], 1e-12));
-    CHECK(slide::test::close(quat(values["q"]), slide::squad(q[i], q[i + 1], a[i], a[i + 1], u),
-                             1e-12));
+    CHECK(values.at("segment").get<double>() == double(i));
+    CHECK(slide::test::close(quat(values.at("q0")), q[i], 1e-12));
+    CHECK(slide::test::close(quat(values.at("q1")), q[i + 1], 1e-12));
+    CHECK(slide::test::close(quat(values.at("q")),
+                             slide::squad(q[i], q[i + 1], a[i], a[i + 1], u), 1e-12));
     // The right view: slerp on the same segment.
-    CHECK(slide::test::close(hg::json::to_mat4(values["M_naive"]),
+    CHECK(slide::test::close(hg::json::to_mat4(values.at("M_naive")),
                              slide::to_matrix_unit(slide::slerp(q[i], q[i + 1], u)), 1e-12));
-    CHECK(slide::test::close(model_of(doc["frames"][k], "airplane (per segment)"),
-                             hg::json::to_mat4(values["M_naive"]), 1e-12));
+    CHECK(slide::test::close(model_of(doc.at("frames").at(k), "airplane (per segment)"),
+                             hg::json::to_mat4(values.at("M_naive")), 1e-12));
     if (k % 4 == 0)  // t = 0, 1/3, 2/3, 1: squad passes through key k/4
-      CHECK(slide::test::close(hg::json::to_mat4(values["M_q"]),
+      CHECK(slide::test::close(hg::json::to_mat4(values.at("M_q")),
                                slide::to_matrix_unit(q[k / 4]), 1e-9));
   }
 }

@@ -23,20 +23,20 @@ std::vector<slide::Bone> slide_bones(double bend, double twist) {
 }
 
 const hg::json::Value& object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame["objects"].array())
-    if (o["name"].string() == name) return o;
+  for (const hg::json::Value& o : frame.at("objects"))
+    if (o.at("name").get<std::string>() == name) return o;
   FAIL("no object " << name);
   throw;
 }
 
 // The pixel (column, row from the top) where `object`'s camera shows the world point p.
 glm::ivec2 pixel(const hg::json::Value& object, int height, glm::dvec3 p) {
-  const glm::dvec4 clip = hg::json::to_mat4(object["projection"]) *
-                          hg::json::to_mat4(object["view"]) * glm::dvec4(p, 1.0);
+  const glm::dvec4 clip = hg::json::to_mat4(object.at("projection")) *
+                          hg::json::to_mat4(object.at("view")) * glm::dvec4(p, 1.0);
   const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-  const hg::json::Value& v = object["viewport"];
-  const double x = v[0].number() + (ndc.x + 1) / 2 * v[2].number();
-  const double y = v[1].number() + (ndc.y + 1) / 2 * v[3].number();
+  const hg::json::Value& v = object.at("viewport");
+  const double x = v.at(0).get<double>() + (ndc.x + 1) / 2 * v.at(2).get<double>();
+  const double y = v.at(1).get<double>() + (ndc.y + 1) / 2 * v.at(3).get<double>();
   return {int(x), height - 1 - int(y)};
 }
 
@@ -70,7 +70,7 @@ Render render(const TempDir& dir, std::vector<std::string> args) {
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   OIIO::ImageBuf image((dir.path / "r.png").string());
   REQUIRE(image.read(0, 0, true, OIIO::TypeDesc::FLOAT));
-  return {image, hg::json::parse(slurp(dir.path / "r.json"))["frames"][0]};
+  return {image, hg::json::parse(slurp(dir.path / "r.json")).at("frames").at(0)};
 }
 
 }  // namespace
@@ -82,15 +82,16 @@ TEST_CASE("14_skinning: bones in the JSON are B_i(t) and M_i⁻¹ for --bend and
     TempDir dir;
     const hg::json::Value doc = lesson_json(
         "14_skinning", dir, {"--bend", std::to_string(bend), "--twist", std::to_string(twist)});
-    const hg::json::Value& bones = doc["frames"][0]["values"]["bones"];
+    const hg::json::Value& bones = doc.at("frames").at(0).at("values").at("bones");
     const std::vector<slide::Bone> expected = slide_bones(bend, twist);
     INFO("bend " << bend << ", twist " << twist);
-    REQUIRE(bones.array().size() == 2);
-    CHECK(bones[0]["name"].string() == "upper arm");
-    CHECK(bones[1]["name"].string() == "forearm");
+    REQUIRE(bones.size() == 2);
+    CHECK(bones.at(0).at("name").get<std::string>() == "upper arm");
+    CHECK(bones.at(1).at("name").get<std::string>() == "forearm");
     for (size_t i = 0; i < 2; ++i) {
-      CHECK(slide::test::close(hg::json::to_mat4(bones[i]["B"]), expected[i].B, 1e-12));
-      CHECK(slide::test::close(hg::json::to_mat4(bones[i]["M_inv"]), expected[i].M_inv, 1e-12));
+      CHECK(slide::test::close(hg::json::to_mat4(bones.at(i).at("B")), expected[i].B, 1e-12));
+      CHECK(slide::test::close(hg::json::to_mat4(bones.at(i).at("M_inv")), expected[i].M_inv,
+                               1e-12));
     }
   }
 }
@@ -99,13 +100,13 @@ TEST_CASE("14_skinning: the panel's matrices are B_1 M_1⁻¹ and the mid-elbow 
   TempDir dir;
   const hg::json::Value doc =
       lesson_json("14_skinning", dir, {"--bend", "70", "--twist", "40"});
-  const hg::json::Value& values = doc["frames"][0]["values"];
+  const hg::json::Value& values = doc.at("frames").at(0).at("values");
   const std::vector<slide::Bone> bones = slide_bones(70, 40);
   // What the shader gets as u_bones[1]: the slide's concatenation B_1(t) M_1⁻¹.
-  CHECK(slide::test::close(hg::json::to_mat4(values["B_1_M_1_inv"]),
+  CHECK(slide::test::close(hg::json::to_mat4(values.at("B_1_M_1_inv")),
                            bones[1].B * bones[1].M_inv, 1e-12));
   // Σ w_i B_i M_i⁻¹ with w = (1/2, 1/2), by the slide's blend_matrix.
-  CHECK(slide::test::close(hg::json::to_mat4(values["elbow_blend"]),
+  CHECK(slide::test::close(hg::json::to_mat4(values.at("elbow_blend")),
                            slide::blend_matrix(bones, {0.5, 0.5}), 1e-12));
 }
 
@@ -119,8 +120,8 @@ TEST_CASE("14_skinning: each bone arrow lies on its frame's x axis, within the b
   for (const char* kind : {"rigid", "blend"})
     for (size_t i = 0; i < 2; ++i) {
       const hg::json::Value& arrow =
-          object(doc["frames"][0], std::string(names[i]) + " (" + kind + ")");
-      const glm::dmat4 model = hg::json::to_mat4(arrow["model"]);
+          object(doc.at("frames").at(0), std::string(names[i]) + " (" + kind + ")");
+      const glm::dmat4 model = hg::json::to_mat4(arrow.at("model"));
       // The arrow mesh runs from (0,0,0) to (0,1,0); in bone space both ends are on x.
       for (const glm::dvec3 end : {glm::dvec3(0, 0, 0), glm::dvec3(0, 1, 0)}) {
         const glm::dvec3 in_bone =
@@ -135,23 +136,25 @@ TEST_CASE("14_skinning: each bone arrow lies on its frame's x axis, within the b
 
 TEST_CASE("14_skinning: --mode both puts rigid left and blend right; one mode fills the view") {
   TempDir dir;
-  const hg::json::Value both = lesson_json("14_skinning", dir, {})["frames"][0];
+  const hg::json::Value both = lesson_json("14_skinning", dir, {}).at("frames").at(0);
   // lesson_json renders 160x90 --plain: two 80-pixel panels side by side.
-  CHECK(object(both, "skin (rigid)")["viewport"][0].number() == 0);
-  CHECK(object(both, "skin (rigid)")["viewport"][2].number() == 80);
-  CHECK(object(both, "skin (blend)")["viewport"][0].number() == 80);
-  CHECK(object(both, "skin (blend)")["viewport"][2].number() == 80);
+  CHECK(object(both, "skin (rigid)").at("viewport").at(0).get<double>() == 0);
+  CHECK(object(both, "skin (rigid)").at("viewport").at(2).get<double>() == 80);
+  CHECK(object(both, "skin (blend)").at("viewport").at(0).get<double>() == 80);
+  CHECK(object(both, "skin (blend)").at("viewport").at(2).get<double>() == 80);
   // The skin is defined in model space = world: all motion is in u_bones.
-  CHECK(hg::json::to_mat4(object(both, "skin (blend)")["model"]) == glm::dmat4(1.0));
+  CHECK(hg::json::to_mat4(object(both, "skin (blend)").at("model")) == glm::dmat4(1.0));
   for (const char* mode : {"rigid", "blend"}) {
     TempDir one;
     const hg::json::Value frame =
-        lesson_json("14_skinning", one, {"--mode", mode})["frames"][0];
+        lesson_json("14_skinning", one, {"--mode", mode}).at("frames").at(0);
     size_t skins = 0;
-    for (const hg::json::Value& o : frame["objects"].array())
-      skins += o["name"].string().rfind("skin", 0) == 0;
+    for (const hg::json::Value& o : frame.at("objects"))
+      skins += o.at("name").get<std::string>().rfind("skin", 0) == 0;
     CHECK(skins == 1);
-    CHECK(object(frame, std::string("skin (") + mode + ")")["viewport"][2].number() == 160);
+    CHECK(
+        object(frame, std::string("skin (") + mode + ")").at("viewport").at(2).get<double>() ==
+        160);
   }
 }
 
@@ -161,15 +164,16 @@ TEST_CASE("14_skinning: the animation runs from the bind pose to --bend and --tw
       lesson_json("14_skinning", dir, {"--bend", "120", "--twist", "-60", "--frames", "5"});
   for (size_t k = 0; k < 5; ++k) {
     const double t = double(k) / 4;  // frame k of N = 5 has t = k/(N-1)
-    const hg::json::Value& values = doc["frames"][k]["values"];
-    CHECK(values["bend"].number() == doctest::Approx(120 * t));
-    CHECK(values["twist"].number() == doctest::Approx(-60 * t));
-    CHECK(slide::test::close(hg::json::to_mat4(values["bones"][1]["B"]),
+    const hg::json::Value& values = doc.at("frames").at(k).at("values");
+    CHECK(values.at("bend").get<double>() == doctest::Approx(120 * t));
+    CHECK(values.at("twist").get<double>() == doctest::Approx(-60 * t));
+    CHECK(slide::test::close(hg::json::to_mat4(values.at("bones").at(1).at("B")),
                              slide_bones(120 * t, -60 * t)[1].B, 1e-12));
   }
   // t = 0 is the bind pose: B_i = M_i, so every B_i M_i⁻¹ is the identity.
-  CHECK(slide::test::close(hg::json::to_mat4(doc["frames"][0]["values"]["B_1_M_1_inv"]),
-                           glm::dmat4(1.0), 1e-12));
+  CHECK(slide::test::close(
+      hg::json::to_mat4(doc.at("frames").at(0).at("values").at("B_1_M_1_inv")), glm::dmat4(1.0),
+      1e-12));
 }
 
 TEST_CASE("14_skinning: the GPU skin puts the forearm where B_1 M_1⁻¹ moves it") {

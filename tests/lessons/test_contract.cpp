@@ -65,15 +65,16 @@ TEST_CASE("contract: the JSON names the lesson, the backend and one frame per im
   for (const std::string& name : lessons()) {
     TempDir dir;
     const hg::json::Value doc = lesson_json(name, dir, {"--frames", "3"});
-    CHECK(doc["lesson"].string() == name);
-    const std::string backend = doc["renderer"]["backend"].string();
+    CHECK(doc.at("lesson").get<std::string>() == name);
+    const std::string backend = doc.at("renderer").at("backend").get<std::string>();
     CHECK((backend == "egl-device" || backend == "egl-surfaceless" || backend == "osmesa"));
-    CHECK(doc["size"][0].number() == 160);
-    REQUIRE(doc["frames"].array().size() == 3);
+    CHECK(doc.at("size").at(0).get<double>() == 160);
+    REQUIRE(doc.at("frames").size() == 3);
     for (size_t k = 0; k < 3; ++k) {
-      CHECK(doc["frames"][k]["index"].number() == double(k));
-      CHECK(doc["frames"][k]["t"].number() == doctest::Approx(double(k) / 2));  // k/(N-1)
-      CHECK_FALSE(doc["frames"][k]["objects"].array().empty());
+      CHECK(doc.at("frames").at(k).at("index").get<double>() == double(k));
+      CHECK(doc.at("frames").at(k).at("t").get<double>() ==
+            doctest::Approx(double(k) / 2));  // k/(N-1)
+      CHECK_FALSE(doc.at("frames").at(k).at("objects").empty());
     }
   }
 }
@@ -115,9 +116,9 @@ TEST_CASE("contract: Mesa's softpipe rasterizer (GL 3.3 core, no MSAA) renders e
       TempDir dir;
       INFO(name << " --backend " << asked);
       const hg::json::Value doc = lesson_json(name, dir, {"--backend", asked});
-      CHECK(doc["renderer"]["backend"].string() == expected);
-      CHECK(doc["renderer"]["gl_renderer"].string() == "softpipe");
-      CHECK(doc["renderer"]["gl_version"].string().rfind("3.3", 0) == 0);
+      CHECK(doc.at("renderer").at("backend").get<std::string>() == expected);
+      CHECK(doc.at("renderer").at("gl_renderer").get<std::string>() == "softpipe");
+      CHECK(doc.at("renderer").at("gl_version").get<std::string>().rfind("3.3", 0) == 0);
       CHECK(std::filesystem::file_size(dir.path / "x.png") > 0);
     }
   unsetenv("GALLIUM_DRIVER");

@@ -42,17 +42,22 @@ TEST_CASE("fuzz finding: a lesson option's value with a newline gives a one-line
   }
 }
 
-// fuzz_json: a \u escape that is not four hex digits reaches std::stoi (json.cpp,
-// Parser::string), whose std::invalid_argument is not the std::runtime_error parse
-// promises. Found as {"ubc\"\ul": "\u0000"}.
+// fuzz_json: a \u escape that is not four hex digits reached std::stoi in the parser
+// written here before nlohmann/json, whose std::invalid_argument is not the
+// std::runtime_error parse promises; nlohmann's own error must be wrapped the same way.
+// Found as {"ubc\"\ul": "\u0000"}.
 TEST_CASE("fuzz finding: a bad \\u escape is a JSON error, not std::invalid_argument") {
   CHECK_THROWS_AS(hg::json::parse(R"({"ubc\"\ul": "\u0000"})"), std::runtime_error);
   CHECK_THROWS_AS(hg::json::parse(R"(["\uzzzz"])"), std::runtime_error);
 }
 
-// fuzz_json: the parser recurses once per nesting level, so a deep enough input overflows
-// the stack (AddressSanitizer: stack-overflow in Parser::value, json.cpp). Found with 200000
-// '[' as the input; the bounded fuzz run keeps inputs under 4096 bytes and cannot reach it.
+// fuzz_json: the parser written here before nlohmann/json recursed once per nesting
+// level, so a deep enough input overflowed the stack (AddressSanitizer: stack-overflow).
+// Found with 200000 '[' as the input; the bounded fuzz run keeps inputs under 4096 bytes
+// and cannot reach it. nlohmann parses without recursion, but copying or writing a value
+// recurses: the depth limit still refuses it, closed or not.
 TEST_CASE("fuzz finding: deep nesting is a JSON error, not a stack overflow") {
   CHECK_THROWS_AS(hg::json::parse(std::string(200000, '[')), std::runtime_error);
+  CHECK_THROWS_AS(hg::json::parse(std::string(200000, '[') + std::string(200000, ']')),
+                  std::runtime_error);
 }
