@@ -84,13 +84,11 @@ double parse_number(std::string_view text, std::string_view option, Range range)
 int parse_int(std::string_view text, std::string_view option, Range range) {
   long long value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (!text.empty() && error == std::errc::result_out_of_range &&
-      end == text.data() + text.size())
-    throw UsageError(std::string(option) + ": " + in_quotes(text) + " is outside " +
-                     range_text(range));
-  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+  const bool whole = !text.empty() && end == text.data() + text.size();
+  const bool too_long = whole && error == std::errc::result_out_of_range;  // outside any range
+  if (!too_long && (!whole || error != std::errc()))
     throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not a whole number");
-  if (double(value) < range.lo || double(value) > range.hi)
+  if (too_long || double(value) < range.lo || double(value) > range.hi)
     throw UsageError(std::string(option) + ": " + in_quotes(text) + " is outside " +
                      range_text(range));
   return int(value);
@@ -252,6 +250,7 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   add(
       "--help", "", "print this help and exit: nothing is rendered or written",
       [&common](std::string_view) { common.help = true; }, true);
+  const Binding& help = *bindings_.back();
   for (auto& binding : lesson_bindings) bindings_.push_back(std::move(binding));
 
   OIIO::ArgParse ap;
@@ -271,9 +270,8 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     throw UsageError(why.substr(0, why.find('\n')));
   }
-  for (auto& binding : bindings_)
-    if (binding->given && binding->declaration == "--help") binding->assign("");
-  if (common.help) {  // before any value is checked: --help always answers
+  if (help.given) {  // before any value is checked: --help always answers
+    help.assign("");
     ap.print_help();
     return common;
   }

@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -60,6 +61,22 @@ mode_t published(mode_t mode) {
   const mode_t mask = umask(0);
   umask(mask);
   return mode & ~mask;
+}
+
+// Makes an empty temporary file or folder beside `final_path` (temporary_template) and
+// returns its name; OutputError naming `final_path` if it cannot.
+std::string make_temporary(const fs::path& final_path, signals::Kind kind) {
+  std::string name = temporary_template(final_path);
+  if (kind == signals::Kind::folder) {
+    if (!mkdtemp(name.data())) fail(final_path, why(errno));
+    chmod(name.c_str(), published(0777));
+  } else {
+    const int fd = mkstemp(name.data());
+    if (fd < 0) fail(final_path, why(errno));
+    fchmod(fd, published(0666));
+    close(fd);
+  }
+  return name;
 }
 
 // Flushes a directory's entries to disk. Filesystems that cannot (EINVAL) have nothing
@@ -139,9 +156,12 @@ void encode_png(const OIIO::ImageBuf& image, CheckedFile& file) {
   file.finish();
 }
 
-// Checks one output's directory: present (or the one the plan may create), a directory,
-// writable.
-void check_directory(const fs::path& output, const std::optional<fs::path>& may_create) {
+// Checks where one output goes: it has a name of its own (`unnamed` says so otherwise),
+// and its directory is present (or the one the plan may create), a directory, writable.
+void check_place(const fs::path& output, const std::optional<fs::path>& may_create,
+                 const char* unnamed) {
+  const fs::path name = output.filename();
+  if (name.empty() || name == "." || name == "..") fail(output, unnamed);
   const fs::path dir = directory_of(output);
   std::error_code error;
   if (!fs::exists(dir, error)) {
@@ -169,9 +189,7 @@ bool is_inside(const fs::path& inner, const fs::path& outer) {
 }
 
 void check_file(const OutputPath& output, const std::optional<fs::path>& may_create) {
-  const fs::path name = output.path.filename();
-  if (name.empty() || name == "." || name == "..") fail(output.path, "it names no file");
-  check_directory(output.path, may_create);
+  check_place(output.path, may_create, "it names no file");
   // Only a regular file is replaced: never a device such as /dev/null (root could write
   // there), a FIFO, or a symbolic link (the link is the user's; its target may be anywhere).
   std::error_code error;
@@ -185,10 +203,7 @@ void check_file(const OutputPath& output, const std::optional<fs::path>& may_cre
 
 // A frames folder is replaced only if it is new or holds nothing but frame_NNNN.png files.
 void check_frames(const OutputPath& output, const std::optional<fs::path>& may_create) {
-  const fs::path name = output.path.filename();
-  if (name.empty() || name == "." || name == "..")
-    fail(output.path, "it names no folder for the frames");
-  check_directory(output.path, may_create);
+  check_place(output.path, may_create, "it names no folder for the frames");
   std::error_code error;
   const fs::file_status status = fs::symlink_status(output.path, error);
   if (!fs::exists(status)) return;
@@ -245,23 +260,12 @@ Outputs::Outputs(const OutputPlan& plan) {
       made_directory_ = *plan.may_create;
       made_watch_ = signals::watch(*made_directory_, signals::Kind::made_folder);
     }
-    const auto reserve = [this](const OutputPath& output, bool is_folder) {
-      std::string name = temporary_template(output.path);
-      if (is_folder) {
-        if (!mkdtemp(name.data())) fail(output.path, why(errno));
-        chmod(name.c_str(), published(0777));
-      } else {
-        const int fd = mkstemp(name.data());
-        if (fd < 0) fail(output.path, why(errno));
-        fchmod(fd, published(0666));
-        close(fd);
-      }
-      const auto kind = is_folder ? signals::Kind::folder : signals::Kind::file;
-      entries_.push_back({output.option, output.path, name, is_folder, -1});
-      entries_.back().watch = signals::watch(name, kind);
+    const auto reserve = [this](const OutputPath& output, signals::Kind kind) {
+      const std::string name = make_temporary(output.path, kind);
+      entries_.push_back({output.path, name, kind, signals::watch(name, kind)});
     };
-    for (const OutputPath& file : plan.files) reserve(file, false);
-    if (plan.frames) reserve(*plan.frames, true);
+    for (const OutputPath& file : plan.files) reserve(file, signals::Kind::file);
+    if (plan.frames) reserve(*plan.frames, signals::Kind::folder);
   } catch (...) {
     discard_temporaries();
     throw;
@@ -274,8 +278,7 @@ Outputs::~Outputs() {
 
 void Outputs::discard_temporaries() {
   for (const Entry& e : entries_) {
-    signals::remove_temporary(e.temporary.c_str(),
-                              e.is_folder ? signals::Kind::folder : signals::Kind::file);
+    signals::remove_temporary(e.temporary.c_str(), e.kind);
     signals::forget(e.watch);
   }
   entries_.clear();
@@ -305,7 +308,7 @@ void Outputs::write_png(const fs::path& file, const OIIO::ImageBuf& image) {
 
 void Outputs::write_frame(int index, const OIIO::ImageBuf& image) {
   for (const Entry& e : entries_) {
-    if (!e.is_folder) continue;
+    if (!e.is_folder()) continue;
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04d.png", index);
     CheckedFile out(e.temporary / name, e.final_path / name, O_CREAT | O_EXCL);
@@ -358,7 +361,7 @@ void Outputs::Gif::close() {
 void Outputs::commit() {
   signals::Deferred interrupts_wait;  // until every output is in place, or none
   for (const Entry& e : entries_)
-    if (e.is_folder)
+    if (e.is_folder())
       if (const int error = sync_directory(e.temporary)) fail(e.final_path, why(error));
 
   // How each output took its place, so that it can be undone.
@@ -392,13 +395,10 @@ void Outputs::commit() {
       } else if (errno == EINVAL || errno == ENOSYS || errno == EOPNOTSUPP) {
         // No atomic exchange on this filesystem (e.g. FAT, NFS): move the old one to a
         // reserved name of its own, then the new one in, then back if that fails.
-        std::string old = temporary_template(e.final_path);
-        if (e.is_folder ? !mkdtemp(old.data()) : close(mkstemp(old.data())) != 0)
-          fail(e.final_path, why(errno));
+        const std::string old = make_temporary(e.final_path, e.kind);
         if (std::rename(to, old.c_str()) != 0) {
           const int error = errno;
-          signals::remove_temporary(old.c_str(),
-                                    e.is_folder ? signals::Kind::folder : signals::Kind::file);
+          signals::remove_temporary(old.c_str(), e.kind);
           fail(e.final_path, why(error));
         }
         if (std::rename(from, to) != 0) {
@@ -417,10 +417,16 @@ void Outputs::commit() {
   }
 
   // Every output is in place: make the new names durable, then drop the old versions.
-  for (const Placed& p : placed) sync_directory(directory_of(p.entry->final_path));
+  std::vector<fs::path> directories;
+  for (const Placed& p : placed) {
+    const fs::path dir = directory_of(p.entry->final_path);
+    if (std::find(directories.begin(), directories.end(), dir) == directories.end())
+      directories.push_back(dir);
+  }
+  for (const fs::path& dir : directories) sync_directory(dir);
   for (const Placed& p : placed) {
     if (p.how != How::fresh) {
-      if (p.entry->is_folder)
+      if (p.entry->is_folder())
         remove_frames(p.old);
       else
         std::remove(p.old.c_str());

@@ -14,6 +14,8 @@
 // Outputs destroyed without commit removes them too.
 #pragma once
 
+#include "signals.hpp"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 
@@ -79,10 +81,10 @@ class Outputs {
 
  private:
   struct Entry {
-    std::string option;
     fs::path final_path, temporary;
-    bool is_folder;
-    int watch = -1;  // the signal handler's slot
+    signals::Kind kind;  // file, or the frames folder
+    int watch = -1;      // the signal handler's slot
+    bool is_folder() const { return kind == signals::Kind::folder; }
   };
   const Entry& entry(const fs::path& final_path) const;
   void discard_temporaries();
