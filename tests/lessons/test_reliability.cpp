@@ -19,23 +19,12 @@ void put(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-// Runs the lesson small, in `dir`, and checks that it failed with `code`, one line on
-// stderr, and left every file below `dir` as it was.
+// A refused run of the lesson in `dir`: see check_rejected_in.
 Run expect_refused(const TempDir& dir, std::vector<std::string> args, int code) {
-  const auto before = snapshot(dir.path);
-  std::vector<std::string> command = {lesson(lesson_name), "--size", "64x36"};
-  command.insert(command.end(), args.begin(), args.end());
-  const Run r = run(command, dir.path.string());
-  std::string shown;
-  for (const std::string& a : args) shown += " " + a;
-  INFO(shown << " -> " << r.err);
-  CHECK(r.exit_code == code);
-  CHECK(r.err_lines().size() == (code == 0 ? 0 : 1));
-  CHECK(snapshot(dir.path) == before);
-  return r;
+  return check_rejected_in(dir, lesson_name, std::move(args), code);
 }
 
-// Waits (up to 60 s) until `path` exists.
+// Waits (up to 60 s) until `present()` holds.
 bool appears(const std::function<bool()>& present) {
   for (int i = 0; i < 600; ++i) {
     if (present()) return true;

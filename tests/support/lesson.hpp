@@ -29,25 +29,33 @@ inline json::Value lesson_json(const std::string& name, const TempDir& dir,
   return json::parse(slurp(dir.path / "x.json"));
 }
 
-// A bad invocation: exits with `code`, says one line on stderr starting with the
-// program name, and creates or changes no file (an old image at --out stays as it was).
-// Returns the run, for checks on what the line says.
-inline Run check_rejected(const std::string& name, std::vector<std::string> args, int code) {
-  TempDir dir;
-  std::ofstream(dir.path / "old.png") << "an image from an earlier run";
+// Runs lesson `name` small (64x36) in `dir` with `args`, and checks that it exits with
+// `code`, says exactly one line on stderr starting with the program name (none when
+// `code` is 0), and leaves every file below `dir` as it was. Returns the run, for checks
+// on what the line says.
+inline Run check_rejected_in(const TempDir& dir, const std::string& name,
+                             std::vector<std::string> args, int code) {
   const auto before = snapshot(dir.path);
-  std::vector<std::string> command = {lesson(name), "--size", "64x36", "--out",
-                                      (dir.path / "old.png").string()};
+  std::vector<std::string> command = {lesson(name), "--size", "64x36"};
   command.insert(command.end(), args.begin(), args.end());
-  const Run r = run(command);
+  const Run r = run(command, dir.path.string());
   std::string shown;
   for (const std::string& a : args) shown += " " + a;
   INFO(name << shown << " -> " << r.err);
   CHECK(r.exit_code == code);
-  REQUIRE(r.err_lines().size() == 1);
-  CHECK(r.err_lines()[0].rfind(name + ": ", 0) == 0);
+  REQUIRE(r.err_lines().size() == (code == 0 ? 0u : 1u));
+  if (code != 0) CHECK(r.err_lines()[0].rfind(name + ": ", 0) == 0);
   CHECK(snapshot(dir.path) == before);
   return r;
+}
+
+// A bad invocation, in a fresh folder that holds an old image at --out: the old image
+// stays as it was (see check_rejected_in).
+inline Run check_rejected(const std::string& name, std::vector<std::string> args, int code) {
+  TempDir dir;
+  std::ofstream(dir.path / "old.png") << "an image from an earlier run";
+  args.insert(args.begin(), {"--out", "old.png"});
+  return check_rejected_in(dir, name, args, code);
 }
 
 // The number of frames in a GIF.
