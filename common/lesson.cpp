@@ -173,7 +173,7 @@ Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std:
 
 namespace {
 
-// What the run writes: a still, or an animation's GIF and frames folder; the JSON.
+// What the run writes: a still, or an animation's GIF (first) and frames folder; the JSON.
 OutputPlan plan_outputs(const CommonOptions& options) {
   OutputPlan plan;
   if (options.frames >= 2) {
@@ -205,7 +205,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     // touches nothing; a failure later removes what was reserved.
     const OutputPlan plan = plan_outputs(options);
     Outputs outputs(plan);
-    const bool animated = options.frames >= 2;
+    const bool animated = plan.frames.has_value();
 
     GLContext context(options.backend, options.device);
     int samples = options.samples;
