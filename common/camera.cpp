@@ -9,9 +9,7 @@
 
 namespace hg {
 
-glm::dvec3 Camera::eye() const {
-  return glm::dvec3(glm::inverse(view)[3]);
-}
+glm::dvec3 Camera::eye() const { return glm::dvec3(glm::inverse(view)[3]); }
 
 Camera look_at(glm::dvec3 eye, glm::dvec3 center, Viewport viewport, double fovy_degrees) {
   const double aspect = double(viewport.width) / double(viewport.height);

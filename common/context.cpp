@@ -214,9 +214,7 @@ std::unique_ptr<GLContext::Impl> make_egl_surfaceless() {
       backend, get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr));
 }
 
-void load_gl(void (*(*resolve)(const char*))()) {
-  gl::load(resolve);
-}
+void load_gl(void (*(*resolve)(const char*))()) { gl::load(resolve); }
 
 void require_gl33(const std::string& backend) {
   GLint major = 0, minor = 0;
@@ -279,9 +277,7 @@ GLContext::~GLContext() = default;
 GLContext::GLContext(GLContext&&) noexcept = default;
 GLContext& GLContext::operator=(GLContext&&) noexcept = default;
 
-const std::string& GLContext::backend_name() const {
-  return impl_->backend;
-}
+const std::string& GLContext::backend_name() const { return impl_->backend; }
 
 std::string GLContext::gl_renderer() const {
   return reinterpret_cast<const char*>(glGetString(GL_RENDERER));

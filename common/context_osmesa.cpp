@@ -19,9 +19,7 @@
 
 namespace hg {
 
-bool osmesa_available() {
-  return true;
-}
+bool osmesa_available() { return true; }
 
 namespace {
 
@@ -208,9 +206,7 @@ std::unique_ptr<GLContext::Impl> make_osmesa() {
 
 namespace hg {
 
-bool osmesa_available() {
-  return false;
-}
+bool osmesa_available() { return false; }
 
 std::unique_ptr<GLContext::Impl> make_osmesa() {
   throw ContextError("osmesa: not built in (OSMesa was not found when homogen was built)");

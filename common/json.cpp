@@ -11,12 +11,8 @@ Value rows(const glm::dmat4& m) {
   return result;
 }
 
-Value vec(const glm::dvec3& v) {
-  return Value::array({v.x, v.y, v.z});
-}
-Value vec(const glm::dvec4& v) {
-  return Value::array({v.x, v.y, v.z, v.w});
-}
+Value vec(const glm::dvec3& v) { return Value::array({v.x, v.y, v.z}); }
+Value vec(const glm::dvec4& v) { return Value::array({v.x, v.y, v.z, v.w}); }
 
 glm::dmat4 to_mat4(const Value& rows) {
   glm::dmat4 m(0.0);

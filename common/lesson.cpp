@@ -115,9 +115,7 @@ void Frame::matrix(const std::string& key, const Text& label, const glm::dmat4& 
   value(key, json::rows(m));
 }
 
-void Frame::value(const std::string& key, json::Value v) {
-  values_[key] = std::move(v);
-}
+void Frame::value(const std::string& key, json::Value v) { values_[key] = std::move(v); }
 
 void Frame::note(const std::string& text, glm::vec3 colour) {
   panel_.push_back({text, false, glm::dmat4(1.0), colour});

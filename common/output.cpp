@@ -23,9 +23,7 @@ namespace {
   throw OutputError("cannot write " + path.string() + ": " + why);
 }
 
-std::string why(int error) {
-  return std::strerror(error);
-}
+std::string why(int error) { return std::strerror(error); }
 
 // frame_NNNN.png, the only files an animation's folder holds.
 bool is_frame_name(const std::string& name) {
@@ -272,9 +270,7 @@ Outputs::Outputs(const OutputPlan& plan) {
   }
 }
 
-Outputs::~Outputs() {
-  discard_temporaries();
-}
+Outputs::~Outputs() { discard_temporaries(); }
 
 void Outputs::discard_temporaries() {
   for (const Entry& e : entries_) {

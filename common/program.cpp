@@ -33,13 +33,9 @@ Program::~Program() {
   if (id_) glDeleteProgram(id_);
 }
 
-Program::Program(Program&& other) noexcept : id_(other.id_) {
-  other.id_ = 0;
-}
+Program::Program(Program&& other) noexcept : id_(other.id_) { other.id_ = 0; }
 
-void Program::use() const {
-  glUseProgram(id_);
-}
+void Program::use() const { glUseProgram(id_); }
 
 void Program::set(const char* name, const glm::mat4& value) const {
   glUniformMatrix4fv(glGetUniformLocation(id_, name), 1, GL_FALSE, glm::value_ptr(value));

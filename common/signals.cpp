@@ -161,9 +161,7 @@ void forget(int slot) {
   if (slot >= 0) slots[slot].kind.store(-1);
 }
 
-Deferred::Deferred() {
-  deferring.store(true);
-}
+Deferred::Deferred() { deferring.store(true); }
 
 Deferred::~Deferred() {
   deferring.store(false);

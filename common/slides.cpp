@@ -140,21 +140,13 @@ Rows3 rows(const mat3& M) {
   return out;
 }
 
-mat3 upper3x3(const mat4& M) {
-  return mat3(M);
-}
+mat3 upper3x3(const mat4& M) { return mat3(M); }
 
-mat4 to_mat4(const mat3& A) {
-  return mat4(A);
-}
+mat4 to_mat4(const mat3& A) { return mat4(A); }
 
-double trace(const mat3& M) {
-  return at(M, 0, 0) + at(M, 1, 1) + at(M, 2, 2);
-}
+double trace(const mat3& M) { return at(M, 0, 0) + at(M, 1, 1) + at(M, 2, 2); }
 
-double trace(const mat4& M) {
-  return at(M, 0, 0) + at(M, 1, 1) + at(M, 2, 2) + at(M, 3, 3);
-}
+double trace(const mat4& M) { return at(M, 0, 0) + at(M, 1, 1) + at(M, 2, 2) + at(M, 3, 3); }
 
 double det3(const mat3& M) {
   auto m = [&](int i, int j) { return at(M, i, j); };
@@ -208,9 +200,7 @@ vec3 transform_point(const mat4& M, const vec3& p) {
   return vec3(homogeneous_divide(M * point(p)));
 }
 
-vec3 transform_direction(const mat4& M, const vec3& v) {
-  return vec3(M * direction(v));
-}
+vec3 transform_direction(const mat4& M, const vec3& v) { return vec3(M * direction(v)); }
 
 // =======================================================================================
 // Eltolás, forgatás, skálázás
@@ -629,17 +619,13 @@ Euler extract_euler(const mat4& F, double lock_tol) {
 // Mátrix felbontás
 // =======================================================================================
 
-vec3 translation_of(const mat4& M) {
-  return vec3(M[3]);
-}  // GLM column 3 = slide column 3
+vec3 translation_of(const mat4& M) { return vec3(M[3]); }  // GLM column 3 = slide column 3
 
 vec3 scale_of(const mat4& M) {
   return vec3(glm::length(vec3(M[0])), glm::length(vec3(M[1])), glm::length(vec3(M[2])));
 }
 
-bool is_reflection(const mat4& M) {
-  return det3(upper3x3(M)) < 0.0;
-}
+bool is_reflection(const mat4& M) { return det3(upper3x3(M)) < 0.0; }
 
 mat4 rotation_without_shear(const mat4& M) {
   const mat3 A = upper3x3(M);
@@ -709,37 +695,21 @@ Quat operator*(const Quat& q, const Quat& r) {
   return {glm::cross(q.v, r.v) + r.w * q.v + q.w * r.v, q.w * r.w - glm::dot(q.v, r.v)};
 }
 
-Quat operator+(const Quat& q, const Quat& r) {
-  return {q.v + r.v, q.w + r.w};
-}
+Quat operator+(const Quat& q, const Quat& r) { return {q.v + r.v, q.w + r.w}; }
 
-Quat operator-(const Quat& q, const Quat& r) {
-  return {q.v - r.v, q.w - r.w};
-}
+Quat operator-(const Quat& q, const Quat& r) { return {q.v - r.v, q.w - r.w}; }
 
-Quat operator-(const Quat& q) {
-  return {-q.v, -q.w};
-}
+Quat operator-(const Quat& q) { return {-q.v, -q.w}; }
 
-Quat operator*(double s, const Quat& q) {
-  return {s * q.v, s * q.w};
-}
+Quat operator*(double s, const Quat& q) { return {s * q.v, s * q.w}; }
 
-Quat operator*(const Quat& q, double s) {
-  return s * q;
-}
+Quat operator*(const Quat& q, double s) { return s * q; }
 
-Quat conj(const Quat& q) {
-  return {-q.v, q.w};
-}  // slide: q̂* = (−q_v, q_w)
+Quat conj(const Quat& q) { return {-q.v, q.w}; }  // slide: q̂* = (−q_v, q_w)
 
-double n(const Quat& q) {
-  return std::sqrt(dot(q, q));
-}  // slide: √(q_v·q_v + q_w²)
+double n(const Quat& q) { return std::sqrt(dot(q, q)); }  // slide: √(q_v·q_v + q_w²)
 
-double dot(const Quat& q, const Quat& r) {
-  return glm::dot(q.v, r.v) + q.w * r.w;
-}
+double dot(const Quat& q, const Quat& r) { return glm::dot(q.v, r.v) + q.w * r.w; }
 
 Quat inverse(const Quat& q) {
   const double n2 = dot(q, q);
@@ -970,9 +940,7 @@ glm::dquat to_glm(const Quat& q) {
   return g;
 }
 
-Quat from_glm(const glm::dquat& q) {
-  return {vec3(q.x, q.y, q.z), q.w};
-}
+Quat from_glm(const glm::dquat& q) { return {vec3(q.x, q.y, q.z), q.w}; }
 
 // =======================================================================================
 // Vertex keveredés

@@ -54,12 +54,8 @@ mat4 from_rows(const Rows4& rows);
 mat3 from_rows3(const Rows3& rows);  // the 3×3 form (a separate name: {{...}} is ambiguous)
 
 // Slide entry m_ij (row i, column j), i.e. GLM's M[j][i].
-inline double at(const mat4& M, int i, int j) {
-  return M[j][i];
-}
-inline double at(const mat3& M, int i, int j) {
-  return M[j][i];
-}
+inline double at(const mat4& M, int i, int j) { return M[j][i]; }
+inline double at(const mat3& M, int i, int j) { return M[j][i]; }
 
 // The rows of M, m_ij = rows(M)[i][j] (for JSON output and printing).
 Rows4 rows(const mat4& M);
@@ -83,12 +79,8 @@ double det4(const mat4& M);
 
 // (x, y, z) → (x, y, z, 1), a point; (x, y, z) → (x, y, z, 0), a direction
 // ("w = 0: a point at infinity").
-inline vec4 point(const vec3& p) {
-  return vec4(p, 1.0);
-}
-inline vec4 direction(const vec3& v) {
-  return vec4(v, 0.0);
-}
+inline vec4 point(const vec3& p) { return vec4(p, 1.0); }
+inline vec4 direction(const vec3& v) { return vec4(v, 0.0); }
 
 // Homogén osztás (homogeneous divide): (x, y, z, w) → (x/w, y/w, z/w, 1).
 // Throws std::domain_error when w = 0 (a point at infinity has no Cartesian form).
@@ -107,9 +99,7 @@ vec3 transform_direction(const mat4& M, const vec3& v);
 //        ( 0 0 1 t_z )
 //        ( 0 0 0 1   )
 mat4 T(const vec3& t);
-inline mat4 T(double t_x, double t_y, double t_z) {
-  return T(vec3(t_x, t_y, t_z));
-}
+inline mat4 T(double t_x, double t_y, double t_z) { return T(vec3(t_x, t_y, t_z)); }
 
 // ---------------------------------------------------------------------------------------
 // Forgatás (rotation), angle φ counter-clockwise by the right-hand rule
@@ -141,9 +131,7 @@ mat4 rotate_about_point(const vec3& p, double phi);
 // the lessons show what that does to normals. A reflection ("tükröző mátrix") needs an
 // ODD number of negative factors (erratum 1); two negatives are a rotation by π.
 mat4 S(const vec3& s);
-inline mat4 S(double s_x, double s_y, double s_z) {
-  return S(vec3(s_x, s_y, s_z));
-}
+inline mat4 S(double s_x, double s_y, double s_z) { return S(vec3(s_x, s_y, s_z)); }
 
 // Uniform scaling by s through w:
 //   S_w(s) = ( 1 0 0 0   )
@@ -169,10 +157,8 @@ mat4 scale_along(const vec3& u, double k);
 // ---------------------------------------------------------------------------------------
 
 enum class Axis { x, y, z };
-inline int index(Axis a) {
-  return static_cast<int>(a);
-}  // x → 0, y → 1, z → 2
-char name(Axis a);  // x → 'x', ...
+inline int index(Axis a) { return static_cast<int>(a); }  // x → 0, y → 1, z → 2
+char name(Axis a);                                        // x → 'x', ...
 
 // H_ij(s): i = the coordinate changed, j = the coordinate it depends on; s at row i,
 // column j. The slide's example:
@@ -182,24 +168,12 @@ char name(Axis a);  // x → 'x', ...
 //             ( 0 0 0 1 )
 // Throws std::invalid_argument if i = j.
 mat4 H(Axis i, Axis j, double s);
-inline mat4 H_xy(double s) {
-  return H(Axis::x, Axis::y, s);
-}
-inline mat4 H_xz(double s) {
-  return H(Axis::x, Axis::z, s);
-}
-inline mat4 H_yx(double s) {
-  return H(Axis::y, Axis::x, s);
-}
-inline mat4 H_yz(double s) {
-  return H(Axis::y, Axis::z, s);
-}
-inline mat4 H_zx(double s) {
-  return H(Axis::z, Axis::x, s);
-}
-inline mat4 H_zy(double s) {
-  return H(Axis::z, Axis::y, s);
-}
+inline mat4 H_xy(double s) { return H(Axis::x, Axis::y, s); }
+inline mat4 H_xz(double s) { return H(Axis::x, Axis::z, s); }
+inline mat4 H_yx(double s) { return H(Axis::y, Axis::x, s); }
+inline mat4 H_yz(double s) { return H(Axis::y, Axis::z, s); }
+inline mat4 H_zx(double s) { return H(Axis::z, Axis::x, s); }
+inline mat4 H_zy(double s) { return H(Axis::z, Axis::y, s); }
 
 // Two coordinates sheared by the third, k:
 //   H'_ij(s, t) = H_ik(s) H_jk(t)
@@ -245,9 +219,7 @@ mat4 adjoint(const mat4& A);
 // |det| ≤ singular_tol · Π‖row_i‖ (the Hadamard bound, so the test is scale-free).
 mat4 inverse_adjoint(const mat4& M);
 mat3 inverse(const mat3& A);  // the same method, 3×3
-inline mat4 inverse(const mat4& M) {
-  return inverse_adjoint(M);
-}
+inline mat4 inverse(const mat4& M) { return inverse_adjoint(M); }
 
 // Normal matrix N = (M⁻¹)ᵀ, built from the upper-left 3×3 of M only (a 4×4 (M⁻¹)ᵀ
 // applied to (n, 0) leaves a stray w). N n stays perpendicular to every transformed
@@ -479,9 +451,7 @@ struct Quat {
   double w;  // q_w, the real part
 };
 
-inline Quat identity_quat() {
-  return {vec3(0.0), 1.0};
-}  // "Egység": î = (0, 1)
+inline Quat identity_quat() { return {vec3(0.0), 1.0}; }  // "Egység": î = (0, 1)
 
 // q̂ r̂ = (q_v × r_v + r_w q_v + q_w r_v,  q_w r_w − q_v · r_v)   (not commutative)
 Quat operator*(const Quat& q, const Quat& r);
@@ -528,9 +498,7 @@ Quat pow_q(const Quat& q, double t);
 vec3 rotate(const Quat& q, const vec3& p);
 
 // First q̂, then r̂: r̂ (q̂ p̂ q̂*) r̂* = (r̂ q̂) p̂ (r̂ q̂)*, so the composition is c = r̂ q̂.
-inline Quat compose(const Quat& r, const Quat& q) {
-  return r * q;
-}
+inline Quat compose(const Quat& r, const Quat& q) { return r * q; }
 
 // Quaternion → matrix, any q̂ ≠ 0, s = 2/n(q̂)² (erratum 13: the slide prints 2/n(q̂)):
 //   M^q = ( 1 − s(q_y² + q_z²)  s(q_x q_y − q_w q_z)  s(q_x q_z + q_w q_y)  0 )

@@ -11,9 +11,7 @@ namespace {
 
 constexpr const char* name = "08_gimbal_lock";
 
-double rad(double degrees) {
-  return glm::radians(degrees);
-}
+double rad(double degrees) { return glm::radians(degrees); }
 
 // The lesson's frame values and options as numbers.
 struct Angles {
@@ -29,9 +27,7 @@ glm::dvec3 extracted(const hg::json::Value& values) {
   return {e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>()};
 }
 
-bool gimbal_lock(const hg::json::Value& values) {
-  return values.at("gimbal_lock").get<bool>();
-}
+bool gimbal_lock(const hg::json::Value& values) { return values.at("gimbal_lock").get<bool>(); }
 
 glm::dmat4 model_of(const hg::json::Value& frame, const std::string& object) {
   for (const hg::json::Value& o : frame.at("objects"))

@@ -189,9 +189,7 @@ TEST_CASE("S: S⁻¹(s) = S(1/s_x, 1/s_y, 1/s_z)") {
   }
 }
 
-TEST_CASE("S_w: s = 0 is rejected") {
-  CHECK_THROWS_AS(S_w(0.0), std::domain_error);
-}
+TEST_CASE("S_w: s = 0 is rejected") { CHECK_THROWS_AS(S_w(0.0), std::domain_error); }
 
 TEST_CASE("scale_along: X = F S(s) Fᵀ scales f^x, f^y, f^z by s_x, s_y, s_z") {
   std::mt19937 rng(10);

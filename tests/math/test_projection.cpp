@@ -31,9 +31,7 @@ Box random_box(std::mt19937& rng) {
   return {l, r, b, t, n, f};
 }
 
-vec3 ndc(const mat4& P, const vec3& p) {
-  return vec3(homogeneous_divide(P * point(p)));
-}
+vec3 ndc(const mat4& P, const vec3& p) { return vec3(homogeneous_divide(P * point(p))); }
 
 }  // namespace
 

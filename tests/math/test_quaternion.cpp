@@ -36,9 +36,7 @@ double sign_free_diff(const Quat& a, const Quat& b) {
 }
 
 // The angle of the rotation that takes q to r (shortest, in [0, π]).
-double angle_between(const Quat& q, const Quat& r) {
-  return rotation_angle(r * inverse(q));
-}
+double angle_between(const Quat& q, const Quat& r) { return rotation_angle(r * inverse(q)); }
 
 }  // namespace
 

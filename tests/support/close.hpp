@@ -30,12 +30,8 @@ std::string rows_text(const Matrix& M, int n) {
   return s + "]";
 }
 
-inline std::string to_string(const mat4& M) {
-  return rows_text(M, 4);
-}
-inline std::string to_string(const mat3& M) {
-  return rows_text(M, 3);
-}
+inline std::string to_string(const mat4& M) { return rows_text(M, 4); }
+inline std::string to_string(const mat3& M) { return rows_text(M, 3); }
 inline std::string to_string(const vec4& v) {
   return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ", " + number(v.w) + "]";
 }
@@ -51,9 +47,7 @@ struct Closeness {
   std::string report;
   explicit operator bool() const { return ok; }
 };
-inline std::ostream& operator<<(std::ostream& os, const Closeness& c) {
-  return os << c.report;
-}
+inline std::ostream& operator<<(std::ostream& os, const Closeness& c) { return os << c.report; }
 
 template <typename T>
 Closeness compare(const T& a, const T& b, double tol) {
@@ -64,20 +58,10 @@ Closeness compare(const T& a, const T& b, double tol) {
 }
 
 // One overload per type, so that arguments convert as they would for max_abs_diff.
-inline Closeness close(const mat4& A, const mat4& B, double tol) {
-  return compare(A, B, tol);
-}
-inline Closeness close(const mat3& A, const mat3& B, double tol) {
-  return compare(A, B, tol);
-}
-inline Closeness close(const vec4& a, const vec4& b, double tol) {
-  return compare(a, b, tol);
-}
-inline Closeness close(const vec3& a, const vec3& b, double tol) {
-  return compare(a, b, tol);
-}
-inline Closeness close(const Quat& a, const Quat& b, double tol) {
-  return compare(a, b, tol);
-}
+inline Closeness close(const mat4& A, const mat4& B, double tol) { return compare(A, B, tol); }
+inline Closeness close(const mat3& A, const mat3& B, double tol) { return compare(A, B, tol); }
+inline Closeness close(const vec4& a, const vec4& b, double tol) { return compare(a, b, tol); }
+inline Closeness close(const vec3& a, const vec3& b, double tol) { return compare(a, b, tol); }
+inline Closeness close(const Quat& a, const Quat& b, double tol) { return compare(a, b, tol); }
 
 }  // namespace slide::test

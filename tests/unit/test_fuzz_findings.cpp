@@ -11,9 +11,7 @@
 
 namespace {
 
-bool one_line(const std::string& text) {
-  return text.find('\n') == std::string::npos;
-}
+bool one_line(const std::string& text) { return text.find('\n') == std::string::npos; }
 
 }  // namespace
 

@@ -23,9 +23,7 @@ OIIO::ImageBuf render_top_left_red(int width, int height, int samples) {
   return target.read_rgb();
 }
 
-float red(const OIIO::ImageBuf& image, int x, int y) {
-  return image.getchannel(x, y, 0, 0);
-}
+float red(const OIIO::ImageBuf& image, int x, int y) { return image.getchannel(x, y, 0, 0); }
 
 }  // namespace
 
