@@ -601,13 +601,19 @@ mat4 E_gimbal_lock(double h, double r, int sin_p) {
 Euler extract_euler(const mat3& F, double lock_tol) {
   require_rotation(F, "extract_euler");
   auto f = [&](int i, int j) { return at(F, i, j); };
+  // atan2 gives −π where its y is −0 or rounds to 0 from below (sin(−π) = −1.2e-16);
+  // that is the angle π, and convention 4 keeps h and r in (−π, π].
+  auto angle = [](double y, double x) {
+    const double a = std::atan2(y, x);
+    return a == -std::numbers::pi ? std::numbers::pi : a;
+  };
   const double p = std::asin(std::clamp(f(2, 1), -1.0, 1.0));  // slide: p = arcsin(f21)
   if (std::hypot(f(0, 1), f(1, 1)) <= lock_tol) {
     // slide: cos p = 0, f01 = f11 = 0; set h = 0, then tan r = f10/f00 (erratum 9)
-    return {0.0, p, std::atan2(f(1, 0), f(0, 0)), true};
+    return {0.0, p, angle(f(1, 0), f(0, 0)), true};
   }
-  const double h = std::atan2(-f(2, 0), f(2, 2));  // slide: h = arctan(−f20/f22)
-  const double r = std::atan2(-f(0, 1), f(1, 1));  // slide: r = arctan(−f01/f11)
+  const double h = angle(-f(2, 0), f(2, 2));  // slide: h = arctan(−f20/f22)
+  const double r = angle(-f(0, 1), f(1, 1));  // slide: r = arctan(−f01/f11)
   return {h, p, r, false};
 }
 

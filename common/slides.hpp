@@ -368,7 +368,7 @@ mat4 E_inverse(double h, double p, double r);
 mat4 E_gimbal_lock(double h, double r, int sin_p);
 
 struct Euler {
-  double h, p, r;    // head, pitch, roll, radians; p ∈ [−π/2, π/2], h, r ∈ [−π, π]
+  double h, p, r;    // head, pitch, roll, radians; p ∈ [−π/2, π/2], h, r ∈ (−π, π]
   bool gimbal_lock;  // true when cos p ≈ 0 and h was set to 0
 };
 

@@ -129,6 +129,18 @@ TEST_CASE("extract_euler: within 1e-7 of the gimbal lock, E(extracted) ≈ F to 
   }
 }
 
+TEST_CASE("extract_euler: an angle of −π comes back as π, h and r stay in (−π, π]") {
+  // Convention 4 (docs/SLIDE_ERRATA.md): h, r ∈ (−π, π]. atan2 gives −π when its y is −0
+  // or a rounding step below 0, as sin(−π) = −1.2e-16 is; these matrices do that.
+  const Euler roll = extract_euler(E(pi, glm::radians(89.9), -pi));  // r = atan2(−f01, f11)
+  CHECK(roll.r == pi);
+  const Euler head = extract_euler(E(-pi, 0, 0));  // h = atan2(−f20, f22)
+  CHECK(head.h == pi);
+  const Euler locked = extract_euler(E(0, pi / 2, -pi));  // lock: r = atan2(f10, f00)
+  CHECK(locked.gimbal_lock);
+  CHECK(locked.r == pi);
+}
+
 TEST_CASE("extract_euler: f21 a rounding step beyond 1 is clamped, no NaN") {
   mat3 F = upper3x3(E(0.3, pi / 2, 0.2));
   F[1][2] = std::nextafter(1.0, 2.0);  // slide f21 = 1 + 2.2e-16
