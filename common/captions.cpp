@@ -1,12 +1,14 @@
 #include "captions.hpp"
 
 #include "error.hpp"
+#include "layout.hpp"
 #include "palette.hpp"
 
 #include <OpenImageIO/imagebufalgo.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -76,6 +78,15 @@ struct Painter {
 
   int px(double size) const { return int(std::lround(size * scale)); }
 
+  // The box of `s` drawn with its baseline at (x, y): ascender to descender of the face.
+  TextBox box_of(const std::string& kind, const std::string& s, int x, int y,
+                 const std::string& font, double size) {
+    FT_Face face = fonts().face(font, px(size));
+    const int ascender = int(face->size->metrics.ascender >> 6);
+    const int descender = int(-face->size->metrics.descender >> 6);
+    return {kind, s, x, y - ascender, width(s, font, size), ascender + descender};
+  }
+
   // Pen advance of `s` in pixels, to right-align numbers.
   int width(const std::string& s, const std::string& font, double size) {
     FT_Face face = fonts().face(font, px(size));
@@ -130,10 +141,6 @@ struct Painter {
 
 }  // namespace
 
-int panel_width(int width, int height) {
-  return std::min(width / 3, int(std::lround(420.0 * height / 720.0)));
-}
-
 std::string format_entry(double value) {
   // Two decimals, fewer for large entries, so that every entry fits its panel column.
   const double size = std::abs(value);
@@ -147,6 +154,11 @@ std::string format_point(const glm::dvec3& p) {
   return "(" + format_entry(p.x) + ", " + format_entry(p.y) + ", " + format_entry(p.z) + ")";
 }
 
+std::string format_vector(const glm::dvec4& v) {
+  return "(" + format_entry(v.x) + ", " + format_entry(v.y) + ", " + format_entry(v.z) + ", " +
+         format_entry(v.w) + ")";
+}
+
 std::string format_degrees(double radians, int decimals) {
   const double scale = std::pow(10.0, decimals);
   const double steps = std::round(glm::degrees(radians) * scale);
@@ -155,29 +167,85 @@ std::string format_degrees(double radians, int decimals) {
   return text;
 }
 
-void draw_caption(OIIO::ImageBuf& image, const Caption& caption) {
-  const int width = image.spec().width, height = image.spec().height;
-  Painter paint{image, height / 720.0};
+namespace {
 
-  // Labels stay in the 3D view: one that would run into the panel moves left.
-  const int view_right = width - panel_width(width, height) - paint.px(8);
-  for (const Label& label : caption.labels) {
-    const int x = std::min(int(label.pixel.x), view_right - paint.width(label.text, bold, 20));
-    paint.text(x, int(label.pixel.y), label.text, bold, 20, label.colour);
+// Moves each label to the first free place near its point: where it is, a line below or
+// above, or ending at the point; then two lines away. "Free": inside the view, clear of the
+// caption band and of every box placed before it. A label with no free place stays put.
+void place_labels(std::vector<TextBox>& placed, std::vector<TextBox> labels, int view_right,
+                  int band, int height, int line, int gap) {
+  const TextBox band_box{"band", "", 0, 0, view_right, band};
+  for (TextBox& label : labels) {
+    const int left = -(label.width + gap);
+    const std::pair<int, int> moves[] = {
+        {0, 0},        {0, line},     {0, -line},     {left, 0},        {left, line},
+        {left, -line}, {0, 2 * line}, {0, -2 * line}, {left, 2 * line}, {left, -2 * line}};
+    for (const auto& [dx, dy] : moves) {
+      TextBox moved = label;
+      moved.x += dx, moved.y += dy;
+      const bool inside = moved.x >= 0 && moved.x + moved.width <= view_right &&
+                          moved.y + moved.height <= height;
+      const bool free = inside && !moved.overlaps(band_box) &&
+                        std::none_of(placed.begin(), placed.end(), [&](const TextBox& other) {
+                          return moved.overlaps(other);
+                        });
+      if (free) {
+        label = moved;
+        break;
+      }
+    }
+    placed.push_back(label);
   }
+}
 
-  const int margin = paint.px(26);
-  paint.text(margin, paint.px(54), caption.title, bold, 34, color::text);
-  paint.text(margin, paint.px(92), caption.formula, sans, 22, color::muted);
+}  // namespace
 
-  const int panel_x = width - panel_width(width, height);
+std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption) {
+  const int width = image.spec().width, height = image.spec().height;
+  const Layout layout(width, height, false);
+  Painter paint{image, height / 720.0};
+  const int panel_x = width - layout.panel();
+  const int view_right = panel_x - paint.px(8);  // labels stay in the 3D view
+
+  // Fixed text first: title, formula, headings; then the labels around them.
+  std::vector<TextBox> placed = {
+      paint.box_of("title", caption.title, layout.margin(), layout.title_baseline(), bold, 34),
+      paint.box_of("formula", caption.formula, layout.margin(), layout.formula_baseline(), sans,
+                   22)};
+  std::vector<TextBox> labels;
+  std::vector<glm::vec3> colours;  // of placed[2...], in order
+  for (const Label& label : caption.labels)
+    if (label.heading) {
+      placed.push_back(paint.box_of("heading", label.text, int(label.pixel.x),
+                                    int(label.pixel.y), bold, 20));
+      colours.push_back(label.colour);
+    }
+  for (const Label& label : caption.labels)
+    if (!label.heading) {
+      TextBox box =
+          paint.box_of("label", label.text, int(label.pixel.x), int(label.pixel.y), bold, 20);
+      box.x = std::max(0, std::min(box.x, view_right - box.width));  // off the panel
+      labels.push_back(box);
+      colours.push_back(label.colour);
+    }
+  place_labels(placed, labels, view_right, layout.band(), height, paint.px(24), paint.px(6));
+
+  paint.text(layout.margin(), layout.title_baseline(), caption.title, bold, 34, color::text);
+  paint.text(layout.margin(), layout.formula_baseline(), caption.formula, sans, 22,
+             color::muted);
+  FT_Face label_face = fonts().face(bold, paint.px(20));
+  const int ascender = int(label_face->size->metrics.ascender >> 6);
+  for (size_t i = 2; i < placed.size(); ++i)
+    paint.text(placed[i].x, placed[i].y + ascender, placed[i].text, bold, 20, colours[i - 2]);
+
   paint.box(panel_x, 0, width, height, color::panel);
-  const int left = panel_x + paint.px(22);
+  const int left = panel_x + paint.px(22), room = width - left - paint.px(10);
   const double line = 30;  // panel line height at 720p
   int y = paint.px(48);
   for (const PanelItem& item : caption.panel) {
-    const glm::vec3 colour = item.colour == glm::vec3(0.0f) ? color::text : item.colour;
-    paint.text(left, y, item.label, sans, 21, colour);
+    double size = 21;  // a line too wide for the panel is drawn smaller, down to 15
+    while (size > 15 && paint.width(item.label, sans, size) > room) size -= 0.5;
+    paint.text(left, y, item.label, sans, size, item.colour);
     y += paint.px(line);
     if (!item.is_matrix) continue;
     const int top = y - paint.px(22), column = paint.px(84);
@@ -192,6 +260,7 @@ void draw_caption(OIIO::ImageBuf& image, const Caption& caption) {
     paint.brackets(left, left + paint.px(18) + 4 * column, top, y - paint.px(20), color::text);
     y += paint.px(22);
   }
+  return placed;
 }
 
 }  // namespace hg

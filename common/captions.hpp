@@ -1,6 +1,5 @@
 // Text on the image, drawn with FreeType into the read-back image: the lesson title, the slide
-// formula, the matrix panel and labels at projected points. Sizes scale with the image
-// height so that 1280x720 reads on a projector.
+// formula, the matrix panel and labels at projected points, where the Layout puts them.
 #pragma once
 
 #include <OpenImageIO/imagebuf.h>
@@ -16,14 +15,30 @@ struct PanelItem {
   std::string label;
   bool is_matrix = false;
   glm::dmat4 matrix{1.0};
-  glm::vec3 colour{0.0f};
+  glm::vec3 colour;
 };
 
-// Text placed at a pixel (top-left origin), e.g. an axis name at its arrow tip.
+// Text placed at a pixel (top-left origin), e.g. an axis name at its arrow tip: the
+// baseline starts there. A view's heading stays where it is put; a label moves to a free
+// place near its point (below, above, or to its left) if it would cover other text or
+// the caption band.
 struct Label {
   glm::dvec2 pixel;
   std::string text;
   glm::vec3 colour;
+  bool heading = false;
+};
+
+// Where a piece of text ended up, in pixels (top-left origin): the box from the top of
+// its tallest letters to the bottom of its descenders.
+struct TextBox {
+  std::string kind;  // "title", "formula", "heading", "label"
+  std::string text;
+  int x, y, width, height;
+  bool overlaps(const TextBox& other) const {
+    return x < other.x + other.width && other.x < x + width && y < other.y + other.height &&
+           other.y < y + height;
+  }
 };
 
 struct Caption {
@@ -33,18 +48,19 @@ struct Caption {
   std::vector<Label> labels;
 };
 
-// The width of the panel column for an image of this size (the 3D view gets the rest).
-int panel_width(int width, int height);
-
-// Draws labels, title, formula and panel. ResourceError if the DejaVu fonts are missing.
-// Text is UTF-8 (DejaVu has the Hungarian letters).
-void draw_caption(OIIO::ImageBuf& image, const Caption& caption);
+// Draws title, formula, headings, labels and panel, and returns the boxes of the text
+// outside the panel. A panel line too wide for the panel is drawn smaller to fit.
+// ResourceError if the DejaVu fonts are missing. Text is UTF-8 (DejaVu has the Hungarian
+// letters).
+std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption);
 
 // A matrix entry as the panel prints it: two decimals (one from 10, none from 100), so it
 // fits its column; no "-0.00".
 std::string format_entry(double value);
 // A point as the panel prints it: "(2.50, 1.50, -1.00)".
 std::string format_point(const glm::dvec3& p);
+// A homogeneous vector, w included: "(0.00, 1.00, 0.00, 0.00)".
+std::string format_vector(const glm::dvec4& v);
 // An angle in radians as the notes print it, in degrees: "40.0°" with one decimal, "25°"
 // with none; halves round away from zero, and there is no "-0.0°".
 std::string format_degrees(double radians, int decimals);

@@ -251,7 +251,29 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
       "--help", "", "print this help and exit: nothing is rendered or written",
       [&common](std::string_view) { common.help = true; }, true);
   const Binding& help = *bindings_.back();
+  add(
+      "--diagnose", "",
+      "print which GL backend works here and why the others fail (--diagnose=json: as "
+      "JSON), then exit: 0 if one works, 5 if none; nothing is rendered or written",
+      [&common](std::string_view) {
+        if (!common.diagnose) common.diagnose = DiagnoseFormat::text;
+      },
+      true);
+  const Binding& diagnose = *bindings_.back();
   for (auto& binding : lesson_bindings) bindings_.push_back(std::move(binding));
+
+  // --diagnose=json is read here, as ArgParse has no "=" form. Any other word that starts
+  // with --diagnose is refused: ArgParse would read "--diagnose:json" as --diagnose (it
+  // ignores what follows a colon).
+  std::vector<const char*> arguments(argv, argv + argc);
+  for (const char*& arg : arguments) {
+    const std::string_view text = arg ? arg : "";
+    if (text.rfind("--diagnose", 0) != 0 || text == "--diagnose") continue;
+    if (text != "--diagnose=json")
+      throw UsageError(in_quotes(text) + " is not --diagnose or --diagnose=json");
+    common.diagnose = DiagnoseFormat::json;
+    arg = "--diagnose";
+  }
 
   OIIO::ArgParse ap;
   ap.prog(program_).intro(program_ + " -- " + summary_).usage(program_ + " [options]");
@@ -265,7 +287,7 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
           binding->given = is_flag ? std::string() : std::string(args[1]);
         });
   }
-  if (ap.parse_args(argc, const_cast<const char**>(argv)) < 0) {
+  if (ap.parse_args(int(arguments.size()), arguments.data()) < 0) {
     std::string why = ap.geterror();
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     throw UsageError(why.substr(0, why.find('\n')));
@@ -273,6 +295,15 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   if (help.given) {  // before any value is checked: --help always answers
     help.assign("");
     ap.print_help();
+    return common;
+  }
+  if (diagnose.given) {  // before any value is checked: none would be used
+    for (const auto& binding : bindings_)
+      if (binding->given && binding.get() != &diagnose)
+        throw UsageError("--diagnose takes no other option (it renders and writes nothing): " +
+                         binding->declaration.substr(0, binding->declaration.find(' ')) +
+                         " was given");
+    diagnose.assign("");
     return common;
   }
   for (auto& binding : bindings_)

@@ -33,6 +33,8 @@ glm::ivec2 parse_size(std::string_view text, std::string_view option);  // "WxH"
 std::string parse_choice(std::string_view text, std::string_view option,
                          const std::vector<std::string>& choices);
 
+enum class DiagnoseFormat { text, json };  // --diagnose, --diagnose=json
+
 // The options every lesson has.
 struct CommonOptions {
   std::filesystem::path out;       // still image; animations write STEM.gif and STEM/
@@ -48,6 +50,7 @@ struct CommonOptions {
   bool plain = false;       // only the lesson's objects, no grid/axes/captions
   std::string lang = "en";  // caption language: en or hu
   bool help = false;        // --help was given: usage is printed, nothing rendered
+  std::optional<DiagnoseFormat> diagnose;  // --diagnose[=json]: probe GL, render nothing
 };
 
 class CommandLine {
@@ -72,6 +75,7 @@ class CommandLine {
               std::function<void(std::string_view)> parse);
 
   // Parses argv: UsageError on any bad option or value; --help prints usage, exits 0.
+  // --diagnose takes no other option: it renders nothing, so none would mean anything.
   CommonOptions parse(int argc, const char* const* argv);
 
  private:

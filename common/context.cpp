@@ -11,9 +11,7 @@
 
 namespace hg {
 
-namespace {
-
-const char* egl_error_name(EGLint error) {
+const char* egl_error_name(int error) {
   switch (error) {
     case EGL_SUCCESS: return "EGL_SUCCESS";
     case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
@@ -34,20 +32,22 @@ const char* egl_error_name(EGLint error) {
   }
 }
 
-[[noreturn]] void fail(const std::string& backend, const std::string& what) {
-  throw ContextError(backend + ": " + what);
-}
-
-[[noreturn]] void fail_egl(const std::string& backend, const char* call) {
-  fail(backend, std::string(call) + " failed: " + egl_error_name(eglGetError()));
-}
-
 bool has_word(const char* list, const char* word) {
   if (!list) return false;
   const size_t n = std::strlen(word);
   for (const char* p = std::strstr(list, word); p; p = std::strstr(p + 1, word))
     if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
   return false;
+}
+
+namespace {
+
+[[noreturn]] void fail(const std::string& backend, const std::string& what) {
+  throw ContextError(backend + ": " + what);
+}
+
+[[noreturn]] void fail_egl(const std::string& backend, const char* call) {
+  fail(backend, std::string(call) + " failed: " + egl_error_name(eglGetError()));
 }
 
 template <typename F>
@@ -62,13 +62,13 @@ void require_client_extension(const std::string& backend, const char* name) {
     fail(backend, std::string("EGL client extension ") + name + " is missing");
 }
 
-struct EglContext : GLContext::Impl {
+struct EglContext : ContextBackend {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
   EGLSurface surface = EGL_NO_SURFACE;
 
   // Takes an initialised display; makes a configless (or pbuffer) 3.3 core context.
-  EglContext(std::string name, EGLDisplay initialised) : Impl(std::move(name)) {
+  EglContext(std::string name, EGLDisplay initialised) : ContextBackend(std::move(name)) {
     display = initialised;
     if (!eglBindAPI(EGL_OPENGL_API)) fail_egl(backend, "eglBindAPI(EGL_OPENGL_API)");
     const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
@@ -150,8 +150,8 @@ struct EglContext : GLContext::Impl {
   }
 };
 
-std::unique_ptr<GLContext::Impl> make_on_display(const std::string& backend,
-                                                 EGLDisplay display) {
+std::unique_ptr<ContextBackend> make_on_display(const std::string& backend,
+                                                EGLDisplay display) {
   if (display == EGL_NO_DISPLAY) fail_egl(backend, "eglGetPlatformDisplayEXT");
   EGLint major = 0, minor = 0;
   if (!eglInitialize(display, &major, &minor)) fail_egl(backend, "eglInitialize");
@@ -170,7 +170,7 @@ bool offers_device_enumeration(const char* client_extensions) {
          has_word(client_extensions, "EGL_EXT_device_base");
 }
 
-std::unique_ptr<GLContext::Impl> make_egl_device(std::optional<int> device) {
+std::unique_ptr<ContextBackend> make_egl_device(std::optional<int> device) {
   const std::string backend = "egl-device";
   if (!offers_device_enumeration(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)))
     fail(backend,
@@ -205,7 +205,7 @@ std::unique_ptr<GLContext::Impl> make_egl_device(std::optional<int> device) {
   throw ContextError(errors);
 }
 
-std::unique_ptr<GLContext::Impl> make_egl_surfaceless() {
+std::unique_ptr<ContextBackend> make_egl_surfaceless() {
   const std::string backend = "egl-surfaceless";
   require_client_extension(backend, "EGL_MESA_platform_surfaceless");
   auto get_display =
@@ -244,7 +244,7 @@ GLContext::GLContext(Backend backend, std::optional<int> device) {
   // that names them all. EGL_LOG_LEVEL is read at the first EGL call, so it is set here,
   // and never over a value the user chose to see those messages.
   setenv("EGL_LOG_LEVEL", "fatal", 0);
-  using Maker = std::unique_ptr<Impl> (*)(std::optional<int>);
+  using Maker = std::unique_ptr<ContextBackend> (*)(std::optional<int>);
   std::vector<Maker> order;
   const Maker device_maker = make_egl_device;
   const Maker surfaceless_maker = [](std::optional<int>) { return make_egl_surfaceless(); };

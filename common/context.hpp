@@ -21,6 +21,12 @@ struct ContextError : Error {
 
 bool osmesa_available();  // whether the OSMesa backend was found at build time
 
+// Whether EGL's client extensions give eglQueryDevicesEXT: EGL_EXT_device_enumeration,
+// or EGL_EXT_device_base, which bundles it (some NVIDIA drivers list only that one).
+bool offers_device_enumeration(const char* client_extensions);
+
+struct ContextBackend;  // one backend's context (context_backends.hpp)
+
 class GLContext {
  public:
   // device: the EGL device index; nullopt = the first that initialises. Backends without
@@ -37,10 +43,8 @@ class GLContext {
   std::string gl_renderer() const;          // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, ...)"
   std::string gl_version() const;           // GL_VERSION
 
-  struct Impl;
-
  private:
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<ContextBackend> impl_;
 };
 
 }  // namespace hg

@@ -1,22 +1,29 @@
-// The backends behind GLContext: private to context.cpp and context_osmesa.cpp, which
-// share GLContext::Impl; no header includes this one (the driver tests do, for
-// offers_device_enumeration).
+// The backends behind GLContext: private to common/, shared by context.cpp,
+// context_osmesa.cpp and diagnose.cpp (which makes each backend's context in a probe).
 #pragma once
 
 #include "context.hpp"
 
 namespace hg {
 
-struct GLContext::Impl {
-  explicit Impl(std::string name) : backend(std::move(name)) {}
-  virtual ~Impl() = default;
+struct ContextBackend {
+  explicit ContextBackend(std::string name) : backend(std::move(name)) {}
+  virtual ~ContextBackend() = default;
   std::string backend;
 };
 
 // Each one returns a current 3.3 core context with GL loaded, or throws ContextError.
-std::unique_ptr<GLContext::Impl> make_egl_device(std::optional<int> device);
-std::unique_ptr<GLContext::Impl> make_egl_surfaceless();
-std::unique_ptr<GLContext::Impl> make_osmesa();  // context_osmesa.cpp, or a stub
+std::unique_ptr<ContextBackend> make_egl_device(std::optional<int> device);
+std::unique_ptr<ContextBackend> make_egl_surfaceless();
+// OSMesa first tries its steps in a probe of its own (context_osmesa.cpp says why), unless
+// `in_probe`: the caller already runs it in one (diagnose.cpp). context_osmesa.cpp, or a stub.
+std::unique_ptr<ContextBackend> make_osmesa(bool in_probe = false);
+
+// EGL's name for an eglGetError() code, e.g. "EGL_NOT_INITIALIZED".
+const char* egl_error_name(int error);
+
+// Whether the space-separated extension list `list` (NULL: none) holds `word` whole.
+bool has_word(const char* list, const char* word);
 
 // Loads GL through the backend's resolver (gl.hpp cannot meet GL/osmesa.h in one file).
 void load_gl(void (*(*resolve)(const char*))());
@@ -27,9 +34,5 @@ void require_gl33(const std::string& backend);
 // Compiles and links a trivial #version 330 core vertex and fragment shader pair, the
 // first thing every lesson does; a failure is a ContextError naming the backend.
 void require_glsl330(const std::string& backend);
-
-// Whether EGL's client extensions give eglQueryDevicesEXT: EGL_EXT_device_enumeration,
-// or EGL_EXT_device_base, which bundles it (some NVIDIA drivers list only that one).
-bool offers_device_enumeration(const char* client_extensions);
 
 }  // namespace hg

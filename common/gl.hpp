@@ -26,6 +26,7 @@
   X(PFNGLBLENDFUNCPROC, glBlendFunc)                                           \
   X(PFNGLDEPTHMASKPROC, glDepthMask)                                           \
   X(PFNGLDEPTHFUNCPROC, glDepthFunc)                                           \
+  X(PFNGLDEPTHRANGEPROC, glDepthRange)                                         \
   X(PFNGLPOLYGONOFFSETPROC, glPolygonOffset)                                   \
   X(PFNGLPIXELSTOREIPROC, glPixelStorei)                                       \
   X(PFNGLREADPIXELSPROC, glReadPixels)                                         \

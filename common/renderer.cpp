@@ -91,7 +91,7 @@ const Program& Renderer::program(const std::string& vertex_file,
 
 void Renderer::draw(const Mesh& mesh, const glm::dmat4& model, const Camera& camera,
                     glm::vec4 tint, const Program* program,
-                    const std::function<void(const Program&)>& uniforms) {
+                    const std::function<void(const Program&)>& uniforms, bool on_top) {
   const Program& p = program ? *program : lit_;
   const GpuMesh& gpu = upload(mesh);
   p.use();
@@ -107,10 +107,12 @@ void Renderer::draw(const Mesh& mesh, const glm::dmat4& model, const Camera& cam
     glEnable(GL_BLEND);
     glDepthMask(GL_FALSE);
   }
+  if (on_top) glDepthRange(0.0, 0.01);
   glBindVertexArray(gpu.vao_);
   glDrawArrays(GL_TRIANGLES, 0, gpu.count_);
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
+  glDepthRange(0.0, 1.0);
   HG_GL_CHECK();
 }
 

@@ -31,9 +31,11 @@ class Renderer {
   // and again only when its revision() changed, so a lesson may rebuild a mesh between
   // frames; the upload is the mesh's own and is freed with it.
   // `program` replaces the lit program (it gets the same uniforms), e.g. for skinning.
+  // `on_top` draws in front of everything drawn without it: depth squeezed into the
+  // nearest 1% (glDepthRange(0, 0.01)), for an x-ray.
   void draw(const Mesh& mesh, const glm::dmat4& model, const Camera& camera, glm::vec4 tint,
             const Program* program = nullptr,
-            const std::function<void(const Program&)>& uniforms = {});
+            const std::function<void(const Program&)>& uniforms = {}, bool on_top = false);
   // GL_LINES between consecutive pairs of points, world space.
   void lines(std::span<const glm::vec3> points, const Camera& camera, glm::vec4 tint);
 

@@ -5,7 +5,7 @@ add_subdirectory(math)
 # test_fuzz_findings: one regression case per finding of tests/fuzz.
 add_executable(unit_tests unit/main.cpp unit/test_captions.cpp unit/test_cli.cpp unit/test_json.cpp
   unit/test_output.cpp unit/test_readback.cpp unit/test_soak.cpp unit/test_uploads.cpp
-  unit/test_fuzz_findings.cpp)
+  unit/test_views.cpp unit/test_fuzz_findings.cpp)
 target_link_libraries(unit_tests PRIVATE homogen_common doctest::doctest homogen_warnings)
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS "unit;gl")
@@ -13,8 +13,8 @@ set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 # The lessons as programs: the contract (options, exit codes, files, JSON) and each
 # lesson's own numbers against the slide math.
 list(JOIN HOMOGEN_LESSONS "," lesson_names)  # a define cannot hold ";"
-set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp lessons/test_drivers.cpp
-  lessons/test_reliability.cpp)
+set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp lessons/test_diagnose.cpp
+  lessons/test_drivers.cpp lessons/test_labels.cpp lessons/test_reliability.cpp)
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
 endforeach()
@@ -36,6 +36,14 @@ endforeach()
 # Broken and unusual drivers, faked through Mesa's environment variables.
 add_test(NAME lessons.drivers COMMAND lesson_tests -tc=drivers*)
 set_tests_properties(lessons.drivers PROPERTIES LABELS "lessons;gl")
+
+# --diagnose: each backend's state and reason, on this machine and under broken drivers.
+add_test(NAME lessons.diagnose COMMAND lesson_tests -tc=diagnose*)
+set_tests_properties(lessons.diagnose PROPERTIES LABELS "lessons;gl")
+
+# Text on text: headings, labels and the caption band, over option sets that once collided.
+add_test(NAME lessons.labels COMMAND lesson_tests -tc=labels*)
+set_tests_properties(lessons.labels PROPERTIES LABELS "lessons;gl")
 
 # Outputs under hostile conditions (full disk, signals, collisions), through one lesson.
 add_test(NAME lessons.reliability COMMAND lesson_tests -tc=reliability*)

@@ -17,31 +17,41 @@ int main(int argc, char** argv) {
 
   hg::Lesson lesson({.id = "01_translation",
                      .title = {"Translation", "Eltolás"},
-                     .formula = {"p′ = T(t) p = p + t,    T(t)⁻¹ = T(−t)",
-                                 "p′ = T(t) p = p + t,    T(t)⁻¹ = T(−t)"},
+                     .formula = {"p′ = T(t) p = p + t,    T(t)⁻¹ = T(−t)"},
                      .summary = "a cube moved by the translation matrix T(t)"});
   lesson.option("--t", "X,Y,Z", "translation vector t", t, {-4, 4});
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
-    const glm::dvec3 t_now = f.t * t;      // the animation runs t from 0 to --t
-    const glm::dmat4 T = slide::T(t_now);  // POI slide: T(t)
+    const glm::dvec3 t_now = f.progress * t;  // the animation runs t from 0 to --t
+    const glm::dmat4 T = slide::T(t_now);     // POI slide: T(t)
+    // One corner of the cube, before and after: p' = T(t) p = p + t. It is the corner that
+    // faces back along t, so its way to p′ stays outside the moved cube.
+    const glm::dvec3 p = -0.5 * glm::sign(t) + 0.5 * (glm::dvec3(1) - glm::abs(glm::sign(t)));
+    const glm::dvec3 p_moved = slide::transform_point(T, p);
+    // A direction (w = 0) has no position to move: T(t) v = v.
+    const glm::dvec4 v{0, 1, 0, 0}, v_moved = T * v;  // POI slide: T(t) (v, 0) = (v, 0)
 
-    // The axes and the whole way to --t stay in the picture, the same in every frame.
-    f.look_at_points({{-1.2, -0.2, -1.2}, {1.9, 1.9, 1.9}, t + 0.9, t - 0.9});
-    f.grid();
+    // The axes with their names and the cube all the way to --t stay in the picture, the
+    // same in every frame.
+    std::vector<glm::dvec3> seen = {{1.9, 0, 0}, {0, 1.9, 0}, {0, 0, 1.9}};
+    for (const glm::dvec3& corner : hg::corners(glm::dvec3(-0.5), glm::dvec3(0.5)))
+      seen.insert(seen.end(), {corner, corner + t});
+    f.fit(seen);
+    f.ground();
     f.axes();
     f.ghost("cube (object space)", hg::mesh::cube(), glm::dmat4(1.0));
     f.draw("cube", hg::mesh::cube(), T);
-    f.arrow("t", {0, 0, 0}, t_now, hg::color::accent);
-
-    // One corner of the cube, before and after: p' = T(t) p.
-    const glm::dvec3 p{0.5, 0.5, 0.5}, p_moved = slide::transform_point(T, p);
+    f.arrow("t", p, p_moved, hg::color::accent);  // the corner's way: the vector t
+    f.label(p + 0.5 * t_now + glm::dvec3(0, 0.3, 0), "t", hg::color::accent);
     f.label(p, "p");
     f.label(p_moved, "p′");
 
-    f.matrix("T", {"T(t) =", "T(t) ="}, T);
-    f.matrix("T_inv", {"T(t)⁻¹ = T(−t) =", "T(t)⁻¹ = T(−t) ="}, slide::T(-t_now));
+    f.matrix("T", {"T(t) ="}, T);
+    f.matrix("T_inv", {"T(t)⁻¹ = T(−t) ="}, slide::T(-t_now));
     f.note("p = " + hg::format_point(p));
     f.note("p′ = T(t) p = " + hg::format_point(p_moved));
+    f.note({"a direction (w = 0) does not move:", "egy irány (w = 0) nem mozdul:"});
+    f.note("v = " + hg::format_vector(v));
+    f.note("T(t) v = " + hg::format_vector(v_moved));
   });
 }

@@ -5,49 +5,47 @@
 //                                          | 0 1 0 0 |       = (p_x + s p_z, p_y, p_z)
 //                                          | 0 0 1 0 |
 //                                          | 0 0 0 1 |    H_ij(s)^-1 = H_ij(-s),  |H| = 1
-//   Two coordinates sheared by the third k:  H'_ij(s, t) = H_ik(s) H_jk(t)
+//   Two coordinates sheared by the third: the slide's H'_ij(s, t) = H_ik(s) H_jk(t). Here
+//   j stays the coordinate they depend on and m is the second one that changes:
+//   H'_im(s, t) = H_ij(s) H_mj(t), so --shear xz --t T is the slide's H'_xy = H_xz H_yz.
 // The picture: a deck of cards stacked along j fills a unit cube (grey ghost); its first
-// card lies on the plane j = 0, which the shear leaves fixed. The blue deck is drawn with
-// H: every card slides along i by s times its j, so the top card (j = 1) moves by s (the
-// orange arrow) and every card keeps its thickness: the volume stays 1 (|H| = 1). With
-// --t the third coordinate m slides too, by t·j: H'_im(s, t) = H_ij(s) H_mj(t). The
-// animation runs s (and t) from 0 to the given values.
+// card lies on the plane j = 0, which the shear leaves fixed. The violet deck is drawn
+// with H: every card slides along i by s times its j, so the top card (j = 1) moves by s
+// (the orange arrow) and every card keeps its thickness: the volume stays 1 (|H| = 1).
+// With --t the third coordinate m slides too, by t·j. The animation runs s (and t) from 0
+// to the given values. The short axes stand beside the deck, never through it.
 // Left out on purpose: shearing about a plane other than j = 0 (that is T H T^-1, a
 // composition, lesson 05) and removing shear from a matrix (lesson 09).
 #include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::H, slide::H2, slide::shear_pair, slide::det4
+#include "slides.hpp"  // slide::H, slide::shear_pair, slide::det4
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace {
 
-constexpr int cards = 6;  // cards in the deck
+constexpr int cards = 6;      // cards in the deck
+constexpr double gap = 0.9;   // from the deck to the axes, scene units
+constexpr double axes = 0.5;  // the axes' length: they stay clear of the deck
+constexpr glm::vec3 deck_colour{0.66f, 0.55f, 0.80f};  // a calm violet, apart from x, y, z
 
-// The unit cube as `cards` slabs stacked along axis j, with j in [0, 1] so the first
-// card lies on the fixed plane j = 0. It stands on the ground (y in [0, 1]); the third
-// axis is centred. Alternate cards are lighter, so each card can be followed.
-glm::dvec3 deck_centre(int j) {
-  glm::dvec3 c(0.0, 0.5, 0.0);
-  c[j] = 0.5;
-  return c;
-}
-
-hg::Mesh deck(int j) {
+// The unit cube around `centre` as `cards` slabs stacked along axis j from j = 0 to 1.
+// Alternate cards are lighter, so each card can be followed.
+hg::Mesh deck(slide::Axis j, glm::dvec3 centre) {
   hg::Mesh m;
+  const int k = slide::index(j);
   for (int c = 0; c < cards; ++c) {
-    glm::vec3 centre(deck_centre(j)), half(0.5f);
-    centre[j] = (float(c) + 0.5f) / cards;
-    half[j] = 0.5f / cards;
-    m.add_box(centre, half, c % 2 ? glm::vec3(1.0f) : glm::vec3(0.78f, 0.82f, 0.88f));
+    glm::vec3 card(centre), half(0.5f);
+    card[k] = (float(c) + 0.5f) / cards;
+    half[k] = 0.5f / cards;
+    m.add_box(card, half, c % 2 ? glm::vec3(1.0f) : glm::vec3(0.8f));
   }
-  m.finish();
   return m;
 }
 
-// " + 0.80" or " − 1.20", for the equations x′ = x + s·z the panel prints.
+// " + 0.80" or " − 1.20", for the equations x′ = x + s·z on the panel and the labels.
 std::string plus(double coefficient) {
   return (coefficient < 0 ? " − " : " + ") + hg::format_entry(std::abs(coefficient));
 }
@@ -57,101 +55,111 @@ std::string plus(double coefficient) {
 int main(int argc, char** argv) {
   std::string shear = "xz";  // IJ of H_ij: i changes, by s times j
   double s = 0.8;            // shear factor s (shift of i per unit of j)
-  double t = 0.0;            // second factor t: t ≠ 0 shears the third coordinate too
+  double t = 0.0;            // second factor t: t ≠ 0 shears the third coordinate m too
 
-  const std::string formula = "H_ij(s): i′ = i + s·j,   H_ij(s)⁻¹ = H_ij(−s),   |H| = 1";
   hg::Lesson lesson({.id = "04_shear",
                      .title = {"Shear", "Nyírás"},
-                     .formula = {formula, formula},
+                     .formula = {"H_ij(s): i′ = i + s·j,   H_ij(s)⁻¹ = H_ij(−s),   |H| = 1"},
                      .summary = "a deck of cards sheared by H_ij(s): i slides by s·j"});
   lesson.option("--shear", "IJ of H_ij(s): coordinate i changes by s times coordinate j", shear,
                 {"xy", "xz", "yx", "yz", "zx", "zy"});
   lesson.option("--s", "S", "shear factor s", s, {-3, 3});
   lesson.option("--t", "T",
                 "second factor t; t ≠ 0 also shears the third coordinate m by t·j: "
-                "H'_im(s,t) = H_ij(s) H_mj(t) (e.g. --shear xz: H'_xy = H_xz H_yz)",
+                "H′_im(s, t) = H_ij(s) H_mj(t) (e.g. --shear xz: H′_xy = H_xz H_yz)",
                 t, {-3, 3});
-  const std::array<hg::Mesh, 3> decks = {deck(0), deck(1), deck(2)};  // stacked along x, y, z
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
     const auto [i, j] = slide::shear_pair(shear);
     const slide::Axis m = static_cast<slide::Axis>(3 - index(i) - index(j));  // the third
-    const char I = slide::name(i), J = slide::name(j), M = slide::name(m);
-    const bool two = t != 0;  // H'(s, t): two coordinates sheared by the third
-    const std::string ij = std::string(1, I) + J, mj = std::string(1, M) + J;
-    const std::string im = std::string(1, I) + M;
-
-    const double s_now = f.t * s, t_now = f.t * t;            // the animation runs s, t from 0
-    const glm::dmat4 H = two ? slide::H2(i, m, s_now, t_now)  // POI slide: H'_im = H_ij H_mj
-                             : slide::H(i, j, s_now);         // POI slide: H_ij(s)
-    const glm::dmat4 H_inv = two ? slide::H2(i, m, -s_now, -t_now)  // slide: H_ij(−s)
-                                 : slide::H(i, j, -s_now);
+    const std::string I(1, slide::name(i)), J(1, slide::name(j)), M(1, slide::name(m));
+    const bool two = t != 0;  // H′(s, t): two coordinates sheared by the third
+    const double s_now = f.progress * s, t_now = f.progress * t;  // the animation runs from 0
+    // POI slide: H′_im(s, t) = H_ij(s) H_mj(t); H_mj(0) = I: without --t, H is H_ij(s).
+    const glm::dmat4 H = slide::H(i, j, s_now) * slide::H(m, j, t_now);
+    // slide: H_ij(s)⁻¹ = H_ij(−s), for each factor, in reverse order.
+    const glm::dmat4 H_inv = slide::H(m, j, -t_now) * slide::H(i, j, -s_now);
     const double det = slide::det4(H);  // slide: |H| = 1
 
-    // The camera looks at the shear plane i-j from the m side; for H′ obliquely across j,
-    // so that both shifts show. It aims between the ghost and the sheared deck.
-    const glm::dvec3 c = deck_centre(index(j));
-    glm::dvec3 e_i(0.0), e_j(0.0), e_m(0.0);
-    e_i[index(i)] = e_j[index(j)] = e_m[index(m)] = 1.0;
-    const glm::dvec3 shift_end = s * e_i + t * e_m;  // the top card's shift at the end
-    const glm::dvec3 from_m[3] = {{8.0, 2.6, -3.0}, {1.5, 8.5, 4.0}, {3.0, 2.6, 8.0}};
-    const glm::dvec3 across_j[3] = {{2.5, 4.0, 8.0}, {4.6, 3.35, 7.6}, {3.5, 6.5, 7.0}};
-    const glm::dvec3 view = two ? across_j[index(j)] : from_m[index(m)];
-    const double zoom = std::max(0.78, 0.4 * (1.0 + glm::length(shift_end)));
-    const glm::dvec3 target = c + 0.5 * shift_end + glm::dvec3(0.0, 0.25, 0.0);
-    f.camera = hg::look_at(target + zoom * view, target, f.scene());
+    // Where the deck is. Its first card lies on the fixed plane j = 0, and the short axes
+    // stay clear of it, sheared or not, in front of it and beside it: it lies `gap` from
+    // them along i, on the side its cards slide to, and behind the plane i-j as the camera
+    // sees it from the m side (on the ground where m = y: there the camera looks down).
+    // Where its top card would sink, it is lifted by as much, to stay above the ground.
+    const glm::dmat3 E(1.0);  // its columns are the unit vectors e_x, e_y, e_z
+    const glm::dvec3 e_i = E[index(i)], e_j = E[index(j)], e_m = E[index(m)], e_y = E[1];
+    const glm::dvec3 shift_end = s * e_i + t * e_m, shift = s_now * e_i + t_now * e_m;
+    const bool from_above = m == slide::Axis::y;
+    const double side = i != slide::Axis::y && s < 0 ? -1 : 1;
+    const glm::dvec3 centre = side * (gap + 0.5) * e_i + 0.5 * e_j +
+                              (from_above ? 0.5 : -gap - 0.5) * e_m +
+                              std::max(0.0, -shift_end.y) * e_y;
+    // Its corners: on the fixed card, on the top card as drawn now, and the box it fills
+    // before and at --s, --t.
+    std::vector<glm::dvec3> fixed_card, top_card, box;
+    for (const glm::dvec3 edge : {-e_i - e_m, -e_i + e_m, e_i - e_m, e_i + e_m}) {
+      const glm::dvec3 low = centre + 0.5 * (edge - e_j), high = low + e_j;
+      fixed_card.push_back(low), top_card.push_back(high + shift);
+      box.insert(box.end(), {low, high, high + shift_end});
+    }
 
-    f.grid();
-    f.axes();
-    const hg::Mesh& cards_along_j = decks[index(j)];
+    // The camera looks at the plane i-j from the m side, a little from the other two and
+    // from above (with --t more along j, so that the shift along m shows too), and keeps
+    // the axes, the ghost and the deck at --s, --t in view in every frame.
+    std::vector<glm::dvec3> keep = {{0, 0, 0}, axes * e_i, axes * e_j, axes * e_m};
+    keep.insert(keep.end(), box.begin(), box.end());
+    const glm::dvec3 from =
+        (from_above ? e_y + 0.45 * e_j : e_m + 0.45 * (glm::dvec3(1) - e_m) + 0.3 * e_y) +
+        (two ? 0.8 : 0.0) * e_j;
+    f.fit(keep, {.from = from, .fill = 0.8});
+
+    f.ground();
+    f.axes(axes);
+    const hg::Mesh& cards_along_j = f.mesh(deck(j, centre));
     f.ghost("deck (object space)", cards_along_j, glm::dmat4(1.0));
-    f.draw("deck", cards_along_j, H);
-
+    f.draw("deck", cards_along_j, H, deck_colour);
     // The top card (j = 1) moves by s along i (and t along m): the arrow, just above it.
-    const glm::dvec3 top = c + 0.56 * e_j, bottom = c - 0.5 * e_j;  // face centres
-    const glm::dvec3 shift = s_now * e_i + t_now * e_m;
-    f.arrow("shift of the top card", top, top + shift, hg::color::accent);
+    const glm::dvec3 above = centre + 0.56 * e_j;
+    f.arrow("shift of the top card", above, above + shift, hg::color::accent);
 
-    // Labels start at their point and run to the right. Each goes beyond its card along j
-    // (clear of the axes through the deck's middle); where j runs sideways on screen, the
-    // fixed label goes below the deck (above, if the shear moves it down) and the moved
-    // label beyond the arrow's tip.
-    const glm::dvec3 right(f.camera.view[0][0], f.camera.view[1][0], f.camera.view[2][0]);
-    const glm::dvec3 up(f.camera.view[0][1], f.camera.view[1][1], f.camera.view[2][1]);
-    const double away = glm::dot(shift_end, up) > 0 ? -0.8 : 0.8;
-    auto beyond = [&](glm::dvec3 face, glm::dvec3 out, double side) {
-      return std::abs(glm::dot(out, right)) > 0.5 ? face + side * away * up + 0.1 * right
-                                                  : face + 0.75 * out + 0.15 * right;
+    // Labels run right from their point. Each starts at its card's left end on the
+    // screen, one just over the box and one just under it: the card that ends higher
+    // takes the upper one. Rows and columns are normalised device coordinates, P V p.
+    const glm::dmat4 PV = f.camera.projection * f.camera.view;
+    auto ndc = [&](glm::dvec3 p) { return slide::transform_point(PV, p); };
+    double low = 1, high = -1;  // the box's rows (all of it is in view)
+    for (const glm::dvec3& p : box)
+      low = std::min(low, ndc(p).y), high = std::max(high, ndc(p).y);
+    auto at = [&](const std::vector<glm::dvec3>& card, double row) {
+      double left = 1;
+      for (const glm::dvec3& p : card) left = std::min(left, ndc(p).x);
+      return slide::transform_point(glm::inverse(PV), {left, row, ndc(card[0]).z});
     };
-    const glm::dvec3 top_right = glm::dot(shift, right) < -0.5 * glm::length(shift)
-                                     ? top
-                                     : top + shift;  // the arrow end further right
-    std::string kept = std::string(1, J) + " = 0:  " + I + "′ = " + I;
-    if (two) kept += std::string(",  ") + M + "′ = " + M;
-    f.label(beyond(bottom, -e_j, 1.0), kept, hg::color::muted);
-    std::string moved = std::string(1, J) + " = 1:  " + I + "′ = " + I + plus(s_now);
-    if (two) moved += std::string(",  ") + M + "′ = " + M + plus(t_now);
-    f.label(beyond(top_right, e_j, -0.6), moved, hg::color::accent);
+    const bool top_higher = ndc(centre + 0.5 * e_j + shift_end).y >= ndc(centre - 0.5 * e_j).y;
+    std::string kept = J + " = 0:  " + I + "′ = " + I;
+    std::string moved = J + " = 1:  " + I + "′ = " + I + plus(s_now);
+    if (two) kept += ",  " + M + "′ = " + M, moved += ",  " + M + "′ = " + M + plus(t_now);
+    f.label(at(fixed_card, top_higher ? low - 0.1 : high + 0.04), kept, hg::color::muted);
+    f.label(at(top_card, top_higher ? high + 0.04 : low - 0.1), moved, hg::color::accent);
 
-    if (two)
-      f.matrix("H",
-               {"H′_" + im + "(s, t) = H_" + ij + "(s) H_" + mj + "(t) =",
-                "H′_" + im + "(s, t) = H_" + ij + "(s) H_" + mj + "(t) ="},
-               H);
-    else
-      f.matrix("H", {"H_" + ij + "(s) =", "H_" + ij + "(s) ="}, H);
-    const std::string inverse =
-        two ? "H′(s, t)⁻¹ = H′(−s, −t) =" : "H_" + ij + "(s)⁻¹ = H_" + ij + "(−s) =";
-    f.matrix("H_inv", {inverse, inverse}, H_inv);
+    const std::string H_ij = "H_" + I + J, H_mj = "H_" + M + J, H_im = "H′_" + I + M;
+    if (two) {
+      f.formula("H′_im(s, t) = H_ij(s) H_mj(t):   i′ = i + s·j,   m′ = m + t·j");
+      f.matrix("H", H_im + "(s, t) = " + H_ij + "(s) " + H_mj + "(t) =", H);
+      f.matrix("H_inv", H_im + "(s, t)⁻¹ = " + H_im + "(−s, −t) =", H_inv);
+    } else {
+      f.matrix("H", H_ij + "(s) =", H);
+      f.matrix("H_inv", H_ij + "(s)⁻¹ = " + H_ij + "(−s) =", H_inv);
+    }
     for (const slide::Axis a : {slide::Axis::x, slide::Axis::y, slide::Axis::z}) {
-      const char A = slide::name(a);
+      const std::string A(1, slide::name(a));
       const bool changes = a == i || (a == m && two);
       const double by = a == i ? s_now : t_now;  // the slide's P′ = (p_x + s p_z, p_y, p_z)
-      f.note(std::string(1, A) + "′ = " + A + (changes ? plus(by) + "·" + J : ""),
+      f.note(A + "′ = " + A + (changes ? plus(by) + "·" + J : ""),
              changes ? hg::color::accent : hg::color::muted);
     }
     f.note("|H| = " + hg::format_entry(det));
-    f.note(f.tr({"volume: 1.00 → ", "térfogat: 1.00 → "}) + hg::format_entry(det * 1.0));
+    f.note(hg::Text{"volume: 1.00 → ", "térfogat: 1.00 → "} + hg::format_entry(det));
     f.value("det", det);
     f.value("s", s_now);
     f.value("t", t_now);

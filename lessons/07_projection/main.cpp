@@ -83,9 +83,9 @@ int main(int argc, char** argv) {
       {.id = "07_projection",
        .title = {"Orthographic and perspective", "Ortogonális és perspektív vetítés"},
        .formula = {"P_o = S(s)T(t): box → [−1,1]³     "
-                   "P_p: frustum → [−1,1]³, then ÷ w",
+                   "P_p, then ÷ w: frustum → [−1,1]³",
                    "P_o = S(s)T(t): téglatest → [−1,1]³     "
-                   "P_p: csonka gúla → [−1,1]³, majd ÷ w"},
+                   "P_p, majd ÷ w: csonka gúla → [−1,1]³"},
        .summary = "the view volumes of P_o and P_p, from outside and through"});
   lesson.option("--mode", "ortho, perspective, both side by side, or a stereo pair", mode,
                 {"ortho", "perspective", "both", "stereo"});
@@ -118,17 +118,16 @@ int main(int argc, char** argv) {
     const glm::dvec3 eye{0, 7, 2}, middle{0, 0.4, -6};
     const glm::dmat4 V = glm::lookAt(eye, middle, {0, 1, 0});  // world → eye
     const double d = glm::length(middle - eye);                // distance of the scene's middle
-    const double widen = (1 + 2 * f.t) / 3;  // the animation widens the view: 1/3 → 1
-    const double phi = widen * fovy * deg;   // φ of this frame, radians
-    const double aspect = 4.0 / 3.0;         // of the camera's screen, symmetric case
+    const double widen = (1 + 2 * f.progress) / 3;  // the animation widens the view: 1/3 → 1
+    const double phi = widen * fovy * deg;          // φ of this frame, radians
+    const double aspect = 4.0 / 3.0;                // of the camera's screen, symmetric case
     const slide::Frustum p = symmetric
                                  ? slide::frustum_from_fovy(phi, aspect, N)
                                  : slide::Frustum{widen * (*frustum)[0], widen * (*frustum)[1],
                                                   widen * (*frustum)[2], widen * (*frustum)[3]};
-
-    const glm::dmat4 P_p = slide::P_p_gl(p.l, p.r, p.b, p.t, N, F);       // drawn (OpenGL)
-    const glm::dmat4 P_p_slide = slide::P_p(p.l, p.r, p.b, p.t, -N, -F);  // POI slide: P_p
-    const glm::dmat4 P_printed = slide::P_p_printed(p.l, p.r, p.b, p.t, -N, -F);
+    // Signed planes n = −N, f = −F (erratum 5); drawn as is: it equals glm::frustum.
+    const glm::dmat4 P_p = slide::P_p(p.l, p.r, p.b, p.t, -N, -F);  // POI slide: P_p
+    const glm::dmat4 P_printed = slide::P_p_printed(p.l, p.r, p.b, p.t, -N, -F);  // −P_p
     const double k = d / N;  // the box has the frustum's cross-section at distance d
     const slide::Frustum o{k * p.l, k * p.r, k * p.b, k * p.t};
     const glm::dmat4 P_o = slide::P_o(o.l, o.r, o.b, o.t, -N, -F);  // POI slide: P_o
@@ -162,32 +161,21 @@ int main(int argc, char** argv) {
       volumes.push_back(
           {side < 0 ? "left eye" : "right eye",
            slide::T(-offset, 0, 0) * V,  // POI slide: the eye moved by offset
-           slide::P_p_gl(e.l, e.r, e.b, e.t, N, F),
+           slide::P_p(e.l, e.r, e.b, e.t, -N, -F),
            side < 0 ? hg::color::x : hg::color::z,
-           {"stereo: two asymmetric frusta", "sztereó: két aszimmetrikus gúla"},
-           side < 0 ? hg::Text{"left eye", "bal szem"} : hg::Text{"right eye", "jobb szem"}});
+           {"stereo: two asymmetric frusta", "sztereó: két aszimmetrikus csonka gúla"},
+           side < 0
+               ? hg::Text{"left eye (grey: the right eye's)", "bal szem (szürke: a jobb szemé)"}
+               : hg::Text{"right eye (grey: the left eye's)",
+                          "jobb szem (szürke: a bal szemé)"}});
     }
 
-    // Layout: views from outside on top, the cameras' own views below, under the title.
-    const double s = f.options.height / 720.0;
-    const int room = f.options.plain ? 0 : int(34 * s);  // for a heading
-    const hg::Viewport area = f.scene();
-    const int row = (area.height - (f.options.plain ? 0 : int(112 * s))) / 2;
-    auto cell = [&](size_t column, size_t columns, bool top) {
-      const int w = area.width / int(columns);
-      return hg::Viewport{area.x + int(column) * w, top ? row : 0, w, row};
-    };
-    auto inside = [&](hg::Viewport v) {  // below the heading, off the image's bottom edge
-      return hg::Viewport{v.x, v.y + room / 3, v.width, v.height - 4 * room / 3};
-    };
-    auto heading = [&](hg::Viewport v, const hg::Text& text) { f.heading(v, f.tr(text)); };
-    auto scene = [&](const std::string& where) {
-      f.draw("columns" + where, props().columns, glm::dmat4(1.0));
-      f.draw("floor" + where, props().floor, glm::dmat4(1.0), {0.80f, 0.80f, 0.78f});
-    };
-
-    // One framing for every view from outside, so the volumes' sizes compare. Stereo is
-    // seen from above the eyes (their up axis, forward to the right: the left eye on top).
+    // Views from outside on top (one per volume, or one for the stereo pair), the cameras'
+    // own views below. One framing for every view from outside, so the volumes' sizes
+    // compare; stereo is seen from above the eyes (their up axis, forward to the right).
+    auto [top, bottom] = f.rows<2>();
+    std::vector<hg::View> outside = top.columns(stereo ? 1 : int(volumes.size()));
+    std::vector<hg::View> through = bottom.columns(int(volumes.size()));
     std::vector<glm::dvec3> framing;
     for (const Volume& v : volumes) {
       for (glm::vec3 e : volume_edges(slide::rigid_inverse(v.V) * slide::inverse(v.P)))
@@ -195,62 +183,60 @@ int main(int argc, char** argv) {
       framing.insert(framing.end(), {eye + 1.2, eye - 1.2});
     }
     const glm::dmat4 V_inv = slide::rigid_inverse(V);  // eye → world
-    const glm::dvec3 from =
-        stereo ? slide::transform_direction(V_inv, {0, 1, 0}) : glm::dvec3(1, 0.6, 0.45);
-    const glm::dvec3 image_up = stereo ? glm::dvec3(-1, 0, 0) : glm::dvec3(0, 1, 0);
-    const size_t outside_cells = mode == "both" ? 2 : 1;
+    const hg::Fit from_outside =
+        stereo ? hg::Fit{.from = slide::transform_direction(V_inv, {0, 1, 0}),
+                         .up = {-1, 0, 0},
+                         .fovy_degrees = 30}
+               : hg::Fit{.from = {1, 0.6, 0.45}, .fovy_degrees = 30};
+    auto scene = [&](hg::View& view, const std::string& where) {
+      view.draw("columns" + where, props().columns, glm::dmat4(1.0));
+      view.draw("floor" + where, props().floor, glm::dmat4(1.0), {0.80f, 0.80f, 0.78f});
+    };
+
     for (size_t i = 0; i < volumes.size(); ++i) {
       const Volume& v = volumes[i];
       const glm::dmat4 to_world = slide::rigid_inverse(v.V) * slide::inverse(v.P);  // NDC→world
-      const bool first = i < outside_cells;  // the first volume drawn in its cell
+      const bool first = i < outside.size();  // the first volume drawn in its view
 
       // From outside: the volume is the cube [−1,1]³ pulled back to world space.
-      const hg::Viewport top = cell(outside_cells == 2 ? i : 0, outside_cells, true);
-      f.camera = hg::look_at_points(framing, inside(top), from, image_up, 30);
-      const std::string outside = " (" + (outside_cells == 2 ? v.name : mode) + ", outside)";
+      hg::View& out = outside[std::min(i, outside.size() - 1)];
+      const std::string out_name = " (" + (stereo ? mode : v.name) + ", outside)";
       if (first) {
-        scene(outside);
-        heading(top, v.outside);
+        out.fit(framing, from_outside);
+        out.heading(v.outside);
+        scene(out, out_name);
+        out.label(slide::transform_point(to_world, {0, 1, -1}), {"near", "közeli"});
+        out.label(slide::transform_point(to_world, {0, 1, 1}), {"far", "távoli"});
       }
-      f.draw("camera: " + v.name + outside, props().camera,
-             slide::rigid_inverse(v.V) * slide::Rx(-std::numbers::pi / 2), v.colour * 0.8f);
+      out.draw("camera: " + v.name + out_name, props().camera,
+               slide::rigid_inverse(v.V) * slide::Rx(-std::numbers::pi / 2), v.colour * 0.8f);
       for (double z : {-1.0, 1.0})  // the near and far planes: the cube's faces z = ∓1
-        f.ghost((z < 0 ? "near plane: " : "far plane: ") + v.name + outside, hg::mesh::cube(),
-                to_world * slide::T(0, 0, z) * slide::S(2, 2, 1e-3));
-      f.lines(volume_edges(to_world), glm::vec4(v.colour, 1));
-      if (first) {
-        f.label(slide::transform_point(to_world, {0, 1, -1}), f.tr({"near", "közeli"}));
-        f.label(slide::transform_point(to_world, {0, 1, 1}), f.tr({"far", "távoli"}));
-      }
+        out.ghost((z < 0 ? "near plane: " : "far plane: ") + v.name + out_name,
+                  hg::mesh::cube(), to_world * slide::T(0, 0, z) * slide::S(2, 2, 1e-3));
+      out.lines(volume_edges(to_world), glm::vec4(v.colour, 1));
       if (stereo && first) {  // the screen both eyes share, at distance D
         const double h = convergence * std::tan(phi / 2), a = aspect * h;
         std::vector<glm::vec3> screen;
         for (glm::dvec2 c :
              {glm::dvec2(-a, -h), {a, -h}, {a, -h}, {a, h}, {a, h}, {-a, h}, {-a, h}, {-a, -h}})
           screen.push_back(glm::vec3(slide::transform_point(V_inv, {c.x, c.y, -convergence})));
-        f.lines(screen, glm::vec4(hg::color::accent, 1));
-        f.label(glm::dvec3(screen[4]), f.tr({"shared screen", "közös ernyő"}),
-                hg::color::accent);
+        out.lines(screen, glm::vec4(hg::color::accent, 1));
+        out.label(glm::dvec3(screen[4]), {"shared screen", "közös ernyő"}, hg::color::accent);
       }
 
       // Through the camera: its own V and P, on a screen of the frustum's aspect.
-      const hg::Viewport c = inside(cell(i, volumes.size(), false));
-      const int w = std::min(c.width, int(c.height * (p.r - p.l) / (p.t - p.b)));
-      const int h = int(w * (p.t - p.b) / (p.r - p.l));
-      f.camera = {v.V, v.P, {c.x + (c.width - w) / 2, c.y + (c.height - h) / 2, w, h}};
-      scene(" (" + v.name + ", camera)");
-      heading(cell(i, volumes.size(), false), v.through);
-      if (!f.options.plain) {  // the screen's border, drawn straight in NDC
-        f.camera = {glm::dmat4(1.0), glm::dmat4(1.0), f.camera.viewport};
-        f.lines({{-1, -1, 0},
-                 {1, -1, 0},
-                 {1, -1, 0},
-                 {1, 1, 0},
-                 {1, 1, 0},
-                 {-1, 1, 0},
-                 {-1, 1, 0},
-                 {-1, -1, 0}},
-                glm::vec4(v.colour, 1));
+      const double screen = (p.r - p.l) / (p.t - p.b);
+      hg::View& in = through[i];
+      in.through(v.V, v.P, screen);
+      in.heading(v.through);
+      scene(in, " (" + v.name + ", camera)");
+      in.border(v.colour);
+      if (stereo) {  // the other eye's columns over this eye's: the shift is the parallax
+        const Volume& other = volumes[1 - i];
+        hg::View over = in.on_top();
+        over.through(other.V, other.P, screen);
+        over.ghost("columns (" + other.name + ", over " + v.name + ")", props().columns,
+                   glm::dmat4(1.0));
       }
     }
 
@@ -267,32 +253,32 @@ int main(int argc, char** argv) {
                slide::S(2 / (o.r - o.l), 2 / (o.t - o.b), 2 / (N - F)));
     }
     if (mode == "ortho" || mode == "both")
-      f.matrix("P_o", {"P_o = S(s)T(t), n = −N, f = −F:", "P_o = S(s)T(t), n = −N, f = −F:"},
-               P_o);
+      f.matrix("P_o", {"P_o = S(s)T(t), n = −N, f = −F:"}, P_o);
     if (mode == "ortho") {
-      f.note(f.tr({"parallel lines stay parallel", "a párhuzamosság megmarad"}));
+      f.note({"parallel lines stay parallel", "a párhuzamosság megmarad"});
       f.note("= glm::ortho(l, r, b, t, N, F)");
     }
     if (mode == "perspective" || mode == "both") {
-      f.matrix("P_p", {"P_p drawn (= glm::frustum):", "P_p, ezzel rajzolunk:"}, P_p);
-      f.value("P_p_slide", hg::json::rows(P_p_slide));
-      f.matrix("P_p_printed", {"P_p as printed (w < 0!):", "P_p a dián (w < 0!):"}, P_printed);
-      f.note(
-          f.tr({"printed: w = z_eye < 0, all clipped", "dián: w = z_szem < 0, mind levágva"}),
-          hg::color::x);
-      f.note(f.tr({"drawn: −P_p = P_p(N,F)·S(1,1,−1)", "rajzolt: −P_p = P_p(N,F)·S(1,1,−1)"}));
+      f.matrix("P_p",
+               {"P_p, drawn (= glm::frustum):", "P_p, ezzel rajzolunk (= glm::frustum):"}, P_p);
+      f.matrix("P_p_printed", {"P_p as printed = −P_p:", "P_p, ahogy a dián áll = −P_p:"},
+               P_printed);
+      f.note({"printed: w = z_eye < 0, all clipped", "a dián: w = z_szem < 0, mind levágva"},
+             hg::color::x);
     }
     if (stereo) {
       f.matrix("P_p_left", {"P_p left eye:", "P_p bal szem:"}, volumes[0].P);
       f.matrix("P_p_right", {"P_p right eye:", "P_p jobb szem:"}, volumes[1].P);
-      f.note(f.tr({"r ≠ −l: asymmetric, same screen", "r ≠ −l: aszimmetrikus, közös ernyő"}));
-      f.note(f.tr({"eye view: T(∓E/2, 0, 0) V", "szem nézete: T(∓E/2, 0, 0) V"}));
+      f.note({"r ≠ −l: asymmetric, same screen", "r ≠ −l: aszimmetrikus, közös ernyő"});
+      f.note({"eye views: T(±E/2, 0, 0) V, left +", "szemek nézete: T(±E/2, 0, 0) V, bal +"});
     }
-    char fov[64];  // POI slide: φ = 2 arctan(w/(2d)), w the height seen at distance d
-    std::snprintf(fov, sizeof fov, "φ = 2 arctan(w/(2d)) = %.1f°",
-                  slide::fov(k * (p.t - p.b), d) / deg);
-    if (symmetric && mode != "ortho") f.note(fov);
-    if (!symmetric)
-      f.note(f.tr({"r ≠ −l, t ≠ −b: asymmetric", "r ≠ −l, t ≠ −b: aszimmetrikus"}));
+    if (symmetric && mode != "ortho") {  // POI slide: φ = 2 arctan(w/(2d)), both ways
+      const double w = k * (p.r - p.l), h = k * (p.t - p.b);  // the screen seen at d
+      f.note({"fields of view, φ = 2 arctan(w/(2d)):", "látószögek, φ = 2 arctan(w/(2d)):"});
+      f.note(
+          hg::Text{"  horizontal ", "  vízszintes "} + hg::format_degrees(slide::fov(w, d), 1) +
+          hg::Text{", vertical ", ", függőleges "} + hg::format_degrees(slide::fov(h, d), 1));
+    }
+    if (!symmetric) f.note({"r ≠ −l, t ≠ −b: asymmetric", "r ≠ −l, t ≠ −b: aszimmetrikus"});
   });
 }

@@ -9,21 +9,23 @@
 // Read E from the left: the OUTER ring turns about the fixed world z by r (model Rz(r)),
 // it carries the MIDDLE ring, turning about its x by p (Rz(r) Rx(p)), which carries the
 // INNER ring, turning about its y by h (Rz(r) Rx(p) Ry(h) = E); the airplane rides the
-// inner ring, so it is drawn with E. Each ring lies in the plane of its own pins and the
-// pins it holds (the inner ring: its y pins and the nose axis z), so at p = ±90° the outer
-// and middle rings are coplanar and the inner ring's pins (h) line up with the outer ones
-// (r): both turn the airplane about world z. Ring colours are the axis colours: r blue (z),
-// p red (x), h green (y); the orange tube is the path of the nose so far. The panel shows
-// the angles, E, the angles extracted back from E, and the lock branch in orange.
+// inner ring, so it is drawn with E. Ring colours are the axis colours, r blue (z), p red
+// (x), h green (y); each ring's letter stands at an end of its pins, the axis it turns
+// about. The orange tube is the way of the nose tip so far. At p = ±90° the outer and
+// middle rings are coplanar and the inner ring's pins (h) line up with the outer ones (r):
+// both turn the airplane about world z, drawn in orange, and the nose keeps to one circle.
+// One degree of freedom is lost: no ring turns about the third axis, Rz(r) y (erratum 10).
+// The panel shows the angles, E, the angles extracted back from E, and the lock branch.
 // Animation (p stays --p): the first half turns h from 0 to --h (inner ring), the second
-// half r from 0 to --r (outer ring). At p = ±90° both halves swing the nose along the same
-// circle about world z: the freedom about the third axis is lost. With --p 0 they differ.
+// half r from 0 to --r (outer ring); with --p 0 the nose's way turns a corner between them.
 // Left out on purpose: other Euler orders, interpolating Euler angles (lesson 12 slerp).
 #include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "slides.hpp"  // slide::E, slide::Rz, slide::Rx, slide::extract_euler
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -61,36 +63,36 @@ hg::Mesh gimbal_ring(float R, int pivot, int other, float pin_to) {
   return ring;
 }
 
-// The ring's letter beside the point of the ring (radius R in the plane of a, b, drawn
-// with M) that lies farthest along `side` on screen, pushed outwards off the tube.
-void name_ring(hg::Frame& f, const glm::dmat4& M, double R, glm::dvec3 a, glm::dvec3 b,
-               glm::dvec2 side, const char* text, glm::vec3 colour) {
-  glm::dvec3 best{0.0};
-  double most = -1e9;
-  for (int k = 0; k < 64; ++k) {
-    const double theta = 2 * glm::pi<double>() * k / 64;
-    const glm::dvec4 q = M * glm::dvec4(R * (std::cos(theta) * a + std::sin(theta) * b), 1);
-    const glm::dvec4 clip = f.camera.projection * f.camera.view * q;
-    const double along = glm::dot(glm::dvec2(clip) / clip.w, side);
-    if (along > most) most = along, best = glm::dvec3(q);
-  }
-  f.label(best * (1 + 0.28 / R), text, colour);
+// Of the two ends ±tip of a ring's pin axis, the one that lies farther on screen from the
+// text already placed; it joins `placed`. So no two letters meet, and in the lock h and r
+// name the two ends of their one axis.
+glm::dvec3 free_end(const hg::Camera& camera, glm::dvec3 tip, std::vector<glm::dvec3>& placed) {
+  auto on_screen = [&](glm::dvec3 q) {
+    const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(q, 1);
+    return glm::dvec2(clip.x * camera.viewport.width, clip.y * camera.viewport.height) / clip.w;
+  };
+  auto clearance = [&](glm::dvec3 q) {
+    double nearest = HUGE_VAL;
+    for (glm::dvec3 other : placed)
+      nearest = std::min(nearest, glm::distance(on_screen(q), on_screen(other)));
+    return nearest;
+  };
+  placed.push_back(clearance(tip) >= clearance(-tip) ? tip : -tip);
+  return placed.back();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   // Defaults in the lock, so the first picture shows it; -180 and 180 are both accepted.
-  double h = 40;  // head, about y, degrees, in [-180, 180]
+  double h = 60;  // head, about y, degrees, in [-180, 180]
   double p = 90;  // pitch, about x, degrees, in [-90, 90]; ±90 is the gimbal lock
-  double r = 30;  // roll, about z, degrees, in [-180, 180]
+  double r = 45;  // roll, about z, degrees, in [-180, 180]
 
-  const std::string formula =
-      "E(h, p, r) = Rz(r) Rx(p) Ry(h);   p = ±90°:  E = Rz(r ± h) Rx(±90°)";
   hg::Lesson lesson(
       {.id = "08_gimbal_lock",
        .title = {"Euler transform, gimbal lock", "Euler-transzformáció, gimbal lock"},
-       .formula = {formula, formula},
+       .formula = {"E(h, p, r) = Rz(r) Rx(p) Ry(h);   p = ±90°:  E = Rz(r ± h) Rx(±90°)"},
        .summary = "an airplane in three gimbal rings: E(h, p, r) and its lock"});
   lesson.option("--h", "DEG", "head h, about y, applied first", h, {-180, 180});
   lesson.option("--p", "DEG", "pitch p, about x; ±90 locks the gimbal", p, {-90, 90});
@@ -100,73 +102,91 @@ int main(int argc, char** argv) {
   const hg::Mesh ring_r = gimbal_ring(1.85f, 2, 0, 2.25f);  // outer: pins z, holds x pins
   const hg::Mesh ring_p = gimbal_ring(1.55f, 0, 1, 1.85f);  // middle: pins x, holds y pins
   const hg::Mesh ring_h = gimbal_ring(1.25f, 1, 2, 1.55f);  // inner: pins y, holds the plane
+  hg::Mesh cone, world_z;  // a point on the nose block (which ends at z = −0.9); world z
+  cone.add_tube(0.0f, 0.25f, 0.1f, 0.0f, glm::vec3(1.0f));
+  world_z.add_path({{0, 0, -2.7f}, {0, 0, 2.7f}}, 0.028f, glm::vec3(1.0f), 12);
+  cone.finish(), world_z.finish();
+  const glm::dvec3 nose{0, 0, -1.15};  // the cone's tip, just inside the inner ring
+  const glm::dvec3 x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
-    // Animation: h turns in the first half, r in the second; a still shows the end.
-    const double u = std::min(2 * f.t, 1.0), v = std::max(2 * f.t - 1, 0.0);
-    const double h_now = glm::radians(u * h), p_now = glm::radians(p);
-    const double r_now = glm::radians(v * r);
+    // The animation turns h in its first half and r in its second; a still shows the end.
+    const double h_now = glm::radians(h * std::min(2 * f.progress, 1.0));
+    const double r_now = glm::radians(r * std::max(2 * f.progress - 1, 0.0));
+    const double p_now = glm::radians(p);
     const glm::dmat4 E = slide::E(h_now, p_now, r_now);  // POI slide: E = Rz(r) Rx(p) Ry(h)
     const slide::Euler found = slide::extract_euler(E);  // POI slide: h, p, r from f_ij
+    const int sin_p = found.p > 0 ? 1 : -1;
+    // POI slide: E(h, ±π/2, r) = Rz(r ± h) Rx(±π/2), only r ± h is left (errata 7, 8)
+    const glm::dmat4 E_lock = slide::E_gimbal_lock(h_now, r_now, sin_p);
     // The rings read E from the left: each carries the next.
     const glm::dmat4 outer = slide::Rz(r_now), middle = outer * slide::Rx(p_now);
+    // The nose's way: under E(s h, p, 0) while h turns, then under E(h, p, s r), s: 0 → 1.
+    std::vector<glm::vec3> way_h, way_r;
+    for (int k = 0; k <= 48; ++k) {
+      const double s = k / 48.0;
+      way_h.push_back(glm::vec3(slide::transform_point(slide::E(s * h_now, p_now, 0), nose)));
+      way_r.push_back(
+          glm::vec3(slide::transform_point(slide::E(h_now, p_now, s * r_now), nose)));
+    }
+    hg::Mesh way;
+    if (h_now != 0) way.add_path(way_h, 0.05f, glm::vec3(1.0f));
+    if (r_now != 0) way.add_path(way_r, 0.05f, glm::vec3(1.0f));
 
-    // From above the left front, so no ring is seen edge-on; --plain has no title to avoid.
-    const bool plain = f.options.plain;
-    f.camera =
-        hg::look_at({-3.4, 5.0, 7.6}, {-0.1, plain ? 0.1 : 0.5, 0}, f.scene(), plain ? 28 : 37);
+    // From above the left front, so that no ring is seen edge-on in the still.
+    f.look_at({-3.4, 5.0, 7.6}, {0, 0, 0}, 33);
     f.axes(2.4);
     f.draw("outer ring r (about z)", ring_r, outer, hg::color::z);
     f.draw("middle ring p (about x)", ring_p, middle, hg::color::x);
     f.draw("inner ring h (about y)", ring_h, E, hg::color::y);
     f.draw("airplane", hg::mesh::airplane(), E, hg::color::white);
-
-    // The nose's path so far: the nose tip under E(s h, p, 0), then under E(h, p, s r).
-    std::vector<glm::vec3> path_h, path_r;
-    const glm::dvec3 nose{0, 0, -1.08};  // just ahead of the nose
-    for (int k = 0; k <= 48; ++k) {
-      const double s = k / 48.0, h_s = glm::radians(s * u * h), r_s = glm::radians(s * v * r);
-      path_h.push_back(glm::vec3(slide::transform_point(slide::E(h_s, p_now, 0), nose)));
-      path_r.push_back(glm::vec3(slide::transform_point(slide::E(h_now, p_now, r_s), nose)));
-    }
-    hg::Mesh path;
-    if (u > 0) path.add_path(path_h, 0.032f, hg::color::accent);
-    if (v > 0) path.add_path(path_r, 0.032f, hg::color::accent);
-    if (!path.vertices.empty())
-      f.draw("nose path", f.mesh(std::move(path)), glm::dmat4(1.0), hg::color::white);
-
-    const glm::dvec3 x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
-    name_ring(f, outer, 1.85, z, x, {-1, -0.3}, "r", hg::color::z);
-    name_ring(f, middle, 1.55, x, y, {0.3, -1}, "p", hg::color::x);
-    name_ring(f, E, 1.25, y, z, {1, 0.4}, "h", hg::color::y);
-
-    const std::string turning = "  ◀";  // marks the ring the animation turns now
-    const bool turning_h = f.animated && f.t <= 0.5, turning_r = f.animated && f.t > 0.5;
-    f.note(f.tr({"outer ring (z): ", "külső gyűrű (z): "}) +
-               "r = " + hg::format_degrees(r_now, 1) + (turning_r ? turning : ""),
-           hg::color::z);
-    f.note(f.tr({"middle ring (x): ", "középső gyűrű (x): "}) +
-               "p = " + hg::format_degrees(p_now, 1),
+    // add_tube runs along +y; Rx(−90°) turns it onto the nose direction −z.
+    f.draw("nose cone", cone, E * slide::T(0, 0, -0.9) * slide::Rx(-glm::half_pi<double>()),
            hg::color::x);
-    f.note(f.tr({"inner ring (y): ", "belső gyűrű (y): "}) +
-               "h = " + hg::format_degrees(h_now, 1) + (turning_h ? turning : ""),
+    if (!way.vertices.empty())
+      f.draw("nose way", f.mesh(std::move(way)), glm::dmat4(1.0), hg::color::accent);
+    if (found.gimbal_lock)
+      f.draw("shared axis of h and r (world z)", world_z, glm::dmat4(1.0), hg::color::accent);
+    // Each letter beyond its ring's pins (they end at r 2.25, p 1.85, h 1.55), clear of
+    // the axis names, which f.axes puts at 1.1 times the arrows' length.
+    std::vector<glm::dvec3> placed = {2.64 * x, 2.64 * y, 2.64 * z};
+    f.label(free_end(f.camera, 2.45 * z, placed), "r", hg::color::z);
+    f.label(free_end(f.camera, slide::transform_direction(middle, 2.05 * x), placed), "p",
+            hg::color::x);
+    f.label(free_end(f.camera, slide::transform_direction(E, 1.75 * y), placed), "h",
+            hg::color::y);
+
+    // "r = 45.0°  ◀": an angle as the panel shows it, marked while the animation turns it.
+    auto angle = [](const char* name, double value, bool turning) {
+      return std::string(name) + " = " + hg::format_degrees(value, 1) + (turning ? "  ◀" : "");
+    };
+    const bool turning_h = f.animated && f.progress <= 0.5;
+    const bool turning_r = f.animated && f.progress > 0.5;
+    f.note(hg::Text{"outer ring (z): ", "külső gyűrű (z): "} + angle("r", r_now, turning_r),
+           hg::color::z);
+    f.note(hg::Text{"middle ring (x): ", "középső gyűrű (x): "} + angle("p", p_now, false),
+           hg::color::x);
+    f.note(hg::Text{"inner ring (y): ", "belső gyűrű (y): "} + angle("h", h_now, turning_h),
            hg::color::y);
     f.note("");
-    f.matrix("E", {"E(h, p, r) =", "E(h, p, r) ="}, E);
+    f.matrix("E", {"E(h, p, r) ="}, E);
     f.value("extracted", hg::json::Value::array({glm::degrees(found.h), glm::degrees(found.p),
                                                  glm::degrees(found.r)}));
     f.value("gimbal_lock", found.gimbal_lock);
-    f.note(f.tr({"extracted from E:", "E-ből kinyerve:"}));
-    f.note("h = " + hg::format_degrees(found.h, 1) + "  p = " + hg::format_degrees(found.p, 1) +
-           "  r = " + hg::format_degrees(found.r, 1));
+    f.note({"extracted from E:", "E-ből kinyerve:"});
+    f.note(angle("h", found.h, false) + "  " + angle("p", found.p, false) + "  " +
+           angle("r", found.r, false));
     if (found.gimbal_lock) {
-      const int sin_p = found.p > 0 ? 1 : -1;
-      // POI slide: E(h, ±π/2, r) = Rz(r ± h) Rx(±π/2), only r ± h is left (errata 7, 8)
-      f.value("E_gimbal_lock", hg::json::rows(slide::E_gimbal_lock(h_now, r_now, sin_p)));
+      f.value("E_gimbal_lock", hg::json::rows(E_lock));
       f.note("gimbal lock: cos p = 0", hg::color::accent);
       f.note("h := 0,  r = atan2(f10, f00)", hg::color::accent);
       f.note(sin_p > 0 ? "E = Rz(r + h) Rx(90°)" : "E = Rz(r − h) Rx(−90°)", hg::color::accent);
-      f.note(f.tr({"h and r both turn about world z", "h és r is a világ z tengelye körül"}),
+      // Erratum 10: the slide's "no turn about world z" is the wrong axis.
+      f.note({"h and r both turn about world z:", "h és r is a z világtengely körül forgat:"},
+             hg::color::accent);
+      f.note({"one degree of freedom is lost,", "egy szabadsági fokot elveszítünk,"},
+             hg::color::accent);
+      f.note({"no ring turns about Rz(r) y", "egy gyűrű sem forog Rz(r) y körül"},
              hg::color::accent);
     } else {
       char cos_p[48];

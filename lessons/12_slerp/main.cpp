@@ -2,16 +2,20 @@
 //
 // Slide: slerp(q, r, t) = sin(φ(1−t))/sin φ · q + sin(φt)/sin φ · r,   cos φ = q·r
 //   (erratum 17: printed sin(φ(q−t))); if q·r < 0, r → −r: the same rotation, the short
-//   path. Three or more keys: a_i = q_i exp[−(log(q_i⁻¹q_i−1) + log(q_i⁻¹q_i+1))/4],
-//   squad(q_i, q_i+1, a_i, a_i+1, t)
-//     = slerp(slerp(q_i, q_i+1, t), slerp(a_i, a_i+1, t), 2t(1−t)).
-// The picture: one airplane twice, between the same keys (small grey ghosts). Left
-// slerp; right a naive interpolation: --naive matrix mixes the entries, (1−t)M0 + tM1, so
-// the airplane shrinks and its nose cuts through the sphere; --naive euler mixes the
-// angles of E(h, p, r): another path, at an uneven pace. The orange curve is where the
-// nose points for all t in [0, 1], drawn on a sphere, with a tick every 0.1; the red dot
-// is this frame's t. --keys (three or more): squad left, slerp per segment right, whose
-// path bends sharply at every key.
+//   path. For keys q_0 … q_{n−1}, the control points
+//     a_i = q_i exp[−(log(q_i⁻¹ q_{i−1}) + log(q_i⁻¹ q_{i+1}))/4]
+//     squad(q_i, q_{i+1}, a_i, a_{i+1}, t)
+//       = slerp(slerp(q_i, q_{i+1}, t), slerp(a_i, a_{i+1}, t), 2t(1−t)).
+//   The slide leaves the ends open; here the missing neighbour is the end key itself
+//   (q_{−1} = q_0, q_n = q_{n−1}), so a_0 ≠ q_0 and, as the slide says, squad passes
+//   through every q_i but through no a_i.
+// The picture: a small airplane at the centre of a sphere, twice. An orientation shows
+// as where it turns the nose on the sphere: the orange path for all t in [0, 1], a tick
+// every 0.1; the red dot and line for this frame's t; small grey airplanes for the keys
+// (green dots for the a_i). Left slerp; right a naive interpolation: --naive matrix mixes
+// the entries, (1−t)M0 + tM1, so the airplane shrinks and its nose path cuts into the
+// sphere; --naive euler mixes the angles of E(h, p, r): another path, at an uneven pace.
+// --keys: squad left, slerp on every segment right, whose path turns sharply at each key.
 // Left out on purpose: the algebraic form (r q⁻¹)^t q (equal to slerp; slides.hpp tests
 // it) and camera orientations, whose tilting up vector the slide only mentions.
 #include "error.hpp"   // hg::UsageError: a bad key names its option
@@ -26,6 +30,10 @@ namespace {
 
 using slide::Quat;
 using Key = std::vector<double>;  // x, y, z, DEG: the axis and the full angle, degrees
+
+constexpr double R = 1.2;          // radius of the sphere the nose path is drawn on
+constexpr double airplane = 0.5;   // the airplane's scale, small enough to show the path
+constexpr double key_size = 0.25;  // the keys' scale, at their noses on the sphere
 
 Quat key_quat(const Key& k, const std::string& option) {
   if (glm::length(glm::dvec3(k[0], k[1], k[2])) < 1e-9)
@@ -45,24 +53,25 @@ std::vector<Quat> parse_keys(const std::string& text) {
   return keys;
 }
 
-// A polyline as a thin orange tube, with a small dark box at every tick-th point.
-hg::Mesh tube_path(const std::vector<glm::vec3>& points, size_t tick) {
-  hg::Mesh path;
-  path.add_path(points, 0.02f, hg::color::accent);
-  for (size_t k = 0; k < points.size(); k += tick)
-    path.add_box(points[k], glm::vec3(0.032f), hg::color::muted);
-  return path;
-}
-
-// A circle of radius R about the origin, perpendicular to n, as GL line pairs.
-std::vector<glm::vec3> circle(glm::dvec3 n, double R) {
+// A circle of radius r about the origin, perpendicular to n, as line pairs.
+std::vector<glm::dvec3> circle(glm::dvec3 n, double r) {
   const slide::Basis b = slide::orthonormal_basis(n);
-  std::vector<glm::vec3> points;
+  std::vector<glm::dvec3> points;
   for (int k = 0; k < 192; ++k) {
     const double a = glm::pi<double>() * ((k + 1) / 2) / 48;  // k = 2e, 2e + 1: e → e + 1
-    points.push_back(glm::vec3(R * (std::cos(a) * b.s + std::sin(a) * b.t)));
+    points.push_back(r * (std::cos(a) * b.s + std::sin(a) * b.t));
   }
   return points;
+}
+
+// Where the label of a mark at p goes: `gap` further out from the sphere's centre as a
+// camera looking from direction `from` sees it, clear of the mark. A label starts at its
+// point: half a short label's width to the left centres it.
+glm::dvec3 outside(glm::dvec3 p, glm::dvec3 from, double gap) {
+  const glm::dvec3 v = glm::normalize(from), right = glm::normalize(glm::cross({0, 1, 0}, v));
+  const glm::dvec3 in_image = p - glm::dot(p, v) * v;  // p seen along v
+  const glm::dvec3 out = glm::length(in_image) < 0.1 ? glm::cross(v, right) : in_image;
+  return p + gap * glm::normalize(out) - 0.1 * right;
 }
 
 hg::json::Value quat_json(const Quat& q) {
@@ -87,161 +96,177 @@ std::string sub(size_t i) {  // ₀, ₁, ...
 int main(int argc, char** argv) {
   Key from{0, 1, 0, 150};                 // key q̂0: axis x,y,z and rotation angle, degrees
   Key to{0.46, -0.61, -0.65, 130};        // key q̂1
-  double t = 0.5;                         // slerp parameter of a still; animations run 0 → 1
+  double t = 0.5;                         // slerp's t of a still; animations run 0 → 1
   std::string naive = "matrix";           // the interpolation shown beside slerp
   std::optional<std::vector<Quat>> keys;  // --keys: three or more keys, for squad
-  const double R = 1.2;                   // radius of the sphere the nose path is drawn on
 
-  const std::string formula =
-      "slerp(q, r, t) = sin(φ(1−t))/sin φ · q + sin(φt)/sin φ · r,   cos φ = q·r";
-  hg::Lesson lesson({.id = "12_slerp",
-                     .title = {"Spherical linear interpolation", "Gömbi lineáris interpoláció"},
-                     .formula = {formula, formula},
-                     .summary = "an airplane turned by slerp beside a naive interpolation, "
-                                "or by squad through three or more keys"});
+  hg::Lesson lesson(
+      {.id = "12_slerp",
+       .title = {"Spherical linear interpolation", "Gömbi lineáris interpoláció"},
+       .formula = {"slerp(q, r, t) = sin(φ(1−t))/sin φ · q + sin(φt)/sin φ · r,   cos φ = q·r"},
+       .summary = "an airplane turned by slerp beside a naive interpolation, "
+                  "or by squad through three or more keys"});
   lesson.option("--from", "X,Y,Z,DEG", "key q0: rotation by DEG about the axis X,Y,Z", from,
                 {-720, 720});
   lesson.option("--to", "X,Y,Z,DEG", "key q1 (DEG + 360 gives -q1, the same orientation)", to,
                 {-720, 720});
-  lesson.option("--t", "T", "slerp parameter t of a still", t, {0, 1});
+  lesson.option("--t", "T", "slerp parameter t of a still (--keys: how far along all keys)", t,
+                {0, 1});
   lesson.option("--naive",
                 "the interpolation beside slerp: matrix = (1-t)M0 + tM1, euler = "
                 "E(h, p, r) of the mixed angles",
                 naive, {"matrix", "euler"});
   lesson.option("--keys", "X,Y,Z,DEG/X,Y,Z,DEG/X,Y,Z,DEG/...",
-                "three or more keys instead of --from/--to: squad beside slerp per segment; "
-                "t runs over the segments in equal shares (default off)",
+                "three or more keys instead of --from/--to: squad beside slerp on every "
+                "segment; T runs over the segments in equal shares (default off)",
                 [&](std::string_view text) { keys = parse_keys(std::string(text)); });
   lesson.check([&] { key_quat(from, "--from"), key_quat(to, "--to"); });  // no zero axis
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
-    const double t_now = f.animated ? f.t : t;
-    std::vector<Quat> q;                          // the keys q_i
-    std::function<Quat(double)> interpolated;     // left: slerp or squad, t → q
-    std::function<slide::mat4(double)> compared;  // right: t → model matrix
-    hg::Text heading[2], compared_label;
-    f.note("t = " + hg::format_entry(t_now));
-    if (!keys) {
-      q = {key_quat(from, "--from"), key_quat(to, "--to")};
-      interpolated = [q](double s) { return slide::slerp(q[0], q[1], s); };  // POI slide
-      const slide::mat4 M0 = slide::to_matrix_unit(q[0]), M1 = slide::to_matrix_unit(q[1]);
-      const slide::Euler a = slide::extract_euler(M0), b = slide::extract_euler(M1);
-      if (naive == "matrix") {
-        compared = [=](double s) { return (1 - s) * M0 + s * M1; };  // not a rotation
-        heading[1] = {"naive: (1−t)·M₀ + t·M₁", "naiv: (1−t)·M₀ + t·M₁"};
-        compared_label = {"(1−t)·M₀ + t·M₁ =", "(1−t)·M₀ + t·M₁ ="};
-      } else {
-        compared = [=](double s) {
-          return slide::E((1 - s) * a.h + s * b.h, (1 - s) * a.p + s * b.p,
-                          (1 - s) * a.r + s * b.r);
-        };
-        heading[1] = {"naive: Euler angles mixed", "naiv: Euler-szögek keverése"};
-        const std::string E_label = "E((1−t)·(h,p,r)₀ + t·(h,p,r)₁) =";
-        compared_label = {E_label, E_label};
+    // The keys q_i. slerp takes the short path by itself; squad needs q_i·q_i+1 ≥ 0 first.
+    const std::vector<Quat> q =
+        keys ? slide::align_signs(*keys)
+             : std::vector{key_quat(from, "--from"), key_quat(to, "--to")};
+    const size_t n = q.size();
+    std::vector<Quat> a;  // squad's control points, with q_−1 = q_0 and q_n = q_n−1
+    for (size_t i = 0; keys && i < n; ++i)  // POI slide: a_i
+      a.push_back(slide::squad_control(q[i == 0 ? 0 : i - 1], q[i], q[std::min(i + 1, n - 1)]));
+    // `along` runs 0 → 1 over all segments in equal shares: segment i and its own t.
+    auto segment = [n](double along) {
+      const size_t i = std::min(size_t(along * double(n - 1)), n - 2);
+      return std::pair{i, along * double(n - 1) - double(i)};
+    };
+    auto interpolated = [&](double along) {  // left: slerp, or squad through the keys
+      const auto [i, t_i] = segment(along);
+      return keys ? slide::squad(q[i], q[i + 1], a[i], a[i + 1], t_i)  // POI slide: squad
+                  : slide::slerp(q[0], q[1], t_i);                     // POI slide: slerp
+    };
+    const slide::mat4 M_0 = slide::to_matrix_unit(q[0]), M_1 = slide::to_matrix_unit(q[1]);
+    const slide::Euler e_0 = slide::extract_euler(M_0), e_1 = slide::extract_euler(M_1);
+    auto compared = [&](double along) {  // right: naive, or slerp on each segment alone
+      const auto [i, t_i] = segment(along);
+      if (keys) return slide::to_matrix_unit(slide::slerp(q[i], q[i + 1], t_i));
+      if (naive == "matrix") return slide::mat4((1 - t_i) * M_0 + t_i * M_1);  // no rotation
+      return slide::E((1 - t_i) * e_0.h + t_i * e_1.h, (1 - t_i) * e_0.p + t_i * e_1.p,
+                      (1 - t_i) * e_0.r + t_i * e_1.r);
+    };
+    const double along = f.animated ? f.progress : t;
+    const auto [i, t_i] = segment(along);
+    const Quat q_t = interpolated(along);
+    const slide::mat4 M_q = slide::to_matrix_unit(q_t), M_compared = compared(along);
+
+    // Each view shows orientations by where they turn the nose, on a sphere of radius R:
+    // the path for all t, the keys (and a_i) there, then the airplane and its nose now.
+    const glm::dvec3 nose{0, 0, -R};            // the traced point, on the nose's axis
+    const glm::dvec3 seen_from{6.0, 4.3, 8.0};  // the cameras' direction from the centre
+    auto show = [&](hg::View& view, const std::string& which, auto model, bool controls) {
+      view.fit(circle(seen_from, R + 0.6),
+               {.from = seen_from, .fovy_degrees = 28, .fill = 0.92});
+      for (glm::dvec3 normal : {seen_from, glm::dvec3(0, 1, 0)}) {  // outline and equator
+        const std::vector<glm::dvec3> c = circle(normal, R);
+        if (!view.plain()) view.lines({c.begin(), c.end()}, glm::vec4(hg::color::grid, 1));
       }
-      heading[0] = {"slerp(q₀, q₁, t)", "slerp(q₀, q₁, t)"};
-      const double cos_phi = slide::dot(q[0], q[1]);
-      f.value("q0", quat_json(q[0]));
-      f.value("q1", quat_json(q[1]));
-      f.value("cos_phi", cos_phi);
-      f.value("short_path", cos_phi < 0);  // slerp turned q1 into −q1
-      f.note("q₀ = " + quat_text(q[0]));
-      f.note("q₁ = " + quat_text(q[1]));
-      f.note("cos φ = q₀·q₁ = " + hg::format_entry(cos_phi));
-      if (cos_phi < 0)
-        f.note(f.tr({"< 0: q₁ → −q₁ (short path)", "< 0: q₁ → −q₁ (rövidebb ív)"}),
-               hg::color::accent);
-      if (1 - std::abs(cos_phi) < 1e-9)
-        f.note(f.tr({"q₁ = ±q₀: one orientation", "q₁ = ±q₀: ugyanaz az orientáció"}),
-               hg::color::accent);
-      if (naive == "euler")  // the angles that were mixed
-        for (const auto& [i, e] : {std::pair{0, a}, std::pair{1, b}})
-          f.note("(h,p,r)" + sub(i) + " = (" + hg::format_degrees(e.h, 0) + ", " +
-                 hg::format_degrees(e.p, 0) + ", " + hg::format_degrees(e.r, 0) + ")");
-    } else {
-      q = slide::align_signs(*keys);  // q_i·q_i+1 ≥ 0: squad's short way
-      std::vector<Quat> a;            // the control points a_i; at the ends the key itself
-      for (size_t i = 0, n = q.size(); i < n; ++i)
-        a.push_back(slide::squad_control(q[i ? i - 1 : 0], q[i], q[std::min(i + 1, n - 1)]));
-      auto segment = [n = q.size()](double s) {  // global t → segment i and its own t′
-        const size_t i = std::min(size_t(s * double(n - 1)), n - 2);
-        return std::pair{i, s * double(n - 1) - double(i)};
-      };
-      interpolated = [=](double s) {
-        const auto [i, u] = segment(s);
-        return slide::squad(q[i], q[i + 1], a[i], a[i + 1], u);  // POI slide: squad
-      };
-      compared = [=](double s) {
-        const auto [i, u] = segment(s);
-        return slide::to_matrix_unit(slide::slerp(q[i], q[i + 1], u));
-      };
-      heading[0] = {"squad", "squad"};
-      heading[1] = {"slerp per segment", "szakaszonkénti slerp"};
-      compared_label = {"slerp(qᵢ, qᵢ₊₁, t′) =", "slerp(qᵢ, qᵢ₊₁, t′) ="};
-      const auto [i, u] = segment(t_now);
+      std::vector<glm::vec3> points;  // 100 per segment: a tick every 0.1 of its t
+      const int steps = 100 * int(n - 1);
+      for (int k = 0; k <= steps; ++k)
+        points.push_back(glm::vec3(slide::transform_point(model(double(k) / steps), nose)));
+      hg::Mesh path;
+      path.add_path(points, 0.02f, hg::color::accent);
+      for (size_t k = 0; k < points.size(); k += 10)
+        path.add_box(points[k], glm::vec3(0.032f), hg::color::muted);
+      view.draw("nose path" + which, f.mesh(std::move(path)), glm::dmat4(1.0),
+                hg::color::white);
+      for (size_t k = 0; k < n; ++k) {  // keys that turn the nose alike get stacked labels
+        const slide::mat4 M_k = slide::to_matrix_unit(q[k]);
+        const glm::dvec3 tip = slide::transform_point(M_k, nose);
+        view.ghost("key q" + std::to_string(k) + which, hg::mesh::airplane(),
+                   slide::T(tip) * M_k * slide::S(key_size, key_size, key_size));
+        view.label(outside(tip, seen_from, 0.35), "q" + sub(k));
+      }
+      for (size_t k = 0; controls && k < n; ++k) {
+        const glm::dvec3 tip = slide::transform_point(slide::to_matrix_unit(a[k]), nose);
+        view.draw("control point a" + std::to_string(k), hg::mesh::sphere(),
+                  slide::T(tip) * slide::S(0.05, 0.05, 0.05), hg::color::y);
+        view.label(outside(tip, seen_from, 0.2), "a" + sub(k), hg::color::y);
+      }
+      const slide::mat4 M = model(along);
+      view.draw("airplane" + which, hg::mesh::airplane(),
+                M * slide::S(airplane, airplane, airplane), hg::color::white);
+      const glm::dvec3 dot = slide::transform_point(M, nose);  // the nose, on the sphere
+      hg::Mesh line;  // from the airplane's nose (z = −0.9 in the mesh) out to the sphere
+      line.add_path(
+          {glm::vec3(slide::transform_point(M, 0.9 * airplane / R * nose)), glm::vec3(dot)},
+          0.012f, hg::color::x);
+      view.draw("nose direction" + which, f.mesh(std::move(line)), glm::dmat4(1.0),
+                hg::color::white);
+      view.draw("nose at t" + which, hg::mesh::sphere(),
+                slide::T(dot) * slide::S(0.07, 0.07, 0.07), hg::color::x);
+    };
+    auto [left, right] = f.columns<2>();
+    left.heading(keys ? "squad(qᵢ, qᵢ₊₁, aᵢ, aᵢ₊₁, t)" : "slerp(q₀, q₁, t)");
+    right.heading(
+        keys ? hg::Text{"slerp(qᵢ, qᵢ₊₁, t) on every segment",
+                        "slerp(qᵢ, qᵢ₊₁, t) minden szakaszon"}
+        : naive == "matrix"
+            ? hg::Text{"naive: (1−t)·M₀ + t·M₁", "naiv: (1−t)·M₀ + t·M₁"}
+            : hg::Text{"naive: interpolated Euler angles", "naiv: Euler-szögek interpolálása"});
+    show(
+        left, "", [&](double s) { return slide::to_matrix_unit(interpolated(s)); }, bool(keys));
+    show(right, keys ? " (per segment)" : " (naive)", compared, false);
+
+    f.value("q0", quat_json(q[i]));  // the keys of this segment
+    f.value("q1", quat_json(q[i + 1]));
+    f.value("q", quat_json(q_t));
+    if (keys) {
+      f.formula("squad = slerp(slerp(qᵢ, qᵢ₊₁, t), slerp(aᵢ, aᵢ₊₁, t), 2t(1−t))");
       f.value("keys", quats_json(q));
       f.value("a", quats_json(a));
       f.value("segment", int(i));
-      f.value("t_segment", u);
-      f.value("q0", quat_json(q[i]));  // the keys of this segment
-      f.value("q1", quat_json(q[i + 1]));
-      f.note(f.tr({"segment i = ", "szakasz: i = "}) + std::to_string(i) +
-             ", t′ = " + hg::format_entry(u));
-      for (size_t k = 0; k < q.size() && k < 6; ++k)  // the panel has room for six
-        f.note("q" + sub(k) + " = " + quat_text(q[k]));
+      f.value("t_segment", t_i);
+      f.value("M_naive", hg::json::rows(M_compared));  // the panel has no room for it
+      f.note(hg::Text{"segment i = ", "szakasz: i = "} + std::to_string(i));
     }
-    auto model = [&](int side, double s) {
-      return side == 0 ? slide::to_matrix_unit(interpolated(s)) : compared(s);
-    };
-
-    const glm::vec3 white = hg::color::white;  // keeps the airplane's own colours
-    const glm::dvec3 nose{0, 0, -R};  // the traced point: the nose direction, at radius R
-    const hg::Viewport scene = f.scene();
-    for (int side = 0; side < 2; ++side) {
-      const std::string which = side == 0 ? "" : keys ? " (per segment)" : " (naive)";
-      const hg::Viewport view{scene.x + side * scene.width / 2, scene.y, scene.width / 2,
-                              scene.height};
-      f.camera = hg::look_at({6.0, 4.3, 8.0}, {0, 0.3, 0}, view, 28);
-      f.heading(view, f.tr(heading[side]));
-      if (!f.options.plain) {  // the sphere's outline and equator: a reference, like a grid
-        f.lines(circle(f.camera.eye(), R), glm::vec4(hg::color::grid, 1));
-        f.lines(circle({0, 1, 0}, R), glm::vec4(hg::color::grid, 1));
-      }
-      std::vector<glm::vec3> points;
-      for (int k = 0; k <= 100; ++k)
-        points.push_back(glm::vec3(slide::transform_point(model(side, k / 100.0), nose)));
-      f.draw("nose path" + which, f.mesh(tube_path(points, 10)), glm::dmat4(1.0), white);
-      std::vector<std::pair<glm::dvec3, std::string>> tips;  // keys pointing alike: one label
-      for (size_t i = 0; i < q.size(); ++i) {  // each key small, where its nose points
-        const slide::mat4 M_i = slide::to_matrix_unit(q[i]);
-        const glm::dvec3 tip = slide::transform_point(M_i, nose);
-        f.ghost("key q" + std::to_string(i) + which, hg::mesh::airplane(),
-                slide::T(tip) * M_i * slide::S(0.3, 0.3, 0.3));
-        auto same = std::find_if(tips.begin(), tips.end(),
-                                 [&](auto& l) { return glm::length(l.first - tip) < 1e-3; });
-        if (same == tips.end())
-          tips.push_back({tip, "q" + sub(i)});
-        else
-          same->second += " = q" + sub(i);
-      }
-      for (const auto& [tip, text] : tips) f.label(tip * 1.22, text);
-      const slide::mat4 M = model(side, t_now);
-      f.draw("airplane" + which, hg::mesh::airplane(), M, white);
-      f.draw("nose at t" + which, hg::mesh::sphere(),
-             slide::T(slide::transform_point(M, nose)) * slide::S(0.07, 0.07, 0.07),
-             hg::color::x);
+    for (size_t k : {i, i + 1}) f.note("q" + sub(k) + " = " + quat_text(q[k]));
+    if (!keys) {
+      const double cos_phi = slide::dot(q[0], q[1]);
+      f.value("cos_phi", cos_phi);
+      f.value("short_path", cos_phi < 0);  // slerp turned q1 into −q1
+      f.note("cos φ = q₀·q₁ = " + hg::format_entry(cos_phi));
+      if (1 - std::abs(cos_phi) < 1e-9)
+        f.note({"q₁ = ±q₀: one orientation", "q₁ = ±q₀: ugyanaz az orientáció"},
+               hg::color::accent);
+      else if (cos_phi < 0)
+        f.note({"< 0: q₁ → −q₁ (short path)", "< 0: q₁ → −q₁ (legrövidebb ív)"},
+               hg::color::accent);
+    } else {
+      f.note("aᵢ = qᵢ exp[−(log(qᵢ⁻¹qᵢ₋₁)");
+      f.note("           + log(qᵢ⁻¹qᵢ₊₁))/4]");
+      f.note({"ends: q₋₁ = q₀, qₙ = qₙ₋₁", "a végeken: q₋₁ = q₀, qₙ = qₙ₋₁"});
+      for (size_t k : {i, i + 1}) f.note("a" + sub(k) + " = " + quat_text(a[k]), hg::color::y);
     }
-
-    const Quat q_t = interpolated(t_now);
-    const slide::mat4 M_compared = compared(t_now);
-    f.value("q", quat_json(q_t));
-    f.note(f.tr(heading[0]) + " =");
-    f.note("    " + quat_text(q_t));
-    f.matrix("M_q", {"M(q) =", "M(q) ="}, slide::to_matrix_unit(q_t));
-    f.matrix("M_naive", compared_label, M_compared);
-    if (!keys && naive == "matrix")
-      f.note(
-          "det = " + hg::format_entry(slide::det4(M_compared)) +
-          (slide::is_rigid(M_compared) ? "" : f.tr({" (not a rotation)", " (nem forgatás)"})));
+    f.note((keys ? "squad = " : "slerp = ") + quat_text(q_t));
+    f.matrix("M_q", "M(q) =", M_q);
+    if (!keys && naive == "matrix") {
+      f.matrix("M_naive", "(1−t)·M₀ + t·M₁ =", M_compared);
+      f.note(hg::Text("det = " + hg::format_entry(slide::det4(M_compared))) +
+             (slide::is_rigid(M_compared) ? hg::Text()
+                                          : hg::Text{" (not a rotation)", " (nem forgatás)"}));
+    } else if (!keys) {
+      f.matrix("M_naive", "E((1−t)·(h,p,r)₀ + t·(h,p,r)₁) =", M_compared);
+      for (const auto& [k, e] : {std::pair{0, e_0}, std::pair{1, e_1}})  // what was mixed
+        f.note("(h,p,r)" + sub(k) + " = (" + hg::format_degrees(e.h, 0) + ", " +
+               hg::format_degrees(e.p, 0) + ", " + hg::format_degrees(e.r, 0) + ")");
+    }
+    // The legend, in the colours it names.
+    f.note({"orange: the nose's path, t = 0 → 1", "narancs: az orr útja, t = 0 → 1"},
+           hg::color::accent);
+    f.note({"ticks: Δt = 0.1", "jelek: Δt = 0.1"}, hg::color::muted);
+    f.note(
+        hg::Text{"red: the nose now, t = ", "piros: az orr most, t = "} + hg::format_entry(t_i),
+        hg::color::x);
+    const std::string q_i = keys ? "qᵢ" : "q₀, q₁";
+    f.note(hg::Text{"grey: the keys ", "szürke: a "} + q_i + hg::Text{"", " orientációk"},
+           hg::color::muted);
+    if (keys) f.note({"green: the control points aᵢ", "zöld: az aᵢ kvaterniók"}, hg::color::y);
   });
 }

@@ -7,7 +7,7 @@
 // The picture: a two-bone arm (upper arm along +x from the shoulder at the origin, forearm
 // from the elbow, bent --bend about z, twisted --twist about its own axis): the bones are
 // dark arrows drawn on top of the skin, a tube coloured by weight (blue w_0 = 1, orange
-// w_1 = 1) with a light front seam and a dark top seam. Left, rigid ("Merevtest-
+// w_1 = 1) with seams: light in front and below, dark on top and behind. Left, rigid ("Merevtest-
 // transzformáció"): weights rounded to 0/1, the pieces cut into each other and gape at the
 // elbow. Right, linear blend ("Vertex keveredés"): a smooth elbow that pinches under a
 // twist (candy wrapper, a point at 180°: see Σ w_i B_i M_i⁻¹ at w = ½ on the panel). An
@@ -43,14 +43,16 @@ hg::Mesh skin(bool rigid) {
     const double u = 2.0 * k / bands - 1.0;  // -1 shoulder, 0 elbow, +1 wrist
     return l_0 + (u < 0 ? l_0 : l_1) * std::copysign(std::pow(std::abs(u), 1.6), u);
   };
-  // Side j of a ring spans the angles a(j)..a(j + 1). Two seams make a twist visible:
-  // sides 0, 1 (the front, +z) are light, sides 21, 22 (the top, +y) dark.
+  // Side j of a ring spans the angles a(j)..a(j + 1). Four seams make a twist visible:
+  // sides 0, 1 (the front, +z) and 7, 8 (below) are light, 14, 15 (behind) and 21, 22
+  // (the top, +y) dark; a half turn swaps light and dark on the sides the camera sees.
   auto a = [](int j) { return glm::pi<double>() * (0.5 + 2.0 * (j - 1) / sides); };
   auto vertex = [&](double x, double angle, double w, int j, glm::vec3 cap_normal) {
     const float r = float(0.32 - 0.025 * x);
     glm::vec3 colour = glm::mix(hg::color::object, hg::color::accent, float(w));
-    if (j == 0 || j == 1) colour = glm::mix(colour, glm::vec3(1.0f), 0.6f);
-    if (j == 21 || j == 22) colour = glm::mix(colour, hg::color::text, 0.45f);
+    if (j == 0 || j == 1 || j == 7 || j == 8) colour = glm::mix(colour, glm::vec3(1.0f), 0.6f);
+    if (j == 14 || j == 15 || j == 21 || j == 22)
+      colour = glm::mix(colour, hg::color::text, 0.45f);
     const glm::vec3 radial(0.0f, float(std::cos(angle)), float(std::sin(angle)));
     return hg::Vertex{glm::vec3(float(x), 0, 0) + r * radial,
                       cap_normal == glm::vec3(0.0f) ? radial : cap_normal, colour,
@@ -87,24 +89,29 @@ hg::Mesh skin(bool rigid) {
   return mesh;
 }
 
-// A camera for one panel that keeps the arm in view for every elbow angle in [from, to]
-// (radians), seen from the front, a little from above and the right. `top` is the
-// fraction of the view kept free for the title and heading.
-hg::Camera fit(double from, double to, hg::Viewport view, double top) {
-  glm::dvec3 lo(-0.4, -0.4, -0.4), hi(l_0 + 0.4, 0.4, 0.4);  // the upper arm and margins
-  for (int k = 0; k <= 16; ++k) {                            // the wrist's path
+// Points a camera must keep in view so that the arm stays in the picture for every elbow
+// angle in [from, to] (radians): the upper arm and the wrist's path, with the skin's
+// thickness around them.
+std::vector<glm::dvec3> arm_reach(double from, double to) {
+  std::vector<glm::dvec3> points = hg::corners({-0.4, -0.4, -0.4}, {l_0 + 0.4, 0.4, 0.4});
+  for (int k = 0; k <= 16; ++k) {
     const double angle = from + (to - from) * k / 16;
     const glm::dvec3 wrist(l_0 + l_1 * std::cos(angle), l_1 * std::sin(angle), 0);
-    lo = glm::min(lo, wrist - 0.4), hi = glm::max(hi, wrist + 0.4);
+    for (const glm::dvec3& c : hg::corners(wrist - 0.4, wrist + 0.4)) points.push_back(c);
   }
-  const double fovy = glm::radians(30.0), aspect = double(view.width) / view.height;
-  const glm::dvec3 half = (hi - lo) / 2.0 * 1.12;
-  const double tan_y = std::tan(fovy / 2), tan_x = tan_y * aspect;
-  const double distance = std::max(half.x / tan_x, half.y / (tan_y * (1 - top))) + half.z;
-  glm::dvec3 centre = (lo + hi) / 2.0;
-  centre.y += top * distance * tan_y;  // the box sits below the reserved band
-  return hg::look_at(centre + distance * glm::normalize(glm::dvec3(0.25, 0.5, 1.0)), centre,
-                     view, glm::degrees(fovy));
+  return points;
+}
+
+// The bounds of a skin as drawn: every vertex through u = Σ w_i B_i M_i⁻¹ p, as the vertex
+// shader moves it (the JSON's aabb bounds the bent arm, not the bind pose).
+std::array<glm::dvec3, 2> posed_bounds(const hg::Mesh& skin,
+                                       const std::vector<slide::Bone>& bones) {
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const hg::Vertex& v : skin.vertices) {
+    const glm::dvec3 u = slide::blend(bones, {1.0 - v.weights[1], v.weights[1]}, v.position);
+    lo = glm::min(lo, u), hi = glm::max(hi, u);
+  }
+  return {lo, hi};
 }
 
 }  // namespace
@@ -116,8 +123,7 @@ int main(int argc, char** argv) {
 
   hg::Lesson lesson({.id = "14_skinning",
                      .title = {"Vertex blending (skinning)", "Vertex keveredés"},
-                     .formula = {"u(t) = Σ wᵢ Bᵢ(t) Mᵢ⁻¹ p,    Σ wᵢ = 1,  wᵢ ≥ 0",
-                                 "u(t) = Σ wᵢ Bᵢ(t) Mᵢ⁻¹ p,    Σ wᵢ = 1,  wᵢ ≥ 0"},
+                     .formula = {"u(t) = Σ wᵢ Bᵢ(t) Mᵢ⁻¹ p,    Σ wᵢ = 1,  wᵢ ≥ 0"},
                      .summary = "a two-bone arm skinned rigidly and by linear blending"});
   lesson.option("--bend", "DEG", "elbow bend θ about z", bend, {0, 150});
   lesson.option("--twist", "DEG", "forearm twist τ about its own axis", twist, {-180, 180});
@@ -128,7 +134,8 @@ int main(int argc, char** argv) {
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
     // The animation runs from the bind pose (t = 0) to --bend and --twist.
-    const double theta = glm::radians(f.t * bend), tau = glm::radians(f.t * twist);
+    const double theta = glm::radians(f.progress * bend),
+                 tau = glm::radians(f.progress * twist);
     // M_i: bone i's initial frame -> world; the bones start at the shoulder and the elbow.
     const glm::dmat4 M_0(1.0), M_1 = slide::T(l_0, 0, 0);
     // B_i(t): each bone's frame now; the forearm hangs on the upper arm at the elbow.
@@ -143,35 +150,36 @@ int main(int argc, char** argv) {
     const auto set_bones = [u_bones](const hg::Program& p) {
       p.set("u_bones", std::span<const glm::mat4>(u_bones));
     };
+    // Mid-elbow, w_0 = w_1 = ½: a mean of two rotations is no rotation; it shrinks the skin
+    // (its 3x3 has det cos²(τ/2) under a pure twist: at 180° the candy wrapper's point).
+    const glm::dmat4 half_blend = slide::blend_matrix(bones, {0.5, 0.5});  // POI slide
 
-    // Panels: one per skinning method, side by side.
+    // One view per skinning method, side by side; an animation's camera holds every pose.
     std::vector<std::string> kinds;  // left to right
     for (const char* kind : {"rigid", "blend"})
       if (mode == "both" || mode == kind) kinds.push_back(kind);
-    const hg::Viewport scene = f.scene();
-    const int width = scene.width / int(kinds.size());
+    std::vector<hg::View> views = f.columns(int(kinds.size()));
+    const double end = glm::radians(bend);
     const hg::Program& skinning = f.program("14_skinning.vert", "lit.frag");
     for (size_t i = 0; i < kinds.size(); ++i) {
-      const std::string& kind = kinds[i];
-      const bool rigid = kind == "rigid";
-      const hg::Viewport view{scene.x + int(i) * width, scene.y, width, scene.height};
-      const double end = glm::radians(bend);  // an animation's camera holds every pose
-      f.camera = fit(f.animated ? 0.0 : end, end, view, f.options.plain ? 0.0 : 0.24);
-      f.draw("skin (" + kind + ")", rigid ? rigid_skin : blend_skin, glm::dmat4(1.0),
-             glm::vec3(1.0f), skinning, set_bones);
-      // The bones on top of the skin (x-ray): the same camera with depth squeezed to the
-      // near end, z_ndc' = 0.01 z_ndc − 0.99, so the skin never hides them.
-      f.camera.projection =
-          slide::from_rows({{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0.01, -0.99}, {0, 0, 0, 1}}}) *
-          f.camera.projection;
-      // Bone b runs along its frame's x axis; the arrows stop short of the joints.
+      hg::View& view = views[i];
+      const bool rigid = kinds[i] == "rigid";
+      const hg::Mesh& skin = rigid ? rigid_skin : blend_skin;
+      const std::string kind = " (" + kinds[i] + ")";
+      view.heading(rigid ? hg::Text{"rigid", "Merevtest-transzformáció"}
+                         : hg::Text{"linear blend", "Vertex keveredés"});
+      view.fit(arm_reach(f.animated ? 0.0 : end, end),
+               {.from = {0.25, 0.5, 1.0}, .fovy_degrees = 30, .fill = 0.95});
+      view.draw("skin" + kind, skin, glm::dmat4(1.0), glm::vec3(1.0f), skinning, set_bones,
+                posed_bounds(skin, bones));
+      // The bones over the skin (x-ray); bone b runs along its frame's x axis, the arrows
+      // stopping short of the joints.
       for (size_t b = 0; b < bones.size(); ++b)
-        f.arrow("bone " + std::to_string(b) + " " + names[b] + " (" + kind + ")",
-                slide::transform_point(bones[b].B, {0.12, 0, 0}),
-                slide::transform_point(bones[b].B, {(b == 0 ? l_0 : l_1) - 0.12, 0, 0}),
-                b == 0 ? hg::color::object * 0.55f : hg::color::accent * 0.65f);
-      f.heading(view, rigid ? f.tr({"rigid", "Merevtest-transzformáció"})
-                            : f.tr({"linear blend", "Vertex keveredés"}));
+        view.on_top().arrow(
+            "bone " + std::to_string(b) + " " + names[b] + kind,
+            slide::transform_point(bones[b].B, {0.12, 0, 0}),
+            slide::transform_point(bones[b].B, {(b == 0 ? l_0 : l_1) - 0.12, 0, 0}),
+            b == 0 ? hg::color::object * 0.55f : hg::color::accent * 0.65f);
     }
 
     hg::json::Value bones_json = hg::json::Value::array();  // what u_bones is made of
@@ -180,18 +188,21 @@ int main(int argc, char** argv) {
           hg::json::Value::object({{"name", names[b]},
                                    {"B", hg::json::rows(bones[b].B)},
                                    {"M_inv", hg::json::rows(bones[b].M_inv)}}));
+    const double det = slide::det3(slide::upper3x3(half_blend));
     f.value("bones", bones_json);
     f.value("bend", glm::degrees(theta));
     f.value("twist", glm::degrees(tau));
-    f.matrix("B_1", {"B₁(t) = T(l₀) Rz(θ) Rx(τ) =", "B₁(t) = T(l₀) Rz(θ) Rx(τ) ="}, B_1);
-    f.matrix("B_1_M_1_inv", {"B₁(t) M₁⁻¹ (u_bones[1]) =", "B₁(t) M₁⁻¹ (u_bones[1]) ="},
-             bones[1].B * bones[1].M_inv);
-    // Mid-elbow, w_0 = w_1 = 1/2: a mean of two rotations is no rotation; it shrinks the
-    // skin (by |cos(τ/2)| under a pure twist: the candy wrapper).
-    f.matrix("elbow_blend", {"Σ wᵢ Bᵢ Mᵢ⁻¹,  w₀ = w₁ = ½:", "Σ wᵢ Bᵢ Mᵢ⁻¹,  w₀ = w₁ = ½:"},
-             slide::blend_matrix(bones, {0.5, 0.5}));
+    f.value("elbow_blend_det", det);
+    f.matrix("B_1", {"B₁(t) = T(l₀) Rz(θ) Rx(τ) ="}, B_1);
+    f.matrix("B_1_M_1_inv", {"B₁(t) M₁⁻¹ (u_bones[1]) ="}, bones[1].B * bones[1].M_inv);
+    f.matrix("elbow_blend", {"Σ wᵢ Bᵢ Mᵢ⁻¹,  w₀ = w₁ = ½:"}, half_blend);
+    const bool rotation = std::abs(det - 1) < 1e-9;  // a rotation keeps det = 1
+    f.note(hg::Text("det = " + hg::format_entry(det)) +
+               (rotation ? hg::Text()
+                         : hg::Text{": no rotation, shrinks", ": nem forgatás, zsugorít"}),
+           rotation ? hg::color::text : hg::color::x);
     f.note("M₀ = B₀ = I,  M₁ = T(l₀),  l₀ = 1.6");
-    f.note(f.tr({"blue: w₀ = 1 (upper arm)", "kék: w₀ = 1 (felkar)"}), hg::color::object);
-    f.note(f.tr({"orange: w₁ = 1 (forearm)", "narancs: w₁ = 1 (alkar)"}), hg::color::accent);
+    f.note({"blue: w₀ = 1 (upper arm)", "kék: w₀ = 1 (felkar)"}, hg::color::object);
+    f.note({"orange: w₁ = 1 (forearm)", "narancs: w₁ = 1 (alkar)"}, hg::color::accent);
   });
 }

@@ -93,9 +93,48 @@ TEST_CASE("04_shear: the deck is drawn with H, its ghost with the identity") {
   REQUIRE(ghost);
   CHECK(hg::json::to_mat4((*deck).at("model")) == slide::H_yx(-1.2));
   CHECK(hg::json::to_mat4((*ghost).at("model")) == glm::dmat4(1.0));
-  // The deck fills the unit cube with its first card on the fixed plane j = x = 0.
-  CHECK(vec3_of((*deck).at("aabb").at(0)) == glm::dvec3(0, 0, -0.5));
-  CHECK(vec3_of((*deck).at("aabb").at(1)) == glm::dvec3(1, 1, 0.5));
+  // The deck is a unit cube whose first card lies on the fixed plane j = x = 0.
+  const glm::dvec3 lo = vec3_of((*deck).at("aabb").at(0)),
+                   hi = vec3_of((*deck).at("aabb").at(1));
+  CHECK(lo.x == 0);
+  CHECK(hi.x == doctest::Approx(1).epsilon(1e-6));
+  CHECK(glm::length(hi - lo - glm::dvec3(1)) < 1e-6);
+}
+
+TEST_CASE("04_shear: no axis runs through the deck, sheared or not (issue 9)") {
+  const std::vector<std::vector<std::string>> cases = {
+      {"--shear", "xz"},
+      {"--shear", "xz", "--s", "0.8", "--t", "0.5"},
+      {"--shear", "yx", "--s", "-1.2"},
+      {"--shear", "zy", "--s", "3"},
+      {"--shear", "xy", "--s", "-3", "--t", "-3"},
+      {"--shear", "yz", "--s", "-3", "--t", "3"},
+      {"--shear", "zx", "--s", "2", "--t", "-2"}};
+  for (const std::vector<std::string>& args : cases) {
+    TempDir dir;
+    const hg::json::Value frame = lesson_json("04_shear", dir, args).at("frames").at(0);
+    const hg::json::Value* deck = object(frame, "deck");
+    REQUIRE(deck);
+    const glm::dvec3 lo = vec3_of((*deck).at("aabb").at(0)),
+                     hi = vec3_of((*deck).at("aabb").at(1));
+    const glm::dmat4 H = hg::json::to_mat4((*deck).at("model"));
+    // A world point p is in the sheared deck where H⁻¹ p is in its box (here with 0.02 to
+    // spare). The lesson draws its axes 0.5 long; the check runs further, to 0.8.
+    int inside = 0;
+    for (const glm::dmat4& M : {glm::dmat4(1.0), glm::inverse(H)})
+      for (int a = 0; a < 3; ++a)
+        for (int k = 0; k <= 80; ++k) {
+          glm::dvec3 p(0.0);
+          p[a] = k / 100.0;
+          const glm::dvec3 q = slide::transform_point(M, p);
+          inside +=
+              glm::all(glm::greaterThan(q, lo - 0.02)) && glm::all(glm::lessThan(q, hi + 0.02));
+        }
+    std::string shown;
+    for (const std::string& arg : args) shown += " " + arg;
+    INFO(shown);
+    CHECK(inside == 0);
+  }
 }
 
 TEST_CASE("04_shear: the arrow is the top card's shift s along i") {

@@ -1,4 +1,4 @@
-// 07_projection: the JSON's P_o, P_p, P_p_slide, P_p_printed are the slide's matrices (with
+// 07_projection: the JSON's P_o, P_p (drawn) and P_p_printed are the slide's matrices (with
 // errata 4-5), every panel is drawn with its own P, and the animation widens the view.
 #include "../support/lesson.hpp"
 #include "slides.hpp"
@@ -30,8 +30,7 @@ const hg::json::Value& object(const hg::json::Value& frame, const std::string& n
 }  // namespace
 
 TEST_CASE(
-    "07_projection: P_p and P_p_slide are the slide's frustum matrix for --fovy, "
-    "--near, --far") {
+    "07_projection: P_p, drawn, is the slide's frustum matrix for --fovy, --near, --far") {
   for (double fovy : {45.0, 15.0, 120.0}) {  // the default, narrow and very wide
     TempDir dir;
     const std::string fovy_text = std::to_string(fovy);
@@ -43,8 +42,9 @@ TEST_CASE(
     CHECK(slide::test::close(value(frame, "P_p"), slide::P_p_gl(p.l, p.r, p.b, p.t, 0.5, 30),
                              1e-12));
     // Erratum 5: the signed-plane form with n = −N, f = −F is the same matrix.
-    CHECK(slide::test::close(value(frame, "P_p_slide"),
-                             slide::P_p(p.l, p.r, p.b, p.t, -0.5, -30), 1e-12));
+    CHECK(slide::test::close(value(frame, "P_p"), slide::P_p(p.l, p.r, p.b, p.t, -0.5, -30),
+                             1e-12));
+    CHECK_FALSE(frame.at("values").contains("P_p_slide"));  // one key per matrix
     // An independent oracle: glm::perspective is the symmetric frustum of fovy (errata notes).
     CHECK(slide::test::close(value(frame, "P_p"),
                              glm::perspective(fovy * deg, aspect, 0.5, 30.0), 1e-12));

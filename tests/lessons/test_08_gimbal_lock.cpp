@@ -79,13 +79,28 @@ TEST_CASE("08_gimbal_lock: away from the lock the extraction gives back h, p, r"
         lesson_json(name, dir, args(a)).at("frames").at(0).at("values");
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     const glm::dvec3 found = extracted(values);
-    // h = 180 may come back as -180: the same angle (SLIDE_ERRATA convention 4).
+    // h = 180 and −180 are the same angle; it comes back as 180 (SLIDE_ERRATA convention 4).
     CHECK(std::remainder(found.x - a.h, 360.0) == doctest::Approx(0).epsilon(1e-9));
     CHECK(found.y == doctest::Approx(a.p).epsilon(1e-9));
     CHECK(std::remainder(found.z - a.r, 360.0) == doctest::Approx(0).epsilon(1e-9));
     CHECK_FALSE(gimbal_lock(values));
     CHECK_FALSE(values.contains("E_gimbal_lock"));
   }
+}
+
+TEST_CASE("08_gimbal_lock: extracted h and r stay in (−180, 180], −180 comes back as 180") {
+  // SLIDE_ERRATA convention 4. At --r −180 (p = 89.9, not the lock) atan2 meets −0 and
+  // gave −180 before slide::extract_euler wrote it as 180 (issue 9).
+  TempDir dir;
+  const hg::json::Value values =
+      lesson_json(name, dir, {"--h", "180", "--p", "89.9", "--r", "-180"})
+          .at("frames")
+          .at(0)
+          .at("values");
+  const glm::dvec3 found = extracted(values);
+  CHECK_FALSE(gimbal_lock(values));
+  CHECK(found.x == 180);
+  CHECK(found.z == 180);
 }
 
 TEST_CASE("08_gimbal_lock: at p = ±90 the lock branch gives h = 0 and r = r ± h") {
@@ -135,6 +150,33 @@ TEST_CASE("08_gimbal_lock: rings drawn with Rz(r), Rz(r) Rx(p), E; the airplane 
                               slide::Rz(r) * slide::Rx(p)) < 1e-15);
     CHECK(slide::max_abs_diff(model_of(frame, "inner ring h (about y)"), E) < 1e-15);
     CHECK(slide::max_abs_diff(model_of(frame, "airplane"), E) < 1e-15);
+  }
+}
+
+TEST_CASE("08_gimbal_lock: the shared axis of h and r (world z) is drawn in the lock only") {
+  // Erratum 10: at p = ±90° h and r both turn about world z; the picture draws that axis.
+  for (const Angles a :
+       {Angles{40, 90, 30}, Angles{40, -90, 30}, Angles{40, 89.99999, 30}, Angles{40, 0, 30}}) {
+    TempDir dir;
+    const hg::json::Value frame = lesson_json(name, dir, args(a)).at("frames").at(0);
+    INFO("h p r = " << a.h << " " << a.p << " " << a.r);
+    bool drawn = false;
+    for (const hg::json::Value& o : frame.at("objects"))
+      drawn = drawn || o.at("name").get<std::string>() == "shared axis of h and r (world z)";
+    CHECK(drawn == gimbal_lock(frame.at("values")));
+  }
+}
+
+TEST_CASE("08_gimbal_lock: the nose cone rides the airplane and points along E (0, 0, −1)") {
+  for (const Angles a : {Angles{40, 90, 30}, Angles{-135, 60, 170}}) {
+    TempDir dir;
+    const hg::json::Value frame = lesson_json(name, dir, args(a)).at("frames").at(0);
+    const glm::dmat4 E = slide::E(rad(a.h), rad(a.p), rad(a.r));
+    const glm::dmat4 cone = model_of(frame, "nose cone");
+    // The cone mesh runs along its +y from base to tip: E's nose direction −z.
+    const glm::dvec3 along = slide::transform_direction(cone, {0, 1, 0});
+    CHECK(slide::max_abs_diff(glm::normalize(along),
+                              slide::transform_direction(E, {0, 0, -1})) < 1e-12);
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include <cmath>
+
 using namespace hg::test;
 using slide::Quat;
 
@@ -85,7 +87,7 @@ TEST_CASE("12_slerp: antipodal keys (angle + 360) are one orientation: nothing m
     CHECK(slide::test::close(quat(frame.at("values").at("q1")),
                              -quat(frame.at("values").at("q0")), 1e-12));
     CHECK(slide::test::close(hg::json::to_mat4(frame.at("values").at("M_q")), M0, 1e-12));
-    CHECK(slide::test::close(model_of(frame, "airplane"), M0, 1e-12));
+    CHECK(slide::test::close(model_of(frame, "airplane"), M0 * slide::S(0.5, 0.5, 0.5), 1e-12));
     CHECK(slide::test::close(hg::json::to_mat4(frame.at("values").at("M_naive")), M0, 1e-12));
   }
 }
@@ -140,15 +142,18 @@ TEST_CASE("12_slerp: the airplanes are drawn with M(q) and M_naive, the keys at 
   TempDir dir;
   const hg::json::Value frame = lesson_json("12_slerp", dir, {"--t", "0.4"}).at("frames").at(0);
   const hg::json::Value& values = frame.at("values");
-  CHECK(slide::test::close(model_of(frame, "airplane"), hg::json::to_mat4(values.at("M_q")),
-                           1e-12));
+  // The airplane at half size (the lesson's `airplane`), so that the nose path shows.
+  const glm::dmat4 half = slide::S(0.5, 0.5, 0.5);
+  CHECK(slide::test::close(model_of(frame, "airplane"),
+                           hg::json::to_mat4(values.at("M_q")) * half, 1e-12));
   CHECK(slide::test::close(model_of(frame, "airplane (naive)"),
-                           hg::json::to_mat4(values.at("M_naive")), 1e-12));
-  // A small ghost of key i, turned by M(q_i), sits where its nose points: M(q_i)(0, 0, −1.2).
+                           hg::json::to_mat4(values.at("M_naive")) * half, 1e-12));
+  // A small ghost of key i (scale 0.25), turned by M(q_i), sits where its nose points:
+  // M(q_i)(0, 0, −1.2), on the sphere of radius R = 1.2.
   for (const char* name : {"q0", "q1"}) {
     const glm::dmat4 M_i = slide::to_matrix_unit(quat(values.at(name)));
     const glm::dvec3 tip = slide::transform_point(M_i, {0, 0, -1.2});
-    const glm::dmat4 expected = slide::T(tip) * M_i * slide::S(0.3, 0.3, 0.3);
+    const glm::dmat4 expected = slide::T(tip) * M_i * slide::S(0.25, 0.25, 0.25);
     CHECK(slide::test::close(model_of(frame, std::string("key ") + name), expected, 1e-12));
     CHECK(slide::test::close(model_of(frame, std::string("key ") + name + " (naive)"), expected,
                              1e-12));
@@ -182,9 +187,11 @@ TEST_CASE("12_slerp: --keys runs squad through every key, with the slide's contr
   const std::string keys = "0,1,0,120/0.07,0.9,-0.42,162/-0.06,-0.94,-0.34,161/0,0,1,-60";
   std::vector<Quat> q = slide::align_signs({key(0, 1, 0, 120), key(0.07, 0.9, -0.42, 162),
                                             key(-0.06, -0.94, -0.34, 161), key(0, 0, 1, -60)});
-  std::vector<Quat> a;  // expected: a_i = squad_control(q_i−1, q_i, q_i+1), ends repeat q_i
-  for (size_t i = 0; i < 4; ++i)
-    a.push_back(slide::squad_control(q[i ? i - 1 : 0], q[i], q[std::min<size_t>(i + 1, 3)]));
+  // Expected: a_i = squad_control(q_i−1, q_i, q_i+1); at the ends the missing neighbour
+  // is the end key itself, q_−1 = q_0 and q_4 = q_3.
+  const std::vector<Quat> a = {
+      slide::squad_control(q[0], q[0], q[1]), slide::squad_control(q[0], q[1], q[2]),
+      slide::squad_control(q[1], q[2], q[3]), slide::squad_control(q[2], q[3], q[3])};
   TempDir dir;
   const hg::json::Value doc = lesson_json("12_slerp", dir, {"--keys", keys, "--frames", "13"});
   for (size_t k = 0; k < 13; ++k) {
@@ -208,10 +215,46 @@ TEST_CASE("12_slerp: --keys runs squad through every key, with the slide's contr
     CHECK(slide::test::close(hg::json::to_mat4(values.at("M_naive")),
                              slide::to_matrix_unit(slide::slerp(q[i], q[i + 1], u)), 1e-12));
     CHECK(slide::test::close(model_of(doc.at("frames").at(k), "airplane (per segment)"),
-                             hg::json::to_mat4(values.at("M_naive")), 1e-12));
-    if (k % 4 == 0)  // t = 0, 1/3, 2/3, 1: squad passes through key k/4
+                             hg::json::to_mat4(values.at("M_naive")) * slide::S(0.5, 0.5, 0.5),
+                             1e-12));  // the airplane at half size
+    if (k % 4 == 0)                    // t = 0, 1/3, 2/3, 1: squad passes through key k/4
       CHECK(slide::test::close(hg::json::to_mat4(values.at("M_q")),
                                slide::to_matrix_unit(q[k / 4]), 1e-9));
+  }
+}
+
+TEST_CASE(
+    "12_slerp: --keys: an end control point is the slide's a_i with the end key repeated") {
+  // q_−1 = q_0: log(q_0⁻¹ q_0) = 0, so a_0 = q_0 exp[−log(q_0⁻¹ q_1)/4], a quarter of the
+  // way from q_0 away from q_1; likewise a_2 = q_2 exp[−log(q_2⁻¹ q_1)/4]. Not the key itself.
+  const Quat q0 = key(0, 1, 0, 0), q1 = key(1, 0, 0, 90), q2 = key(0, 0, 1, 120);
+  TempDir dir;
+  const hg::json::Value values =
+      lesson_json("12_slerp", dir, {"--keys", "0,1,0,0/1,0,0,90/0,0,1,120"})
+          .at("frames")
+          .at(0)
+          .at("values");
+  const Quat a0 = quat(values.at("a").at(0)), a2 = quat(values.at("a").at(2));
+  CHECK(slide::test::close(a0, q0 * slide::exp_q(-0.25 * slide::log_q(slide::inverse(q0) * q1)),
+                           1e-12));
+  CHECK(slide::test::close(a2, q2 * slide::exp_q(-0.25 * slide::log_q(slide::inverse(q2) * q1)),
+                           1e-12));
+  CHECK(std::abs(slide::dot(a0, q0)) < 1 - 1e-3);  // a_0 ≠ ±q_0
+  CHECK(std::abs(slide::dot(a2, q2)) < 1 - 1e-3);
+}
+
+TEST_CASE("12_slerp: --keys: the green dots are where each a_i turns the nose") {
+  TempDir dir;
+  const hg::json::Value frame =
+      lesson_json("12_slerp", dir, {"--keys", "0,1,0,0/1,0,0,90/0,0,1,120/0,1,0,200"})
+          .at("frames")
+          .at(0);
+  for (size_t k = 0; k < 4; ++k) {
+    // Expected: M(a_k)(0, 0, −1.2), the nose on the sphere of radius R = 1.2.
+    const glm::dmat4 M_a = slide::to_matrix_unit(quat(frame.at("values").at("a").at(k)));
+    const glm::dvec3 tip = slide::transform_point(M_a, {0, 0, -1.2});
+    const glm::dmat4 dot = model_of(frame, "control point a" + std::to_string(k));
+    CHECK(slide::test::close(slide::transform_point(dot, {0, 0, 0}), tip, 1e-12));
   }
 }
 

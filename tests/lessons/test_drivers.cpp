@@ -3,7 +3,6 @@
 #include "../support/lesson.hpp"
 
 #include "context.hpp"
-#include "context_backends.hpp"
 #include "gl.hpp"
 
 using namespace hg::test;

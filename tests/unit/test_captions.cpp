@@ -1,5 +1,6 @@
-// Captions: panel number format and UTF-8 text (the Hungarian letters).
+// Captions: panel number format, UTF-8 text (the Hungarian letters), captions in two languages.
 #include "captions.hpp"
+#include "text.hpp"
 
 #include <doctest/doctest.h>
 
@@ -30,4 +31,15 @@ TEST_CASE("captions: a Hungarian letter is drawn as itself, not as its last UTF-
   CHECK(differ(caption_image("Eltolás"), caption_image("Eltol!s")));
   CHECK(differ(caption_image("ő"), caption_image("\x11")));
   CHECK_FALSE(differ(caption_image("Eltolás"), caption_image("Eltolás")));
+}
+
+TEST_CASE("text: one string is both languages; + joins language by language") {
+  const hg::Text both = "p′ = T(t) p";
+  CHECK(both.in("en") == "p′ = T(t) p");
+  CHECK(both.in("hu") == "p′ = T(t) p");
+  const hg::Text ring = hg::Text{"outer ring: ", "külső gyűrű: "} + "r = 30°";
+  CHECK(ring.in("en") == "outer ring: r = 30°");
+  CHECK(ring.in("hu") == "külső gyűrű: r = 30°");
+  const hg::Text det = "det = 0.50" + hg::Text{": no rotation", ": nem forgatás"};
+  CHECK(det.in("hu") == "det = 0.50: nem forgatás");
 }

@@ -155,3 +155,43 @@ TEST_CASE("cli: every bad common option is a one-line UsageError naming the opti
     }
   }
 }
+
+TEST_CASE("cli: --diagnose asks for the text report, --diagnose=json for the JSON one") {
+  hg::CommandLine cli("00_test", "test");
+  const char* plain[] = {"00_test", "--diagnose"};
+  CHECK(cli.parse(2, plain).diagnose == hg::DiagnoseFormat::text);
+  hg::CommandLine again("00_test", "test");
+  const char* json[] = {"00_test", "--diagnose=json"};
+  CHECK(again.parse(2, json).diagnose == hg::DiagnoseFormat::json);
+  hg::CommandLine neither("00_test", "test");
+  const char* none[] = {"00_test"};
+  CHECK_FALSE(neither.parse(1, none).diagnose.has_value());
+}
+
+TEST_CASE("cli: --diagnose takes no other option, and names the one given") {
+  for (const char* other : {"--out", "--json", "--s", "--backend"}) {
+    double s = 0;
+    hg::CommandLine cli("00_test", "test");  // one parse each: parse() consumes the bindings
+    cli.option("--s", "S", "shear factor", s, {-5, 5});
+    const char* value = std::string(other) == "--backend" ? "osmesa" : "1";
+    const char* argv[] = {"00_test", "--diagnose", other, value};
+    INFO(other);
+    try {
+      cli.parse(4, argv);
+      FAIL("accepted");
+    } catch (const hg::UsageError& e) {
+      CHECK(std::string(e.what()).find(std::string(other) + " was given") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("cli: a --diagnose form other than --diagnose=json is a usage error") {
+  // ArgParse alone would read "--diagnose:json" as --diagnose: it ignores what follows ':'.
+  for (const char* form :
+       {"--diagnose=xml", "--diagnose=", "--diagnose=text", "--diagnose:json", "--diagnosex"}) {
+    hg::CommandLine cli("00_test", "test");
+    const char* argv[] = {"00_test", form};
+    INFO(form);
+    CHECK_THROWS_AS(cli.parse(2, argv), hg::UsageError);
+  }
+}

@@ -1,0 +1,78 @@
+// Labels never collide: for option sets that once put text on text, every piece of text a
+// frame draws (title, formula, headings, labels: the JSON's "text" boxes) is clear of every
+// other, and no label reaches into the caption band.
+#include "../support/lesson.hpp"
+#include "captions.hpp"  // hg::TextBox
+
+#include <cmath>
+
+using namespace hg::test;
+
+namespace {
+
+std::vector<hg::TextBox> boxes(const hg::json::Value& frame) {
+  std::vector<hg::TextBox> out;
+  for (const hg::json::Value& t : frame.at("text")) {
+    const hg::json::Value& b = t.at("box");
+    out.push_back({t.at("kind").get<std::string>(), t.at("text").get<std::string>(),
+                   b.at(0).get<int>(), b.at(1).get<int>(), b.at(2).get<int>(),
+                   b.at(3).get<int>()});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("labels: no two pieces of text overlap, and no label enters the caption band") {
+  const int width = 640, height = 360;
+  const int band = int(std::lround(110.0 * height / 720));  // common/layout.cpp
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"01_translation", {}},
+      {"01_translation", {"--t", "0.3,0,0"}},
+      {"01_translation", {"--t", "-3,2,3", "--lang", "hu"}},
+      {"04_shear", {}},
+      {"04_shear", {"--shear", "yx", "--lang", "hu"}},
+      {"04_shear", {"--shear", "zy", "--s", "3"}},
+      {"04_shear", {"--t", "0.5", "--lang", "hu"}},
+      {"07_projection", {}},
+      {"07_projection", {"--fovy", "150"}},
+      {"07_projection", {"--mode", "stereo", "--lang", "hu"}},
+      {"07_projection", {"--frustum", "-0.3,0.9,-0.4,0.5"}},
+      {"08_gimbal_lock", {"--frames", "12"}},
+      {"08_gimbal_lock", {"--p", "0", "--lang", "hu"}},
+      {"12_slerp", {}},
+      {"12_slerp", {"--keys", "0,1,0,0/1,0,0,90/0,0,1,120/0,1,0,200"}},
+      {"14_skinning", {"--lang", "hu"}},
+      {"14_skinning", {"--bend", "150", "--twist", "180", "--frames", "3"}},
+  };
+  for (const auto& [lesson, args] : cases) {
+    TempDir dir;
+    std::vector<std::string> command = {hg::test::lesson(lesson),
+                                        "--size",
+                                        std::to_string(width) + "x" + std::to_string(height),
+                                        "--out",
+                                        (dir.path / "x.png").string(),
+                                        "--json",
+                                        (dir.path / "x.json").string()};
+    command.insert(command.end(), args.begin(), args.end());
+    const Run r = run(command);
+    std::string shown;
+    for (const std::string& a : args) shown += " " + a;
+    INFO(lesson << shown);
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    const hg::json::Value doc = hg::json::parse(slurp(dir.path / "x.json"));
+    for (const hg::json::Value& frame : doc.at("frames")) {
+      const std::vector<hg::TextBox> text = boxes(frame);
+      CHECK(text.size() >= 2);  // at least the title and the formula
+      for (size_t i = 0; i < text.size(); ++i) {
+        if (text[i].kind == "label")
+          CHECK_MESSAGE(text[i].y >= band, "frame " << frame.at("index").get<int>() << ": \""
+                                                    << text[i].text << "\" in the band");
+        for (size_t j = i + 1; j < text.size(); ++j)
+          CHECK_MESSAGE(!text[i].overlaps(text[j]),
+                        "frame " << frame.at("index").get<int>() << ": \"" << text[i].text
+                                 << "\" overlaps \"" << text[j].text << "\"");
+      }
+    }
+  }
+}
