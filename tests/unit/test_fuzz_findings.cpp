@@ -59,3 +59,14 @@ TEST_CASE("fuzz finding: deep nesting is a JSON error, not a stack overflow") {
   CHECK_THROWS_AS(hg::json::parse(std::string(200000, '[') + std::string(200000, ']')),
                   std::runtime_error);
 }
+
+// fuzz_cli: its own check expected every parse to plan a .png, but --diagnose renders and
+// writes nothing, so parse returns before the output is set (the harness now skips it, as
+// it skips --help). Found as the argv "--diagnose".
+TEST_CASE("fuzz finding: --diagnose alone parses, as the diagnosis and nothing else") {
+  hg::CommandLine cli("00_test", "test");
+  const char* argv[] = {"00_test", "--diagnose"};
+  const hg::CommonOptions common = cli.parse(2, argv);
+  CHECK(common.diagnose == hg::DiagnoseFormat::text);
+  CHECK_FALSE(common.help);
+}
