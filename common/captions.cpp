@@ -78,13 +78,17 @@ struct Painter {
 
   int px(double size) const { return int(std::lround(size * scale)); }
 
+  // How far the face reaches above its baseline, in pixels.
+  int ascender(const std::string& font, double size) {
+    return int(fonts().face(font, px(size))->size->metrics.ascender >> 6);
+  }
+
   // The box of `s` drawn with its baseline at (x, y): ascender to descender of the face.
   TextBox box_of(const std::string& kind, const std::string& s, int x, int y,
                  const std::string& font, double size) {
-    FT_Face face = fonts().face(font, px(size));
-    const int ascender = int(face->size->metrics.ascender >> 6);
-    const int descender = int(-face->size->metrics.descender >> 6);
-    return {kind, s, x, y - ascender, width(s, font, size), ascender + descender};
+    const int above = ascender(font, size);
+    const int below = int(-fonts().face(font, px(size))->size->metrics.descender >> 6);
+    return {kind, s, x, y - above, width(s, font, size), above + below};
   }
 
   // Pen advance of `s` in pixels, to right-align numbers.
@@ -233,8 +237,7 @@ std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption)
   paint.text(layout.margin(), layout.title_baseline(), caption.title, bold, 34, color::text);
   paint.text(layout.margin(), layout.formula_baseline(), caption.formula, sans, 22,
              color::muted);
-  FT_Face label_face = fonts().face(bold, paint.px(20));
-  const int ascender = int(label_face->size->metrics.ascender >> 6);
+  const int ascender = paint.ascender(bold, 20);
   for (size_t i = 2; i < placed.size(); ++i)
     paint.text(placed[i].x, placed[i].y + ascender, placed[i].text, bold, 20, colours[i - 2]);
 

@@ -2,13 +2,13 @@
 
 namespace hg {
 
-Frame::Frame(const CommonOptions& common, int frame, Renderer& renderer)
+Frame::Frame(const CommonOptions& common, int frame, bool animation, Renderer& renderer)
     : detail::FrameCanvas{Canvas(Layout(common.width, common.height, common.plain),
                                  common.lang)},
       View(canvas),
       options(common),
       index(frame),
-      animated(common.frames >= 2),
+      animated(animation),
       progress(animated ? double(frame) / (common.frames - 1) : 1.0),
       renderer_(renderer) {}
 

@@ -26,7 +26,8 @@ class Frame : private detail::FrameCanvas, public View {
   const bool animated;    // --frames >= 2
   const double progress;  // how far the animation is, k/(N−1) from 0 to 1; 1 for a still
 
-  Frame(const CommonOptions& options, int index, Renderer& renderer);
+  // `animation`: the run writes an animation (the output plan has a frames folder).
+  Frame(const CommonOptions& options, int index, bool animation, Renderer& renderer);
   Frame(const Frame&) = delete;
   Frame& operator=(const Frame&) = delete;
 

@@ -48,7 +48,7 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
   if (animated) gif.emplace(outputs.gif(plan.files[0].path, options.fps));
   json::Value frames = json::Value::array();
   for (int k = 0; k < options.frames; ++k) {
-    Frame frame(options, k, renderer);
+    Frame frame(options, k, animated, renderer);
     draw(frame);
 
     target.bind();

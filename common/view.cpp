@@ -91,39 +91,28 @@ void View::axes(double length) {
 
 void View::draw(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
                 glm::vec3 colour) {
-  canvas_->draws.push_back({name,
-                            &mesh,
-                            model,
-                            glm::vec4(colour, 1.0f),
-                            nullptr,
-                            {},
-                            camera,
-                            on_top_,
-                            mesh.aabb_min,
-                            mesh.aabb_max});
+  record(name, mesh, model, glm::vec4(colour, 1.0f), nullptr, {}, std::nullopt);
 }
 
 void View::draw(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
                 glm::vec3 colour, const Program& program,
                 std::function<void(const Program&)> uniforms,
                 std::optional<std::array<glm::dvec3, 2>> bounds) {
-  const auto [lo, hi] =
-      bounds.value_or(std::array<glm::dvec3, 2>{mesh.aabb_min, mesh.aabb_max});
-  canvas_->draws.push_back({name, &mesh, model, glm::vec4(colour, 1.0f), &program,
-                            std::move(uniforms), camera, on_top_, lo, hi});
+  record(name, mesh, model, glm::vec4(colour, 1.0f), &program, std::move(uniforms), bounds);
 }
 
 void View::ghost(const std::string& name, const Mesh& mesh, const glm::dmat4& model) {
-  canvas_->draws.push_back({name,
-                            &mesh,
-                            model,
-                            glm::vec4(color::ghost, 0.28f),
-                            nullptr,
-                            {},
-                            camera,
-                            on_top_,
-                            mesh.aabb_min,
-                            mesh.aabb_max});
+  record(name, mesh, model, glm::vec4(color::ghost, 0.28f), nullptr, {}, std::nullopt);
+}
+
+void View::record(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
+                  glm::vec4 tint, const Program* program,
+                  std::function<void(const Program&)> uniforms,
+                  std::optional<std::array<glm::dvec3, 2>> bounds) {
+  const auto [lo, hi] =
+      bounds.value_or(std::array<glm::dvec3, 2>{mesh.aabb_min, mesh.aabb_max});
+  canvas_->draws.push_back(
+      {name, &mesh, model, tint, program, std::move(uniforms), camera, on_top_, lo, hi});
 }
 
 void View::arrow(const std::string& name, glm::dvec3 from, glm::dvec3 to, glm::vec3 colour) {

@@ -134,6 +134,12 @@ class View {
     (std::make_index_sequence<N>());
   }
   int top_margin() const { return band_ + heading_; }  // kept clear of the subject
+  // Every object drawn: with this view's camera, into the canvas (bounds: the mesh's own
+  // when not given).
+  void record(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
+              glm::vec4 tint, const Program* program,
+              std::function<void(const Program&)> uniforms,
+              std::optional<std::array<glm::dvec3, 2>> bounds);
 
   Canvas* canvas_;
   Viewport area_;    // the part of the image this view owns
