@@ -33,6 +33,9 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
     LABELS "lessons;gl" ENVIRONMENT HOMOGEN_LESSON=${lesson})
   set_tests_properties(lessons.${lesson} PROPERTIES LABELS "lessons;gl")
 endforeach()
+# The contract's checks of common/ alone, once, through the first lesson.
+add_test(NAME lessons.contract.common COMMAND lesson_tests "-tc=common contract*")
+set_tests_properties(lessons.contract.common PROPERTIES LABELS "lessons;gl")
 # Broken and unusual drivers, faked through Mesa's environment variables.
 add_test(NAME lessons.drivers COMMAND lesson_tests -tc=drivers*)
 set_tests_properties(lessons.drivers PROPERTIES LABELS "lessons;gl")

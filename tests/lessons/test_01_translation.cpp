@@ -40,7 +40,8 @@ TEST_CASE("01_translation: the animation runs t from 0 to --t") {
   }
 }
 
+// The parser's answer to junk, NaN and the like is common/'s (tests/unit/test_cli.cpp);
+// here only this option's own shape and range.
 TEST_CASE("01_translation: bad --t values exit 2 and touch no file") {
-  for (const char* bad : {"1,5", "1,2", "12abc,0,0", "nan,0,0", "0,inf,0", "9,0,0", ""})
-    check_rejected("01_translation", {"--t", bad}, 2);
+  for (const char* bad : {"1,2", "9,0,0"}) check_rejected("01_translation", {"--t", bad}, 2);
 }

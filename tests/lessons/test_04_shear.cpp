@@ -164,9 +164,8 @@ TEST_CASE("04_shear: the animation runs s (and t) from 0 to the given values") {
 }
 
 TEST_CASE("04_shear: bad --shear, --s and --t values exit 2 and touch no file") {
-  for (const char* bad : {"xx", "ab", "x", "xyz", "XY", ""})
-    check_rejected("04_shear", {"--shear", bad}, 2);
-  for (const char* bad : {"nan", "1,5", "inf", "12abc", "3.01", "-4", ""})
-    check_rejected("04_shear", {"--s", bad}, 2);
-  for (const char* bad : {"nan", "1,5", "-3.5"}) check_rejected("04_shear", {"--t", bad}, 2);
+  // Junk and NaN are common/'s (tests/unit/test_cli.cpp); here the shear names and ranges.
+  for (const char* bad : {"xx", "xyz", "XY"}) check_rejected("04_shear", {"--shear", bad}, 2);
+  for (const char* bad : {"3.01", "-4"}) check_rejected("04_shear", {"--s", bad}, 2);
+  check_rejected("04_shear", {"--t", "-3.5"}, 2);
 }

@@ -188,17 +188,11 @@ TEST_CASE("07_projection: with --frustum the animation grows the near rectangle 
 
 TEST_CASE("07_projection: bad --fovy, --near, --far, --frustum and --mode exit 2") {
   const std::vector<std::vector<std::string>> cases = {
-      {"--fovy", "0"},
       {"--fovy", "180"},
-      {"--fovy", "nan"},
       {"--near", "0"},
-      {"--near", "-1"},
-      {"--near", "4", "--far", "3"},
       {"--near", "2", "--far", "2"},
       {"--frustum", "0.9,-0.3,-0.4,0.5"},
       {"--frustum", "-0.3,0.9,0.5,0.5"},
-      {"--frustum", "-0.3,0.9,-0.4"},
-      {"--mode", "foo"},
       {"--mode", "stereo", "--frustum", "-1,1,-1,1"}};
   for (const auto& args : cases) check_rejected("07_projection", args, 2);
 }

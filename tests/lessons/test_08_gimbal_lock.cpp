@@ -214,11 +214,9 @@ TEST_CASE("08_gimbal_lock: at p = 90 turning h and turning r are the same motion
 }
 
 TEST_CASE("08_gimbal_lock: angles out of range, NaN and junk exit 2 and touch no file") {
-  // p ∈ [−90, 90], h and r ∈ [−180, 180] (degrees).
-  for (const char* bad : {"91", "-90.5", "nan", "inf", "12abc", ""})
-    check_rejected(name, {"--p", bad}, 2);
-  for (const char* bad : {"181", "-180.5", "nan", "-inf", "1,2"}) {
-    check_rejected(name, {"--h", bad}, 2);
-    check_rejected(name, {"--r", bad}, 2);
-  }
+  // p ∈ [−90, 90], h and r ∈ [−180, 180] (degrees); junk and NaN are common/'s
+  // (tests/unit/test_cli.cpp).
+  for (const char* bad : {"91", "-90.5"}) check_rejected(name, {"--p", bad}, 2);
+  check_rejected(name, {"--h", "181"}, 2);
+  check_rejected(name, {"--r", "-180.5"}, 2);
 }

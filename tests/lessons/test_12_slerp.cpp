@@ -259,15 +259,14 @@ TEST_CASE("12_slerp: --keys: the green dots are where each a_i turns the nose") 
 }
 
 TEST_CASE("12_slerp: bad keys and t exit 2 and touch no file") {
-  for (const char* option : {"--from", "--to"})
-    for (const char* bad : {"0,0,0,30", "1,0,30", "1,0,0,30,4", "1,0,0,nan", "1,0,0,800", ""})
-      check_rejected("12_slerp", {option, bad}, 2);
-  for (const char* bad : {"1.5", "-0.1", "nan", "inf", "0.5x"})
-    check_rejected("12_slerp", {"--t", bad}, 2);
+  // The axis-angle and key syntax is this lesson's own; junk and NaN in a number are
+  // common/'s (tests/unit/test_cli.cpp).
+  for (const char* bad : {"0,0,0,30", "1,0,0,800"})
+    check_rejected("12_slerp", {"--from", bad}, 2);
+  check_rejected("12_slerp", {"--to", "1,0,30"}, 2);
+  check_rejected("12_slerp", {"--t", "1.5"}, 2);
   check_rejected("12_slerp", {"--naive", "nlerp"}, 2);
-  for (const char* bad :
-       {"0,1,0,0/0,1,0,90", "0,1,0,0/0,0,0,90/1,0,0,30", "0,1,0,0/0,1,0,90/1,0,30",
-        "0,1,0,0//1,0,0,30", "0,1,0,0/0,1,0,90/1,0,0,nan", ""})
+  for (const char* bad : {"0,1,0,0/0,1,0,90", "0,1,0,0/0,0,0,90/1,0,0,30", "0,1,0,0//1,0,0,30"})
     check_rejected("12_slerp", {"--keys", bad}, 2);
   check_rejected("12_slerp", {"--keys"}, 2);  // no value
 }

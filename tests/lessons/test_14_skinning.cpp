@@ -209,7 +209,6 @@ TEST_CASE("14_skinning: a 180° twist collapses the blended elbow; the rigid one
 TEST_CASE("14_skinning: bad --bend, --twist and --mode values exit 2 and touch no file") {
   check_rejected("14_skinning", {"--bend", "-10"}, 2);
   check_rejected("14_skinning", {"--bend", "200"}, 2);
-  check_rejected("14_skinning", {"--twist", "nan"}, 2);
   check_rejected("14_skinning", {"--twist", "181"}, 2);
   check_rejected("14_skinning", {"--mode", "foo"}, 2);
 }

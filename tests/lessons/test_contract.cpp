@@ -22,33 +22,20 @@ std::vector<std::string> lessons() {
   return names;
 }
 
+// The lesson that stands for all in the checks of common/ alone.
+std::string first_lesson() {
+  const std::string list = HOMOGEN_LESSON_NAMES;
+  return list.substr(0, list.find(','));
+}
+
 }  // namespace
 
-TEST_CASE("contract: bad common options exit 2 with one line and touch no file") {
-  // A few as programs (the whole list is checked in-process in tests/unit/test_cli.cpp):
-  // the exit code, the one line on stderr, the untouched folder.
-  const std::vector<std::vector<std::string>> cases = {
-      {"--bogus"}, {"--size", "10x10"}, {"--lang", "en\nhu"}, {"--json", "--plain"}};
-  for (const std::string& name : lessons())
-    for (const auto& args : cases) check_rejected(name, args, 2);
-}
-
-TEST_CASE("contract: --samples above GL_MAX_SAMPLES exits 2, never clamped") {
-  for (const std::string& name : lessons()) check_rejected(name, {"--samples", "64"}, 2);
-}
-
-TEST_CASE("contract: an output in a missing directory exits 3 and writes nothing") {
-  for (const std::string& name : lessons()) {
-    check_rejected(name, {"--out", "/nonexistent-homogen/x.png"}, 3);
-    check_rejected(name, {"--json", "/nonexistent-homogen/x.json"}, 3);
-    check_rejected(name, {"--frames", "3", "--out", "/nonexistent-homogen/x.png"}, 3);
-  }
-}
-
-TEST_CASE("contract: a missing EGL device exits 5 and writes nothing") {
-  for (const std::string& name : lessons())
-    check_rejected(name, {"--backend", "egl-device", "--device", "15"}, 5);
-}
+// Two kinds of case. "contract: ..." runs for every lesson: what a lesson could break on
+// its own (its --help, its options reaching the common parser, its frames, its JSON, its
+// pixels). "common contract: ..." runs once, through the first lesson: what the shared
+// code decides for every lesson alike (exit codes for paths, devices and samples; the
+// backends under softpipe). Each process run costs most of a second, mostly loading
+// shared libraries, so the per-lesson list is kept short.
 
 TEST_CASE("contract: --help lists every common option and exits 0") {
   for (const std::string& name : lessons()) {
@@ -61,10 +48,33 @@ TEST_CASE("contract: --help lists every common option and exits 0") {
   }
 }
 
-TEST_CASE("contract: the JSON names the lesson, the backend and one frame per image") {
+TEST_CASE("contract: an unknown option exits 2 with one line and touches no file") {
+  for (const std::string& name : lessons()) check_rejected(name, {"--bogus"}, 2);
+}
+
+TEST_CASE(
+    "contract: an animation writes its GIF, one PNG and one JSON frame per frame, "
+    "the same bytes every time") {
   for (const std::string& name : lessons()) {
     TempDir dir;
-    const hg::json::Value doc = lesson_json(name, dir, {"--frames", "3"});
+    for (const char* stem : {"a", "b"}) {
+      const Run r = run({lesson(name), "--size", "160x90", "--frames", "3", "--out",
+                         (dir.path / (std::string(stem) + ".png")).string(), "--json",
+                         (dir.path / (std::string(stem) + ".json")).string()});
+      REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    }
+    CHECK(gif_frames(dir.path / "a.gif") == 3);
+    for (const char* frame : {"frame_0000.png", "frame_0002.png"})
+      CHECK(std::filesystem::exists(dir.path / "a" / frame));
+    CHECK_FALSE(std::filesystem::exists(dir.path / "a" / "frame_0003.png"));
+    CHECK_FALSE(std::filesystem::exists(dir.path / "a.png"));
+    // The same command gives the same pixels.
+    for (const char* frame : {"frame_0000.png", "frame_0001.png", "frame_0002.png"})
+      CHECK_MESSAGE(slurp(dir.path / "a" / frame) == slurp(dir.path / "b" / frame),
+                    name << " " << frame << " differs between two runs");
+    CHECK(slurp(dir.path / "a.gif") == slurp(dir.path / "b.gif"));
+
+    const hg::json::Value doc = hg::json::parse(slurp(dir.path / "a.json"));
     CHECK(doc.at("lesson").get<std::string>() == name);
     const std::string backend = doc.at("renderer").at("backend").get<std::string>();
     CHECK((backend == "egl-device" || backend == "egl-surfaceless" || backend == "osmesa"));
@@ -79,47 +89,57 @@ TEST_CASE("contract: the JSON names the lesson, the backend and one frame per im
   }
 }
 
-TEST_CASE("contract: an animation writes its GIF and one PNG per frame, not the still") {
-  for (const std::string& name : lessons()) {
-    TempDir dir;
-    const Run r = run({lesson(name), "--size", "96x54", "--frames", "4", "--out",
-                       (dir.path / "anim.png").string()});
-    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-    CHECK(gif_frames(dir.path / "anim.gif") == 4);
-    for (const char* frame : {"frame_0000.png", "frame_0003.png"})
-      CHECK(std::filesystem::exists(dir.path / "anim" / frame));
-    CHECK_FALSE(std::filesystem::exists(dir.path / "anim" / "frame_0004.png"));
-    CHECK_FALSE(std::filesystem::exists(dir.path / "anim.png"));
-  }
-}
-
-TEST_CASE("contract: the same command gives the same pixels") {
-  for (const std::string& name : lessons()) {
-    TempDir dir;
-    for (const char* out : {"a.png", "b.png"})
-      REQUIRE(run({lesson(name), "--size", "160x90", "--out", (dir.path / out).string()})
-                  .exit_code == 0);
-    CHECK(slurp(dir.path / "a.png") == slurp(dir.path / "b.png"));
-  }
-}
-
 TEST_CASE("contract: Mesa's softpipe rasterizer (GL 3.3 core, no MSAA) renders every lesson") {
   // Under auto this machine's EGL device must take softpipe itself: a fallback to OSMesa
   // would leave EGL untested there (a debug build once asked for a debug context softpipe
-  // refuses). Each backend is also asked for by name.
-  std::vector<std::pair<std::string, std::string>> runs = {
-      {"auto", "egl-device"}, {"egl-surfaceless", "egl-surfaceless"}};
-  if (hg::osmesa_available()) runs.push_back({"osmesa", "osmesa"});
+  // refuses). The other backends by name: "common contract: ... softpipe" below.
   setenv("GALLIUM_DRIVER", "softpipe", 1);  // inherited by the lessons run below
-  for (const std::string& name : lessons())
-    for (const auto& [asked, expected] : runs) {
-      TempDir dir;
-      INFO(name << " --backend " << asked);
-      const hg::json::Value doc = lesson_json(name, dir, {"--backend", asked});
-      CHECK(doc.at("renderer").at("backend").get<std::string>() == expected);
-      CHECK(doc.at("renderer").at("gl_renderer").get<std::string>() == "softpipe");
-      CHECK(doc.at("renderer").at("gl_version").get<std::string>().rfind("3.3", 0) == 0);
-      CHECK(std::filesystem::file_size(dir.path / "x.png") > 0);
-    }
+  for (const std::string& name : lessons()) {
+    TempDir dir;
+    INFO(name);
+    const hg::json::Value doc = lesson_json(name, dir, {});
+    CHECK(doc.at("renderer").at("backend").get<std::string>() == "egl-device");
+    CHECK(doc.at("renderer").at("gl_renderer").get<std::string>() == "softpipe");
+    CHECK(doc.at("renderer").at("gl_version").get<std::string>().rfind("3.3", 0) == 0);
+    CHECK(std::filesystem::file_size(dir.path / "x.png") > 0);
+  }
+  unsetenv("GALLIUM_DRIVER");
+}
+
+// What follows is decided by common/ alone; the first lesson of the list stands for all.
+
+TEST_CASE("common contract: bad common options exit 2 with one line and touch no file") {
+  // A few as programs (the whole list is checked in-process in tests/unit/test_cli.cpp):
+  // the exit code, the one line on stderr, the untouched folder.
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"--size", "10x10"}, {"--lang", "en\nhu"}, {"--json", "--plain"}})
+    check_rejected(first_lesson(), args, 2);
+}
+
+TEST_CASE("common contract: --samples above GL_MAX_SAMPLES exits 2, never clamped") {
+  check_rejected(first_lesson(), {"--samples", "64"}, 2);
+}
+
+TEST_CASE("common contract: an output in a missing directory exits 3 and writes nothing") {
+  check_rejected(first_lesson(), {"--out", "/nonexistent-homogen/x.png"}, 3);
+  check_rejected(first_lesson(), {"--json", "/nonexistent-homogen/x.json"}, 3);
+  check_rejected(first_lesson(), {"--frames", "3", "--out", "/nonexistent-homogen/x.png"}, 3);
+}
+
+TEST_CASE("common contract: a missing EGL device exits 5 and writes nothing") {
+  check_rejected(first_lesson(), {"--backend", "egl-device", "--device", "15"}, 5);
+}
+
+TEST_CASE("common contract: softpipe on each backend by name") {
+  std::vector<std::string> backends = {"egl-device", "egl-surfaceless"};
+  if (hg::osmesa_available()) backends.push_back("osmesa");
+  setenv("GALLIUM_DRIVER", "softpipe", 1);
+  for (const std::string& backend : backends) {
+    TempDir dir;
+    INFO("--backend " << backend);
+    const hg::json::Value doc = lesson_json(first_lesson(), dir, {"--backend", backend});
+    CHECK(doc.at("renderer").at("backend").get<std::string>() == backend);
+    CHECK(doc.at("renderer").at("gl_renderer").get<std::string>() == "softpipe");
+  }
   unsetenv("GALLIUM_DRIVER");
 }
