@@ -17,6 +17,10 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # --json: writes and reads the lessons' numbers
 find_package(Freetype REQUIRED)  # captions: OIIO 2.4 garbles UTF-8 text (captions.cpp)
 find_package(PkgConfig REQUIRED)
+# Animated GIFs: libimagequant picks each frame's palette, giflib writes the file
+# (OpenImageIO's GIF writer quantises the lessons' colours away; README, Notes).
+find_package(GIF 5 REQUIRED)
+pkg_check_modules(IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 # OpenImageIO through pkg-config: Debian 12's CMake config of it names files of packages
 # it does not depend on (/usr/include/opencv4, /usr/bin/iconvert) and fails without them.

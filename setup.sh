@@ -11,6 +11,8 @@ packages="cmake ninja-build g++ pkg-config
   libglm-dev libopenimageio-dev libfreetype-dev fonts-dejavu-core doctest-dev"
 # nlohmann/json writes and parses the --json files (escaping, exact numbers, strictness).
 packages="$packages nlohmann-json3-dev"
+# Animated GIFs: libimagequant chooses each frame's palette, giflib writes the file.
+packages="$packages libimagequant-dev libgif-dev"
 # The fuzz preset (CI): clang-14 builds the libFuzzer targets; libclang-rt-14-dev holds
 # their runtimes (libclang_rt.fuzzer, asan, ubsan), which clang-14 pulls in only as a
 # recommendation, skipped by --no-install-recommends. g++ brings gcc's for `asan`.

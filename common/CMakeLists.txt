@@ -7,7 +7,7 @@ target_link_libraries(homogen_math PUBLIC glm::glm PRIVATE homogen_warnings)
 
 add_library(homogen_common STATIC
   camera.cpp captions.cpp cli.cpp context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp
-  frame.cpp gl.cpp json.cpp layout.cpp lesson.cpp mesh.cpp meshes.cpp offscreen.cpp output.cpp
+  frame.cpp gif.cpp gl.cpp json.cpp layout.cpp lesson.cpp mesh.cpp meshes.cpp offscreen.cpp output.cpp
   program.cpp renderer.cpp signals.cpp view.cpp)
 target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(homogen_common
@@ -16,7 +16,7 @@ target_compile_definitions(homogen_common
 # EGL is linked; GL itself never is: every GL function comes from the backend (gl.hpp).
 target_link_libraries(homogen_common
   PUBLIC homogen_math PkgConfig::OIIO nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::EGL Freetype::Freetype homogen_warnings)
+  PRIVATE PkgConfig::EGL Freetype::Freetype GIF::GIF PkgConfig::IMAGEQUANT homogen_warnings)
 if(OSMESA_FOUND)
   target_compile_definitions(homogen_common PRIVATE HOMOGEN_HAVE_OSMESA)
   target_link_libraries(homogen_common PRIVATE PkgConfig::OSMESA)

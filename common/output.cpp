@@ -322,35 +322,31 @@ Outputs::Gif Outputs::gif(const fs::path& file, double fps) {
   return Gif(std::make_unique<Gif::Sink>(entry(file).temporary, file, O_TRUNC), fps);
 }
 
-Outputs::Gif::Gif(std::unique_ptr<Sink> sink, double fps) : sink_(std::move(sink)), fps_(fps) {
-  out_ = OIIO::ImageOutput::create("gif");
-  if (!out_) fail(sink_->shown(), "OpenImageIO has no GIF writer");
-}
+Outputs::Gif::Gif(std::unique_ptr<Sink> sink, double fps) : sink_(std::move(sink)), fps_(fps) {}
 
 Outputs::Gif::Gif(Gif&&) noexcept = default;
 Outputs::Gif::~Gif() = default;
 
 void Outputs::Gif::add(const OIIO::ImageBuf& frame) {
-  OIIO::ImageSpec spec = frame.spec();
-  // GIF delays are whole centiseconds: the rate is stored as 100 / round(100 / fps).
-  const int rate[2] = {100, int(std::lround(100.0 / fps_))};
-  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
-  spec.attribute("gif:LoopCount", 0);  // loop forever, as on a slide
-  OIIO::Filesystem::IOProxy* proxy = sink_.get();
-  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  const auto mode =
-      frames_ == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage;
-  const bool written =
-      out_->open(sink_->shown().string(), spec, mode) && frame.write(out_.get());
+  try {
+    if (!writer_)
+      writer_ =
+          std::make_unique<GifWriter>(*sink_, frame.spec().width, frame.spec().height, fps_);
+    writer_->add(frame);
+  } catch (const std::runtime_error& error) {
+    sink_->check();  // a write error is the better account
+    fail(sink_->shown(), error.what());
+  }
   sink_->check();
-  if (!written) fail(sink_->shown(), out_->geterror());
-  ++frames_;
 }
 
 void Outputs::Gif::close() {
-  const bool closed = out_->close();
-  sink_->check();
-  if (!closed) fail(sink_->shown(), out_->geterror());
+  try {
+    if (writer_) writer_->close();
+  } catch (const std::runtime_error& error) {
+    sink_->check();
+    fail(sink_->shown(), error.what());
+  }
   sink_->finish();
 }
 

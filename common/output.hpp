@@ -14,6 +14,7 @@
 // Outputs destroyed without commit removes them too.
 #pragma once
 
+#include "gif.hpp"
 #include "signals.hpp"
 
 #include <OpenImageIO/imagebuf.h>
@@ -57,7 +58,8 @@ class Outputs {
   // frame_NNNN.png in the planned frames folder.
   void write_frame(int index, const OIIO::ImageBuf& image);
 
-  // An animated GIF in a planned file, a frame at a time, at a fixed frame rate.
+  // An animated GIF in a planned file, a frame at a time, at a fixed frame rate
+  // (gif.hpp: how it is encoded).
   class Gif {
    public:
     void add(const OIIO::ImageBuf& frame);
@@ -70,9 +72,8 @@ class Outputs {
     struct Sink;
     Gif(std::unique_ptr<Sink> sink, double fps);
     std::unique_ptr<Sink> sink_;
-    std::unique_ptr<OIIO::ImageOutput> out_;
+    std::unique_ptr<GifWriter> writer_;  // made with the first frame, which gives the size
     double fps_;
-    int frames_ = 0;
   };
   Gif gif(const fs::path& file, double fps);
 
