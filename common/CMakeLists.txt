@@ -7,7 +7,7 @@ target_link_libraries(homogen_math PUBLIC glm::glm PRIVATE homogen_warnings)
 
 add_library(homogen_common STATIC
   camera.cpp captions.cpp cli.cpp context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp
-  frame.cpp gif.cpp gl.cpp json.cpp layout.cpp lesson.cpp mesh.cpp meshes.cpp offscreen.cpp output.cpp
+  frame.cpp frame_writer.cpp gif.cpp gl.cpp json.cpp layout.cpp lesson.cpp mesh.cpp meshes.cpp offscreen.cpp output.cpp
   program.cpp renderer.cpp signals.cpp view.cpp)
 target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(homogen_common

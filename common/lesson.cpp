@@ -3,6 +3,7 @@
 #include "context.hpp"
 #include "diagnose.hpp"
 #include "error.hpp"
+#include "frame_writer.hpp"
 #include "offscreen.hpp"
 #include "output.hpp"
 #include "signals.hpp"
@@ -45,7 +46,11 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
   Renderer renderer;
   const bool animated = plan.frames.has_value();
   std::optional<Outputs::Gif> gif;
-  if (animated) gif.emplace(outputs.gif(plan.files[0].path, options.fps));
+  std::optional<FrameWriter> writer;  // an animation's PNGs and GIF, on worker threads
+  if (animated) {
+    gif.emplace(outputs.gif(plan.files[0].path, options.fps));
+    writer.emplace(outputs, *gif, FrameWriter::default_workers());
+  }
   json::Value frames = json::Value::array();
   for (int k = 0; k < options.frames; ++k) {
     Frame frame(options, k, animated, renderer);
@@ -62,8 +67,7 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
              {"text", box.text},
              {"box", json::Value::array({box.x, box.y, box.width, box.height})}}));
     if (animated) {
-      outputs.write_frame(k, image);
-      gif->add(image);
+      writer->add(k, std::move(image));
     } else {
       outputs.write_png(options.out, image);
     }
@@ -71,7 +75,7 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
     numbers["text"] = std::move(text);
     frames.push_back(std::move(numbers));
   }
-  if (gif) gif->close();
+  if (writer) writer->finish();
   return frames;
 }
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <climits>
 #include <csignal>
 #include <cstring>
@@ -101,9 +102,11 @@ void remove_temporary(const char* path, Kind kind) {
     unlink(path);
     return;
   }
-  if (kind == Kind::folder) {
-    // getdents64 and unlinkat are plain system calls, safe inside a signal handler,
-    // unlike opendir/readdir. The folder is this run's own: every file in it is ours.
+  // getdents64 and unlinkat are plain system calls, safe inside a signal handler, unlike
+  // opendir/readdir. The folder is this run's own: every file in it is ours. A worker
+  // thread may still add a frame while it is emptied, so it is emptied until rmdir
+  // succeeds (a bounded number of times: each worker adds at most one file a frame).
+  for (int attempt = 0; kind == Kind::folder && attempt < 64; ++attempt) {
     const int dir = open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dir >= 0) {
       alignas(8) char buffer[4096];
@@ -128,6 +131,7 @@ void remove_temporary(const char* path, Kind kind) {
       }
       close(dir);
     }
+    if (rmdir(path) == 0 || errno != ENOTEMPTY) return;
   }
   rmdir(path);  // fails, harmlessly, on a folder that is not empty
 }

@@ -2,6 +2,7 @@
 // place all together or not at all, and never removing a file homogen did not write.
 #include "../support/run.hpp"
 #include "error.hpp"
+#include "frame_writer.hpp"
 #include "output.hpp"
 
 #include <doctest/doctest.h>
@@ -243,5 +244,65 @@ TEST_CASE("output: a write over the file size limit is an error naming the outpu
   std::signal(SIGXFSZ, SIG_DFL);
   CHECK(why == "cannot write " + (dir.path / "big.json").string() + ": File too large");
   CHECK(slurp(dir.path / "big.json") == "old");
+  CHECK(entries(dir.path) == 1);
+}
+
+namespace {
+
+// Frame k of a small animation: a grey ramp whose bright band moves with k.
+OIIO::ImageBuf ramp(int k) {
+  OIIO::ImageBuf image(OIIO::ImageSpec(48, 27, 3, OIIO::TypeDesc::UINT8));
+  for (int y = 0; y < 27; ++y)
+    for (int x = 0; x < 48; ++x) {
+      const float v = (x == 4 + k) ? 1.0f : float(x) / 96.0f, rgb[3] = {v, v, 0.5f};
+      image.setpixel(x, y, rgb);
+    }
+  return image;
+}
+
+// Writes `count` frames with `workers` PNG workers into dir/anim.gif and dir/anim/.
+void write_animation(const fs::path& dir, int count, int workers) {
+  hg::Outputs outputs(animation(dir / "anim.gif", dir / "anim"));
+  hg::Outputs::Gif gif = outputs.gif(dir / "anim.gif", 30);
+  hg::FrameWriter writer(outputs, gif, workers, 2);
+  for (int k = 0; k < count; ++k) writer.add(k, ramp(k));
+  writer.finish();
+  outputs.commit();
+}
+
+}  // namespace
+
+TEST_CASE("output: an animation's files are the same bytes for any number of workers") {
+  TempDir one, three;
+  write_animation(one.path, 12, 1);
+  write_animation(three.path, 12, 3);
+  CHECK(slurp(one.path / "anim.gif") == slurp(three.path / "anim.gif"));
+  CHECK(entries(one.path / "anim") == 12);
+  for (int k = 0; k < 12; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", k);
+    CHECK(slurp(one.path / "anim" / name) == slurp(three.path / "anim" / name));
+  }
+}
+
+TEST_CASE("output: a worker's write error reaches the GL thread, and nothing is left") {
+  TempDir dir;
+  put(dir.path / "anim.gif", "old");
+  std::signal(SIGXFSZ, SIG_IGN);
+  rlimit saved{};
+  getrlimit(RLIMIT_FSIZE, &saved);
+  rlimit small = saved;
+  small.rlim_cur = 3000;  // a few frames fit, the GIF soon does not
+  setrlimit(RLIMIT_FSIZE, &small);
+  std::string why;
+  try {
+    write_animation(dir.path, 40, 2);
+  } catch (const hg::OutputError& e) {
+    why = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, SIG_DFL);
+  CHECK(why.find("File too large") != std::string::npos);
+  CHECK(slurp(dir.path / "anim.gif") == "old");
   CHECK(entries(dir.path) == 1);
 }

@@ -1,0 +1,126 @@
+#include "frame_writer.hpp"
+
+#include <signal.h>
+
+#include <algorithm>
+
+namespace hg {
+
+namespace {
+
+// Interrupts go to the GL thread, whose handler removes the temporaries (signals.hpp);
+// a crash is still reported from the thread where it happens.
+void leave_interrupts_to_the_main_thread() {
+  sigset_t interrupts;
+  sigemptyset(&interrupts);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&interrupts, s);
+  pthread_sigmask(SIG_BLOCK, &interrupts, nullptr);
+}
+
+}  // namespace
+
+int FrameWriter::default_workers() {
+  return std::clamp(int(std::thread::hardware_concurrency()), 1, 4);
+}
+
+FrameWriter::FrameWriter(Outputs& outputs, Outputs::Gif& gif, int workers, int in_flight)
+    : outputs_(outputs), gif_(gif), in_flight_(size_t(std::max(in_flight, 1))) {
+  threads_.emplace_back(&FrameWriter::encode_gif, this);
+  for (int k = 0; k < std::max(workers, 1); ++k)
+    threads_.emplace_back(&FrameWriter::encode_pngs, this);
+}
+
+FrameWriter::~FrameWriter() {
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+    if (!error_) error_ = std::make_exception_ptr(std::runtime_error("stopped"));
+    pngs_.clear();
+    gifs_.clear();
+  }
+  changed_.notify_all();
+  for (std::thread& t : threads_)
+    if (t.joinable()) t.join();
+}
+
+void FrameWriter::rethrow() {
+  if (error_) std::rethrow_exception(error_);
+}
+
+void FrameWriter::add(int index, OIIO::ImageBuf image) {
+  auto shared = std::make_shared<const OIIO::ImageBuf>(std::move(image));
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] {
+    return error_ || (pngs_.size() < in_flight_ && gifs_.size() < in_flight_);
+  });
+  rethrow();
+  pngs_.push_back({index, shared});
+  gifs_.push_back({index, std::move(shared)});
+  changed_.notify_all();
+}
+
+void FrameWriter::finish() {
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  for (std::thread& t : threads_) t.join();
+  rethrow();
+}
+
+void FrameWriter::failed(std::exception_ptr error) {
+  std::lock_guard lock(mutex_);
+  if (!error_) error_ = error;
+  pngs_.clear();
+  gifs_.clear();
+  changed_.notify_all();
+}
+
+void FrameWriter::encode_pngs() {
+  leave_interrupts_to_the_main_thread();
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return error_ || closing_ || !pngs_.empty(); });
+      if (error_ || pngs_.empty()) return;
+      job = std::move(pngs_.front());
+      pngs_.pop_front();
+      changed_.notify_all();
+    }
+    try {
+      outputs_.write_frame(job.index, *job.image);
+    } catch (...) {
+      return failed(std::current_exception());
+    }
+  }
+}
+
+void FrameWriter::encode_gif() {
+  leave_interrupts_to_the_main_thread();
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return error_ || closing_ || !gifs_.empty(); });
+      if (error_) return;
+      if (gifs_.empty()) break;  // closing, and every frame is in
+      job = std::move(gifs_.front());
+      gifs_.pop_front();
+      changed_.notify_all();
+    }
+    try {
+      gif_.add(*job.image);
+    } catch (...) {
+      return failed(std::current_exception());
+    }
+  }
+  try {
+    gif_.close();
+  } catch (...) {
+    failed(std::current_exception());
+  }
+}
+
+}  // namespace hg

@@ -1,0 +1,62 @@
+// frame_writer.hpp: an animation's frames written while the GL thread draws the next.
+//
+// The GL thread renders, reads back and captions frame k, then hands the image over.
+// Each frame's PNG is encoded on one of `workers` threads; the GIF, whose frames depend
+// on the frame before, on one thread of its own, in frame order. At most `in_flight`
+// frames wait at once, so memory stays flat however long the animation. The files are
+// the same bytes for any number of workers.
+#pragma once
+
+#include "output.hpp"
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace hg {
+
+class FrameWriter {
+ public:
+  // The workers a machine gets: its cores, at most 4 (PNG encoding stops gaining there).
+  static int default_workers();
+
+  FrameWriter(Outputs& outputs, Outputs::Gif& gif, int workers, int in_flight = 8);
+  ~FrameWriter();  // without finish(): stops the workers, drops what waits
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  // Frame `index` (0, 1, 2, ... in order). Waits while `in_flight` frames are queued;
+  // throws what a worker threw, if one failed.
+  void add(int index, OIIO::ImageBuf image);
+  // Waits for every frame to be written and the GIF closed; throws a worker's error.
+  void finish();
+
+ private:
+  struct Job {
+    int index;
+    std::shared_ptr<const OIIO::ImageBuf> image;
+  };
+  void encode_pngs();
+  void encode_gif();
+  void failed(std::exception_ptr error);
+  void rethrow();  // with mutex_ held
+
+  Outputs& outputs_;
+  Outputs::Gif& gif_;
+  const size_t in_flight_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Job> pngs_, gifs_;  // waiting for a PNG worker, for the GIF thread
+  int busy_ = 0;                 // frames taken by a thread and not yet written
+  bool closing_ = false;         // no more frames will come
+  std::exception_ptr error_;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace hg
