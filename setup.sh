@@ -1,6 +1,6 @@
 #!/bin/sh
 # Installs the Debian 12 packages homogen needs (only those missing; as root or through
-# sudo), then builds every lesson and renders it into out/.
+# sudo), then builds every lesson and renders its still and animation into out/.
 #   ./setup.sh                 install, build, render
 #   ./setup.sh --install-only  install only (what CI runs before the tests)
 set -eu
