@@ -2,23 +2,19 @@
 
 #include "error.hpp"
 #include "gl.hpp"
+#include "shaders.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
-
-#include <fstream>
-#include <sstream>
 
 namespace hg {
 
 namespace {
 
+// The text of shaders/`file`, as built into the executable.
 std::string read_shader(const std::string& file) {
-  const std::string path = std::string(HOMOGEN_SHADER_DIR) + "/" + file;
-  std::ifstream in(path);
-  if (!in) throw ResourceError("cannot read shader " + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  for (const EmbeddedShader& shader : embedded_shaders())
+    if (shader.name == file) return std::string(shader.source);
+  throw ResourceError("no shader " + file + " is built in (shaders/ holds the ones there are)");
 }
 
 }  // namespace

@@ -1,0 +1,26 @@
+# Writes OUTPUT, a C++ file holding every shader of SHADERS (a ;-list of paths) as a
+# string, so that a lesson finds its shaders wherever it runs or is installed:
+#   cmake -DOUTPUT=shaders.cpp -DSHADERS=a.vert|a.frag -P embed_shaders.cmake
+string(REPLACE "|" ";" SHADERS "${SHADERS}")
+set(text "// Generated from shaders/ by cmake/embed_shaders.cmake: do not edit.\n")
+string(APPEND text "#include \"shaders.hpp\"\n\nnamespace hg {\n\n")
+string(APPEND text "const std::vector<EmbeddedShader>& embedded_shaders() {\n")
+string(APPEND text "  static const std::vector<EmbeddedShader> shaders = {\n")
+foreach(shader IN LISTS SHADERS)
+  get_filename_component(name "${shader}" NAME)
+  file(READ "${shader}" source)
+  string(FIND "${source}" ")glsl\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${shader} contains )glsl\", which ends the raw string")
+  endif()
+  string(APPEND text "      {\"${name}\", R\"glsl(${source})glsl\"},\n")
+endforeach()
+string(APPEND text "  };\n  return shaders;\n}\n\n}  // namespace hg\n")
+# Rewritten only when it changes, so an unchanged shader rebuilds nothing.
+if(EXISTS "${OUTPUT}")
+  file(READ "${OUTPUT}" old)
+  if(old STREQUAL text)
+    return()
+  endif()
+endif()
+file(WRITE "${OUTPUT}" "${text}")
