@@ -1,6 +1,7 @@
 # The lessons, in the slides' order. This one list drives the executables, the `render`
 # target (every lesson into out/), the tests and the README's table.
 set(HOMOGEN_LESSONS
+  00_pipeline
   01_translation
   04_shear
   07_projection

@@ -27,6 +27,8 @@ TEST_CASE("labels: no two pieces of text overlap, and no label enters the captio
   const int width = 640, height = 360;
   const int band = int(std::lround(110.0 * height / 720));  // common/layout.cpp
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"00_pipeline", {"--lang", "hu"}},
+      {"00_pipeline", {"--point", "-1,-1,1", "--frames", "5"}},
       {"01_translation", {}},
       {"01_translation", {"--t", "0.3,0,0"}},
       {"01_translation", {"--t", "-3,2,3", "--lang", "hu"}},
