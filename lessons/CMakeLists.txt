@@ -2,6 +2,7 @@
 # target (every lesson into out/), the tests and the README's table.
 set(HOMOGEN_LESSONS
   01_translation
+  02_rotation
   04_shear
   07_projection
   08_gimbal_lock
