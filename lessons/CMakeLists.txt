@@ -3,6 +3,7 @@
 set(HOMOGEN_LESSONS
   01_translation
   02_rotation
+  03_scaling
   04_shear
   07_projection
   08_gimbal_lock

@@ -79,6 +79,8 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
 endforeach()
 # Unusual options worth a picture of their own.
 homogen_golden(02_rotation.pivot 02_rotation --axis z --pivot 1.8,1,0)
+homogen_golden(03_scaling.mirror 03_scaling --s -1,1,1)
+homogen_golden(03_scaling.frame 03_scaling --s 1.8,1,1 --frame 1,1,0)
 homogen_golden(04_shear.h_prime 04_shear --shear xz --s 0.8 --t 0.5)
 homogen_golden(04_shear.negative 04_shear --shear yx --s -1.2)
 homogen_golden(07_projection.stereo 07_projection --mode stereo)

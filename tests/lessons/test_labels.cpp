@@ -32,6 +32,8 @@ TEST_CASE("labels: no two pieces of text overlap, and no label enters the captio
       {"01_translation", {"--t", "-3,2,3", "--lang", "hu"}},
       {"02_rotation", {"--axis", "x", "--phi", "-120", "--lang", "hu"}},
       {"02_rotation", {"--pivot", "1.8,1,0", "--axis", "z", "--lang", "hu"}},
+      {"03_scaling", {"--s", "1.8,1,1", "--frame", "1,1,0", "--lang", "hu"}},
+      {"03_scaling", {"--s", "5,5,5", "--frames", "3"}},
       {"04_shear", {}},
       {"04_shear", {"--shear", "yx", "--lang", "hu"}},
       {"04_shear", {"--shear", "zy", "--s", "3"}},

@@ -1,0 +1,189 @@
+// 03 Skálázás, tükrözés (Scaling, reflection)
+//
+// Slide: S(s) = S(s_x, s_y, s_z) = | s_x  0   0   0 |   s_x ≠ 0, s_y ≠ 0, s_z ≠ 0
+//                                  |  0  s_y  0   0 |   S(s)⁻¹ = S(1/s_x, 1/s_y, 1/s_z)
+//                                  |  0   0  s_z  0 |
+//                                  |  0   0   0   1 |
+//   Uniform (s_x = s_y = s_z = 5):  diag(5, 5, 5, 1) "=" diag(1, 1, 1, 1/5)
+//   A mirror ("tükröző mátrix") when s has a negative factor.
+//   Along orthonormal f^x, f^y, f^z (the columns of F):  X = F S(s) Fᵀ
+// Errata: 1, a mirror needs an ODD number of negative factors (det S = s_x s_y s_z < 0);
+//   two negatives are a rotation by π, shown on the panel as R_i(π) S(|s|). 19, the two
+//   uniform matrices are not equal: they give the same point only after the homogeneous
+//   divide; with a uniform --s the panel shows both and a corner through each.
+// The picture: a letter F (blue, its front face painted cream with a counter-clockwise
+// arrow, its back face grey), its grey ghost where it starts, and the F drawn with S(s):
+// S scales positions, so the F also moves away from (or through) the origin. Under a
+// mirror the F reads backwards and the arrow turns clockwise, or the grey back face comes
+// to the front: the winding of every triangle flips. With --frame u the F is scaled along
+// f^x = u/|u| (f^y, f^z complete it by the slide's orthonormal basis, lesson 10), by
+// X = F S(s) Fᵀ; the orange and grey arrows are f^x, f^y, f^z. The animation runs s from
+// (1, 1, 1) to --s; a negative factor passes through 0, where the F is flat (S singular).
+// Left out on purpose: scaling about a point other than the origin (T S T⁻¹, lesson 05)
+// and normals under scaling (lesson 06).
+#include "error.hpp"   // hg::UsageError: a zero scale factor names its option
+#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "slides.hpp"  // slide::S, S_w, scale_along, orthonormal_basis, det4
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr glm::vec3 body = hg::color::object;
+constexpr glm::vec3 front{0.98f, 0.90f, 0.74f};  // the front face's paint, a calm cream
+constexpr glm::vec3 back{0.50f, 0.51f, 0.54f};   // the back face's paint, grey
+
+// The letter F, 1.2 wide, 1.8 high and 0.4 deep, standing on the ground beside the origin
+// (x from 0.3, z from 0.3): stem, top bar, middle bar. Its front face (z = 0.7) is painted
+// cream with an arrow turning counter-clockwise, its back face (z = 0.3) grey.
+hg::Mesh letter_f() {
+  hg::Mesh m;
+  const glm::vec3 parts[3][2] = {{{0.5f, 0.9f, 0.5f}, {0.2f, 0.9f, 0.2f}},       // stem
+                                 {{1.1f, 1.6f, 0.5f}, {0.4f, 0.2f, 0.2f}},       // top bar
+                                 {{0.975f, 0.9f, 0.5f}, {0.275f, 0.2f, 0.2f}}};  // middle
+  for (const auto& [centre, half] : parts) {
+    m.add_box(centre, half, body);
+    const glm::vec3 paint(half.x, half.y, 0.006f);  // thin coats on the two big faces
+    m.add_box(centre + glm::vec3(0, 0, half.z + 0.006f), paint, front);
+    m.add_box(centre - glm::vec3(0, 0, half.z + 0.006f), paint, back);
+  }
+  // The winding arrow on the front of the stem: 300° counter-clockwise seen from +z.
+  const glm::vec3 c{0.5f, 0.4f, 0.72f};
+  const float r = 0.13f, end = glm::radians(300.0f);
+  std::vector<glm::vec3> way;
+  for (int k = 0; k <= 40; ++k) {
+    const float a = end * float(k) / 40;
+    way.push_back(c + r * glm::vec3(std::cos(a), std::sin(a), 0));
+  }
+  m.add_path(way, 0.016f, hg::color::accent);
+  const glm::vec3 tip = c + r * glm::vec3(std::cos(end + 0.45f), std::sin(end + 0.45f), 0);
+  const glm::vec3 out(std::cos(end), std::sin(end), 0);  // across the arrow's end
+  const glm::vec3 z{0, 0, 0.02f};
+  m.add_triangle({way.back() + 0.07f * out + z, {}, hg::color::accent},
+                 {tip + z, {}, hg::color::accent},
+                 {way.back() - 0.07f * out + z, {}, hg::color::accent});
+  m.finish();
+  return m;
+}
+
+// "x", "y" or "z": the axis that has the only positive factor of s (two negatives).
+int positive_axis(glm::dvec3 s) { return s.x > 0 ? 0 : s.y > 0 ? 1 : 2; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  glm::dvec3 s{1.5, 0.7, 1.0};  // the scale factors s_x, s_y, s_z (each ≠ 0)
+  std::optional<glm::dvec3> u;  // --frame: the direction f^x of F S(s) Fᵀ
+
+  hg::Lesson lesson(
+      {.id = "03_scaling",
+       .title = {"Scaling, reflection", "Skálázás, tükrözés"},
+       .formula = {"p′ = S(s) p = (s_x p_x, s_y p_y, s_z p_z),   S(s)⁻¹ = S(1/s)"},
+       .summary = "a letter F scaled by S(s): non-uniform, uniform, mirrored, "
+                  "or along a frame F S(s) Fᵀ"});
+  lesson.option("--s", "X,Y,Z",
+                "scale factors s_x, s_y, s_z, each non-zero; an odd number of negatives "
+                "mirrors",
+                s, {-5, 5});
+  lesson.option("--frame", "X,Y,Z",
+                "scale along a frame, X = F S(s) Fᵀ: f^x is this direction, normalised; f^y, "
+                "f^z complete it by the slide's orthonormal basis (default off: X = S(s))",
+                [&](std::string_view text) {
+                  u = hg::parse_vec3(text, "--frame", {-10, 10});
+                  if (glm::length(*u) < 1e-9)
+                    throw hg::UsageError("--frame: the direction 0,0,0 has no direction");
+                });
+  lesson.check([&] {
+    if (s.x == 0 || s.y == 0 || s.z == 0)
+      throw hg::UsageError(
+          "--s: every factor must be non-zero (the slide's s_x, s_y, s_z ≠ 0)");
+  });
+
+  const hg::Mesh F_letter = letter_f();
+
+  return lesson.run(argc, argv, [&](hg::Frame& f) {
+    // The animation runs s from (1, 1, 1) to --s; a factor changing sign passes 0.
+    const glm::dvec3 s_now = glm::mix(glm::dvec3(1.0), s, f.progress);
+    const glm::dmat4 S = slide::S(s_now);  // POI slide: S(s)
+    glm::dmat3 F(1.0);                     // F's columns f^x, f^y, f^z
+    if (u) {
+      const slide::Basis b = slide::orthonormal_basis(*u);
+      F = glm::dmat3(b.r, b.s, b.t);
+    }
+    const glm::dmat4 M = u ? slide::scale_along(F, s_now) : S;  // POI slide: X = F S(s) Fᵀ
+    const double det = slide::det4(M);  // = s_x s_y s_z: F and Fᵀ have det 1
+    const int negatives = (s_now.x < 0) + (s_now.y < 0) + (s_now.z < 0);
+    const bool mirror = det < 0;  // erratum 1: an odd number of negative factors
+
+    // The camera keeps the axes, the ghost and the F at every s up to --s in view.
+    std::vector<glm::dvec3> seen = {{1.9, 0, 0}, {0, 1.9, 0}, {0, 0, 1.9}, {0, 0, 0}};
+    for (int k = 0; k <= 8; ++k) {
+      const glm::dvec3 s_k = glm::mix(glm::dvec3(1.0), s, k / 8.0);
+      const glm::dmat4 M_k = u ? slide::scale_along(F, s_k) : slide::S(s_k);
+      for (const glm::dvec3& corner : hg::corners(F_letter.aabb_min, F_letter.aabb_max))
+        seen.push_back(slide::transform_point(M_k, corner));
+    }
+    f.fit(seen, {.from = {2.4, 1.9, 5.2}, .fill = 0.85});
+    f.ground();
+    f.axes();
+    f.ghost("F (object space)", F_letter, glm::dmat4(1.0));
+    f.draw("F", F_letter, M, hg::color::white);
+    if (u) {  // the frame F S(s) Fᵀ scales along: f^x orange, f^y and f^z grey
+      const char* names[3] = {"fˣ", "fʸ", "fᶻ"};
+      for (int k = 0; k < 3; ++k) {
+        f.arrow(std::string("f") + "xyz"[k], glm::dvec3(0), 1.4 * F[k],
+                k == 0 ? hg::color::accent : hg::color::muted);
+        f.label(1.55 * F[k], names[k], k == 0 ? hg::color::accent : hg::color::muted);
+      }
+    }
+
+    f.matrix("S", "S(s) =", S);
+    if (u) {
+      f.matrix("F", "F = (fˣ fʸ fᶻ) =", slide::to_mat4(F));
+      f.matrix("F_S_Ft", "X = F S(s) Fᵀ =", M);
+      f.formula("X = F S(s) Fᵀ,   F = (fˣ fʸ fᶻ) orthonormal,   Fᵀ = F⁻¹");
+    }
+    f.value("det", det);
+    f.value("mirror", mirror);
+    f.value("s", hg::json::Value::array({s_now.x, s_now.y, s_now.z}));
+    f.note("s = " + hg::format_point(s_now));
+    f.note("|S| = s_x s_y s_z = " + hg::format_entry(det));
+    if (mirror) {
+      f.note({"det < 0: a mirror (1 or 3 negatives)", "det < 0: tükrözés (1 vagy 3 negatív)"},
+             hg::color::x);
+      f.note({"the winding of every triangle flips", "minden háromszög körüljárása megfordul"},
+             hg::color::x);
+    } else if (negatives == 2) {  // erratum 1: S(s) = R_i(π) S(|s|), i the positive axis
+      const int i = positive_axis(s_now);
+      const glm::dmat4 R_pi = i == 0   ? slide::Rx(glm::pi<double>())
+                              : i == 1 ? slide::Ry(glm::pi<double>())
+                                       : slide::Rz(glm::pi<double>());
+      const bool equal = slide::max_abs_diff(R_pi * slide::S(glm::abs(s_now)), S) < 1e-12;
+      f.note({"two negatives: no mirror, a rotation:", "két negatív: nem tükrözés, forgatás:"});
+      f.note(std::string("S(s) = R") + "xyz"[i] + "(π) S(|s|)" + (equal ? "" : " (?)"));
+    } else if (det == 0) {
+      f.note({"det = 0: flat, no inverse", "det = 0: lapos, nincs inverze"}, hg::color::x);
+    } else {
+      f.note({"det > 0: no mirror", "det > 0: nem tükrözés"});
+    }
+    // Erratum 19: a uniform S(s) and diag(1, 1, 1, 1/s) move a point alike only after the
+    // divide by w. Shown for a uniform s without a frame, with the F's top corner.
+    if (!u && s_now.x == s_now.y && s_now.y == s_now.z && s_now.x != 1) {
+      const double k = s_now.x;
+      const glm::dmat4 S_w = slide::S_w(k);  // POI slide: diag(1, 1, 1, 1/s)
+      const glm::dvec4 p{1.5, 1.8, 0.7, 1.0};
+      const glm::dvec4 q = S_w * p;
+      f.matrix("S_w", "diag(1, 1, 1, 1/s) =", S_w);
+      f.note("S(s) p = " + hg::format_vector(S * p));
+      f.note("diag(1,1,1,1/s) p = " + hg::format_vector(q));
+      f.note(hg::Text{"÷ w: ", "÷ w: "} + hg::format_vector(slide::homogeneous_divide(q)));
+      f.note({"same point, not the same matrix", "ugyanaz a pont, más mátrix"},
+             hg::color::accent);
+    }
+    f.note({"cream: front face, grey: back face", "krém: elülső lap, szürke: hátsó lap"},
+           hg::color::muted);
+  });
+}

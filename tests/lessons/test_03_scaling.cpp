@@ -1,0 +1,99 @@
+// 03_scaling: the JSON's S is the slide's S(s) and glm::scale's, det = s_x s_y s_z, mirror
+// iff an odd number of factors is negative (erratum 1), two negatives are a rotation by π,
+// the uniform S and diag(1, 1, 1, 1/s) agree only after the divide (erratum 19), and
+// F S(s) Fᵀ stretches along f^x; s runs from (1, 1, 1) to --s along the animation.
+#include "../support/lesson.hpp"
+#include "slides.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>  // glm::scale, glm::rotate: the references
+
+using namespace hg::test;
+
+namespace {
+
+const hg::json::Value* object(const hg::json::Value& frame, const std::string& name) {
+  for (const hg::json::Value& o : frame.at("objects"))
+    if (o.at("name").get<std::string>() == name) return &o;
+  return nullptr;
+}
+
+glm::dmat4 value(const hg::json::Value& frame, const char* key) {
+  return hg::json::to_mat4(frame.at("values").at(key));
+}
+
+}  // namespace
+
+TEST_CASE("03_scaling: S is S(s) at every frame, s from (1, 1, 1) to --s; det and mirror") {
+  TempDir dir;
+  const hg::json::Value doc =
+      lesson_json("03_scaling", dir, {"--s", "1.5,-0.5,2", "--frames", "3"});
+  // Frame k of 3 has s = (1 − k/2)(1, 1, 1) + k/2 --s.
+  const glm::dvec3 s[3] = {{1, 1, 1}, {1.25, 0.25, 1.5}, {1.5, -0.5, 2}};
+  for (size_t k = 0; k < 3; ++k) {
+    const hg::json::Value& frame = doc.at("frames").at(k);
+    INFO("frame " << k);
+    const glm::dmat4 S = value(frame, "S");
+    CHECK(slide::max_abs_diff(S, slide::S(s[k])) < 1e-15);
+    CHECK(slide::max_abs_diff(S, glm::scale(glm::dmat4(1.0), s[k])) < 1e-15);  // GLM's
+    const double det = frame.at("values").at("det").get<double>();
+    CHECK(det == doctest::Approx(s[k].x * s[k].y * s[k].z).epsilon(1e-15));
+    CHECK(frame.at("values").at("mirror").get<bool>() == (k == 2));  // one negative: mirror
+    const hg::json::Value* F = object(frame, "F");
+    REQUIRE(F);
+    CHECK(hg::json::to_mat4(F->at("model")) == S);  // the letter is drawn with S
+  }
+}
+
+TEST_CASE("03_scaling: two negatives are a rotation by π, three a mirror (erratum 1)") {
+  TempDir dir;
+  const hg::json::Value two = lesson_json("03_scaling", dir, {"--s", "-1,-1,1"});
+  const hg::json::Value& frame = two.at("frames").at(0);
+  CHECK_FALSE(frame.at("values").at("mirror").get<bool>());
+  CHECK(frame.at("values").at("det").get<double>() == doctest::Approx(1.0));
+  // Independent: GLM's rotation by π about z.
+  const glm::dmat4 R_pi = glm::rotate(glm::dmat4(1.0), glm::pi<double>(), {0, 0, 1});
+  CHECK(slide::max_abs_diff(value(frame, "S"), R_pi) < 1e-15);
+
+  const hg::json::Value three = lesson_json("03_scaling", dir, {"--s", "-2,-1,-0.5"});
+  CHECK(three.at("frames").at(0).at("values").at("mirror").get<bool>());
+  CHECK(three.at("frames").at(0).at("values").at("det").get<double>() == doctest::Approx(-1));
+}
+
+TEST_CASE(
+    "03_scaling: diag(5,5,5,1) and diag(1,1,1,1/5) differ, their points agree (erratum 19)") {
+  TempDir dir;
+  const hg::json::Value doc = lesson_json("03_scaling", dir, {"--s", "5,5,5"});
+  const glm::dmat4 S = value(doc.at("frames").at(0), "S");
+  const glm::dmat4 S_w = value(doc.at("frames").at(0), "S_w");
+  // Expected: the slide's right-hand matrix written out.
+  CHECK(S_w == slide::from_rows({{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 0.2}}}));
+  CHECK(S != S_w);
+  const glm::dvec4 p{1.5, 1.8, 0.7, 1};
+  CHECK(slide::max_abs_diff(slide::homogeneous_divide(S_w * p), S * p) < 1e-14);
+}
+
+TEST_CASE("03_scaling: --frame u: F is orthonormal with f^x = u/|u|, F S Fᵀ stretches u") {
+  TempDir dir;
+  const hg::json::Value doc =
+      lesson_json("03_scaling", dir, {"--s", "2,1,1", "--frame", "1,1,0"});
+  const hg::json::Value& frame = doc.at("frames").at(0);
+  const glm::dmat3 F = slide::upper3x3(value(frame, "F"));
+  CHECK(slide::max_abs_diff(glm::transpose(F) * F, glm::dmat3(1.0)) < 1e-15);  // FᵀF = I
+  CHECK(slide::det3(F) == doctest::Approx(1.0));  // right-handed: F alone mirrors nothing
+  const glm::dvec3 u = glm::normalize(glm::dvec3(1, 1, 0));
+  CHECK(slide::max_abs_diff(F[0], u) < 1e-15);
+  const glm::dmat4 X = value(frame, "F_S_Ft");
+  CHECK(slide::max_abs_diff(X, slide::scale_along(F, {2, 1, 1})) < 1e-15);
+  // Independent: the slide's identity X u = 2u, and X w = w for w ⊥ u.
+  CHECK(slide::max_abs_diff(slide::transform_direction(X, u), 2.0 * u) < 1e-14);
+  CHECK(slide::max_abs_diff(slide::transform_direction(X, {1, -1, 0}), {1, -1, 0}) < 1e-14);
+  CHECK(slide::max_abs_diff(slide::transform_direction(X, {0, 0, 1}), {0, 0, 1}) < 1e-14);
+  const hg::json::Value* F_drawn = object(frame, "F");
+  REQUIRE(F_drawn);
+  CHECK(slide::max_abs_diff(hg::json::to_mat4(F_drawn->at("model")), X) < 1e-15);
+}
+
+TEST_CASE("03_scaling: a zero factor or a zero --frame exits 2 and touches no file") {
+  check_rejected("03_scaling", {"--s", "1,0,1"}, 2);
+  check_rejected("03_scaling", {"--frame", "0,0,0"}, 2);
+}
