@@ -3,6 +3,7 @@
 set(HOMOGEN_LESSONS
   01_translation
   04_shear
+  05_composition
   07_projection
   08_gimbal_lock
   12_slerp

@@ -80,6 +80,7 @@ endforeach()
 # Unusual options worth a picture of their own.
 homogen_golden(04_shear.h_prime 04_shear --shear xz --s 0.8 --t 0.5)
 homogen_golden(04_shear.negative 04_shear --shear yx --s -1.2)
+homogen_golden(05_composition.srt 05_composition --order TRS,SRT --phi 60 --t 1.5,0,1)
 homogen_golden(07_projection.stereo 07_projection --mode stereo)
 homogen_golden(07_projection.asymmetric 07_projection --frustum -0.3,0.9,-0.4,0.5)
 homogen_golden(08_gimbal_lock.no_lock 08_gimbal_lock --p 0)

@@ -1,0 +1,162 @@
+// 05 Transzformációk összefűzése (Composition of transformations)
+//
+// Slide: "Mátrix szorzás nem kommutatív": the order of the transforms changes the result,
+//   NM ≠ MN, and a product acts right to left:
+//     T R S p = T(R(S p))      S first, then R, then T.
+//   Here T = T(t), R = Ry(φ) (or Rx, Rz with --axis), S = S(s), each as on its own slide.
+// The picture: the same T, R and S multiplied in two orders, side by side (--order; by
+// default T R S beside R T S, so the only difference is T R against R T). The airplane
+// is shown after each step as a grey ghost, labelled with the product so far (S, R S,
+// T R S), and drawn blue after the last; the orange path is its nose through the steps:
+// straight for S and T, an arc about the axis through the ORIGIN for R. So R after T
+// swings the moved airplane around the origin, while R before T turns it in place.
+// The animation applies the three steps one after another, a third of the frames each.
+// Erratum 2: the slide's "NM ≠ MN for any N, M" holds only in general; the panel shows two
+// rotations about the same axis commuting, Ry(φ) Ry(30°) = Ry(30°) Ry(φ), beside T R ≠ R T.
+// Left out on purpose: rotation about a point (lesson 02, X = T(p) Rz(φ) T(−p)) and
+// taking a product apart again (lesson 09).
+#include "error.hpp"   // hg::UsageError: a bad --order names its option
+#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "slides.hpp"  // slide::T, Rx, Ry, Rz, S, max_abs_diff
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+// --order "TRS,RTS": two different orders of the letters T, R and S, written as products.
+std::array<std::string, 2> parse_order(std::string_view text) {
+  const std::string all(text);
+  const size_t comma = all.find(',');
+  const std::array<std::string, 2> orders = {all.substr(0, comma),
+                                             comma == all.npos ? "" : all.substr(comma + 1)};
+  for (std::string order : orders) {
+    std::sort(order.begin(), order.end());
+    if (order != "RST")
+      throw hg::UsageError("--order: \"" + all +
+                           "\" is not two orders of T, R, S (e.g. TRS,RTS)");
+  }
+  if (orders[0] == orders[1])
+    throw hg::UsageError("--order: \"" + all + "\" names the same order twice");
+  return orders;
+}
+
+std::string spaced(const std::string& product) {  // "RS" → "R S", as the slide prints it
+  std::string out;
+  for (char c : product) out += (out.empty() ? "" : " ") + std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  glm::dvec3 t{2.2, 0, 0};                             // translation vector t, scene units
+  double phi = 90;                                     // rotation angle φ, degrees
+  std::string axis = "y";                              // the axis R turns about
+  glm::dvec3 s{1.5, 1, 0.7};                           // scale factors s_x, s_y, s_z
+  std::array<std::string, 2> orders = {"TRS", "RTS"};  // left, right
+
+  hg::Lesson lesson({.id = "05_composition",
+                     .title = {"Composition of transformations", "Transzformációk összefűzése"},
+                     .formula = {"T R S p = T(R(S p)),    in general  N M ≠ M N",
+                                 "T R S p = T(R(S p)),    általában  N M ≠ M N"},
+                     .summary = "the same T, R, S multiplied in two orders, step by step"});
+  lesson.option("--t", "X,Y,Z", "translation vector t of T(t)", t, {-4, 4});
+  lesson.option("--phi", "DEG", "rotation angle φ of R", phi, {-180, 180});
+  lesson.option("--axis", "the axis R turns about (R = Rx, Ry or Rz)", axis, {"x", "y", "z"});
+  lesson.option("--s", "X,Y,Z", "scale factors of S(s), each non-zero", s, {-3, 3});
+  lesson.option("--order", "ABC,DEF",
+                "two orders of T, R, S as products, left and right (default TRS,RTS)",
+                [&](std::string_view text) { orders = parse_order(text); });
+  lesson.check([&] {
+    if (s.x == 0 || s.y == 0 || s.z == 0)
+      throw hg::UsageError("--s: each factor must be non-zero");
+  });
+
+  return lesson.run(argc, argv, [&](hg::Frame& f) {
+    auto R_of = [&](double angle) {  // R(φ) about the chosen axis
+      return axis == "x" ? slide::Rx(angle) : axis == "y" ? slide::Ry(angle) : slide::Rz(angle);
+    };
+    // The three matrices of the slide, each from its own slide.
+    const glm::dmat4 T = slide::T(t), R = R_of(glm::radians(phi)), S = slide::S(s);
+    // One factor, a fraction u of the way from I: what the animation applies step by step.
+    auto factor = [&](char c, double u) {
+      return c == 'T'   ? slide::T(u * t)
+             : c == 'R' ? R_of(u * glm::radians(phi))
+                        : slide::S(glm::dvec3(1) + u * (s - 1.0));
+    };
+    // The product after `steps` steps (2.5: two factors, then half of the third); the
+    // rightmost letter acts first.
+    auto product = [&](const std::string& order, double steps) {
+      glm::dmat4 M(1.0);
+      for (int k = 0; k < 3; ++k) M = factor(order[2 - k], std::clamp(steps - k, 0.0, 1.0)) * M;
+      return M;
+    };
+    const double steps = 3 * f.progress;  // the animation: S, R, T (or the given order)
+
+    // The airplane's nose is the traced point; the camera keeps both orders' every step.
+    const glm::dvec3 nose{0, 0, -0.9};
+    const std::vector<glm::dvec3> box = hg::corners({-1, -0.4, -0.9}, {1, 0.5, 0.9});
+    std::vector<glm::dvec3> seen = {{0, 1.7, 0}};
+    for (const std::string& order : orders)
+      for (int k = 0; k <= 12; ++k)
+        for (const glm::dvec3& c : box)
+          seen.push_back(slide::transform_point(product(order, 0.25 * k), c));
+    auto views = f.columns<2>();
+    for (int v = 0; v < 2; ++v) {
+      hg::View& view = views[v];
+      const std::string& order = orders[v];
+      const std::string which = " (" + order + ")";
+      view.heading(hg::Text(spaced(order)) + hg::Text{":  first ", ":  először "} +
+                   order.substr(2, 1) + hg::Text{", then ", ", majd "} + order.substr(1, 1) +
+                   hg::Text{", last ", ", végül "} + order.substr(0, 1));
+      view.fit(seen, {.from = {4.5, 6.5, 4.0}, .fill = 0.95});
+      view.ground(3.5);
+      view.axes(1.6);
+      // The nose's path through the steps so far: 24 pieces a step.
+      std::vector<glm::vec3> path;
+      for (int k = 0; k <= 72 && k <= 24 * steps; ++k)
+        path.push_back(glm::vec3(slide::transform_point(product(order, k / 24.0), nose)));
+      path.push_back(glm::vec3(slide::transform_point(product(order, steps), nose)));
+      hg::Mesh nose_path;
+      nose_path.add_path(path, 0.025f, hg::color::accent);
+      view.draw("nose path" + which, f.mesh(std::move(nose_path)), glm::dmat4(1.0),
+                hg::color::white);
+      view.label(nose, "p", hg::color::accent);
+      // A ghost after each finished step but the last, labelled with the product so far.
+      for (int k = 1; k <= 2 && k <= steps; ++k) {
+        const glm::dmat4 M_k = product(order, k);
+        view.ghost(spaced(order.substr(3 - k)) + which, hg::mesh::airplane(), M_k);
+        view.label(slide::transform_point(M_k, {0, 0.45, 0.6}), spaced(order.substr(3 - k)));
+      }
+      // POI slide: M = the three matrices multiplied in this order, e.g. T R S
+      const glm::dmat4 M = product(order, steps);
+      view.draw("airplane" + which, hg::mesh::airplane(), M, hg::color::white);
+      if (steps >= 3) view.label(slide::transform_point(M, {0, 0.45, 0.6}), spaced(order));
+    }
+
+    f.value("T", hg::json::rows(T));
+    f.value("R", hg::json::rows(R));
+    f.value("S", hg::json::rows(S));
+    for (const std::string& order : orders)
+      f.matrix(order, spaced(order) + " =", product(order, steps));
+    f.value("steps", steps);
+    f.note("t = " + hg::format_point(t) + ",  φ = " + hg::format_degrees(glm::radians(phi), 0) +
+           "  (R" + axis + ")");
+    f.note("s = " + hg::format_point(s));
+    // The slide's claim, T R ≠ R T, and erratum 2: about one axis, rotations commute.
+    const double TR_RT = slide::max_abs_diff(T * R, R * T);
+    const glm::dmat4 R_30 = R_of(glm::radians(30.0));
+    const double R_R30 = slide::max_abs_diff(R * R_30, R_30 * R);
+    f.value("TR_RT_max_diff", TR_RT);
+    f.value("same_axis_max_diff", R_R30);
+    f.note("max |T R − R T| = " + hg::format_entry(TR_RT), hg::color::accent);
+    f.note("R" + axis + "(φ) R" + axis + "(30°) = R" + axis + "(30°) R" + axis + "(φ):");
+    f.note({"same axis: they commute (erratum 2)", "azonos tengely: felcserélhetők (2. hiba)"});
+    f.note(hg::Text{"max |difference| = ", "max |eltérés| = "} + hg::format_entry(R_R30),
+           hg::color::muted);
+  });
+}
