@@ -4,6 +4,7 @@ set(HOMOGEN_LESSONS
   01_translation
   04_shear
   05_composition
+  06_rigid_normals
   07_projection
   08_gimbal_lock
   12_slerp

@@ -36,6 +36,7 @@ TEST_CASE("labels: no two pieces of text overlap, and no label enters the captio
       {"04_shear", {"--t", "0.5", "--lang", "hu"}},
       {"05_composition", {"--lang", "hu", "--frames", "4"}},
       {"05_composition", {"--order", "SRT,RST", "--t", "0,0,0.5", "--phi", "-40"}},
+      {"06_rigid_normals", {"--lang", "hu", "--s", "-2,0.5,1", "--frames", "3"}},
       {"07_projection", {}},
       {"07_projection", {"--fovy", "150"}},
       {"07_projection", {"--mode", "stereo", "--lang", "hu"}},
