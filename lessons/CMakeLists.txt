@@ -6,6 +6,8 @@ set(HOMOGEN_LESSONS
   02_rotation
   03_scaling
   04_shear
+  05_composition
+  06_rigid_normals
   07_projection
   08_gimbal_lock
   12_slerp
