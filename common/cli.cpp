@@ -252,6 +252,11 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
       [&common](std::string_view) { common.help = true; }, true);
   const Binding& help = *bindings_.back();
   add(
+      "--about", "",
+      "print one line: the lesson, its slide section and what it shows; then exit",
+      [&common](std::string_view) { common.about = true; }, true);
+  const Binding& about = *bindings_.back();
+  add(
       "--diagnose", "",
       "print which GL backend works here and why the others fail (--diagnose=json: as "
       "JSON), then exit: 0 if one works, 5 if none; nothing is rendered or written",
@@ -295,6 +300,10 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   if (help.given) {  // before any value is checked: --help always answers
     help.assign("");
     ap.print_help();
+    return common;
+  }
+  if (about.given) {  // like --help
+    about.assign("");
     return common;
   }
   if (diagnose.given) {  // before any value is checked: none would be used

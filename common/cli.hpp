@@ -50,6 +50,7 @@ struct CommonOptions {
   bool plain = false;       // only the lesson's objects, no grid/axes/captions
   std::string lang = "en";  // caption language: en or hu
   bool help = false;        // --help was given: usage is printed, nothing rendered
+  bool about = false;       // --about: the lesson's one line is printed, nothing rendered
   std::optional<DiagnoseFormat> diagnose;  // --diagnose[=json]: probe GL, render nothing
 };
 

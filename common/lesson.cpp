@@ -105,6 +105,11 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
   try {
     const CommonOptions options = parse(argc, argv);
     if (options.help) return 0;
+    if (options.about) {
+      std::cout << info_.id << "  " << info_.title.in("hu") << " (" << info_.title.in("en")
+                << "): " << info_.summary << "\n";
+      return 0;
+    }
     if (options.diagnose) return diagnose(info_.id, *options.diagnose);  // renders nothing
     for (const auto& rule : checks_) rule();
 

@@ -40,6 +40,14 @@ endforeach()
 
 get_property(renders GLOBAL PROPERTY HOMOGEN_RENDERS)
 get_property(animations GLOBAL PROPERTY HOMOGEN_ANIMATIONS)
+# `cmake --build build/default --target list`: every lesson's one line, in the slides' order.
+set(about_commands "")
+foreach(lesson IN LISTS HOMOGEN_LESSONS)
+  list(APPEND about_commands COMMAND ${lesson} --about)
+endforeach()
+add_custom_target(list ${about_commands} DEPENDS ${HOMOGEN_LESSONS} USES_TERMINAL
+  COMMENT "The lessons, in the slides' order")
+
 add_custom_target(render DEPENDS ${renders} COMMENT "Every lesson rendered into out/")
 add_custom_target(render-animations DEPENDS ${animations}
   COMMENT "Every lesson's animation rendered into out/")

@@ -42,7 +42,7 @@ TEST_CASE("contract: --help lists every common option and exits 0") {
     const Run r = run({lesson(name), "--help"});
     CHECK(r.exit_code == 0);
     for (const char* option : {"--out", "--size", "--samples", "--backend", "--device",
-                               "--frames", "--fps", "--json", "--plain", "--lang"})
+                               "--frames", "--fps", "--json", "--plain", "--lang", "--about"})
       CHECK_MESSAGE(r.out.find(option) != std::string::npos,
                     name << " --help lacks " << option);
   }
@@ -114,6 +114,16 @@ TEST_CASE("common contract: bad common options exit 2 with one line and touch no
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"--size", "10x10"}, {"--lang", "en\nhu"}, {"--json", "--plain"}})
     check_rejected(first_lesson(), args, 2);
+}
+
+TEST_CASE("common contract: --about prints the lesson's one line, exits 0, writes nothing") {
+  TempDir dir;
+  const Run r = run({lesson(first_lesson()), "--about", "--size", "10x10"}, dir.path.string());
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  CHECK(r.out.rfind(first_lesson() + "  ", 0) == 0);
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+  CHECK(std::filesystem::is_empty(dir.path));
 }
 
 TEST_CASE("common contract: --samples above GL_MAX_SAMPLES exits 2, never clamped") {
