@@ -5,6 +5,7 @@ set(HOMOGEN_LESSONS
   04_shear
   07_projection
   08_gimbal_lock
+  09_decomposition
   10_axis_angle
   12_slerp
   14_skinning

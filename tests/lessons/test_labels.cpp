@@ -40,6 +40,8 @@ TEST_CASE("labels: no two pieces of text overlap, and no label enters the captio
       {"07_projection", {"--frustum", "-0.3,0.9,-0.4,0.5"}},
       {"08_gimbal_lock", {"--frames", "12"}},
       {"08_gimbal_lock", {"--p", "0", "--lang", "hu"}},
+      {"09_decomposition", {"--shear", "yx", "--lang", "hu"}},
+      {"09_decomposition", {"--s", "1.2,-0.8,1", "--frames", "3"}},
       {"10_axis_angle", {"--lang", "hu"}},
       {"10_axis_angle", {"--axis", "0,0,1", "--phi", "-90", "--frames", "3"}},
       {"12_slerp", {}},

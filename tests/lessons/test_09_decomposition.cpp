@@ -1,0 +1,135 @@
+// 09_decomposition: the JSON's M is T(t) R(r, φ) S(s) H_ij(h) as composed by GLM; T, R, S,
+// H are what the slide's method recovers (the last column, Gram–Schmidt, the rest's
+// diagonal), they multiply back to M, and a reflection shows as det < 0.
+#include "../support/lesson.hpp"
+#include "slides.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>  // glm::translate, rotate, scale: the reference
+
+#include <cmath>
+
+using namespace hg::test;
+
+namespace {
+
+glm::dmat4 matrix(const hg::json::Value& values, const char* name) {
+  return hg::json::to_mat4(values.at(name));
+}
+
+// The model matrix of the object called `name` in a frame.
+glm::dmat4 model_of(const hg::json::Value& frame, const std::string& name) {
+  for (const hg::json::Value& object : frame.at("objects"))
+    if (object.at("name").get<std::string>() == name)
+      return hg::json::to_mat4(object.at("model"));
+  FAIL("no object " << name);
+  return {};
+}
+
+// M = T(t) R(r, φ) S(s), composed by GLM (φ in degrees).
+glm::dmat4 composed(glm::dvec3 t, glm::dvec3 r, double phi, glm::dvec3 s) {
+  const glm::dmat4 I(1.0);
+  return glm::translate(I, t) * glm::rotate(I, glm::radians(phi), r) * glm::scale(I, s);
+}
+
+// R is a rotation: Rᵀ R = I and det R = 1 (the slide's properties).
+void check_rotation(const glm::dmat4& R) {
+  CHECK(slide::test::close(glm::transpose(R) * R, glm::dmat4(1.0), 1e-12));
+  CHECK(std::abs(slide::det4(R) - 1) < 1e-12);
+}
+
+}  // namespace
+
+TEST_CASE("09_decomposition: without shear, T, R, S come back as composed") {
+  TempDir dir;
+  const hg::json::Value doc = lesson_json("09_decomposition", dir, {"--frames", "3"});
+  // The defaults: --t 1.4,0.3,-0.8 --axis 0.3,1,0.2 --phi 40 --s 1.4,0.7,1.
+  const glm::dvec3 t(1.4, 0.3, -0.8), r(0.3, 1, 0.2), s(1.4, 0.7, 1.0);
+  const glm::dmat4 R_expected = glm::rotate(glm::dmat4(1.0), glm::radians(40.0), r);
+  const hg::json::Value& values = doc.at("frames").at(2).at("values");
+  CHECK(slide::test::close(matrix(values, "M"), composed(t, r, 40, s), 1e-15));
+  CHECK(slide::test::close(matrix(values, "T"), slide::T(t), 0.0));  // the last column
+  CHECK(slide::test::close(matrix(values, "R"), R_expected, 1e-12));
+  CHECK(slide::test::close(matrix(values, "S"), slide::S(s), 1e-12));
+  CHECK(slide::test::close(matrix(values, "H"), glm::dmat4(1.0), 1e-12));
+  // det M̄ = det R · s_x s_y s_z = 0.98; no reflection; the column lengths are s.
+  CHECK(values.at("det").get<double>() == doctest::Approx(1.4 * 0.7 * 1.0).epsilon(1e-12));
+  CHECK_FALSE(values.at("reflection").get<bool>());
+  CHECK(values.at("same_factors").get<bool>());
+  CHECK(slide::test::close(matrix(values, "M_rebuilt"), matrix(values, "M"), 1e-12));
+  // The middle frame grows each step's factor halfway from I: view 2 shows R at φ/2
+  // (slerp from the identity) after S, view 3 T(t/2) after R S.
+  const hg::json::Value& middle = doc.at("frames").at(1);
+  const glm::dmat4 R_half = glm::rotate(glm::dmat4(1.0), glm::radians(20.0), r);
+  CHECK(slide::test::close(model_of(middle, "box (2)"), R_half * slide::S(s), 1e-12));
+  CHECK(slide::test::close(model_of(middle, "box (3)"),
+                           slide::T(0.5 * t) * R_expected * slide::S(s), 1e-12));
+  CHECK(slide::test::close(model_of(middle, "box (0)"), composed(t, r, 40, s), 1e-12));
+}
+
+TEST_CASE("09_decomposition: a reflection shows as det < 0, and the mirror goes to S") {
+  TempDir dir;
+  const hg::json::Value values =
+      lesson_json("09_decomposition", dir, {"--s", "1.2,-0.8,1", "--phi", "-65"})
+          .at("frames")
+          .at(0)
+          .at("values");
+  // det M̄ = det R · (1.2 · −0.8 · 1) = −0.96 (erratum 1: one negative factor, a mirror).
+  CHECK(values.at("det").get<double>() == doctest::Approx(-0.96).epsilon(1e-12));
+  CHECK(values.at("reflection").get<bool>());
+  // R stays a rotation (−Q of Gram–Schmidt), so S = −(the column lengths): three negatives.
+  const glm::dmat4 R = matrix(values, "R");
+  check_rotation(R);
+  const hg::json::Value& lengths = values.at("column_lengths");
+  CHECK(slide::test::close(matrix(values, "S"),
+                           slide::S(-lengths.at(0).get<double>(), -lengths.at(1).get<double>(),
+                                    -lengths.at(2).get<double>()),
+                           1e-12));
+  CHECK(slide::test::close(slide::S(1.2, 0.8, 1),
+                           slide::S(lengths.at(0).get<double>(), lengths.at(1).get<double>(),
+                                    lengths.at(2).get<double>()),
+                           1e-12));
+  CHECK_FALSE(values.at("same_factors").get<bool>());  // R differs from the composed one
+  CHECK(slide::test::close(matrix(values, "M_rebuilt"), matrix(values, "M"), 1e-12));
+}
+
+TEST_CASE("09_decomposition: an upper-triangular shear H_xz comes back exactly") {
+  TempDir dir;
+  const hg::json::Value values =
+      lesson_json("09_decomposition", dir, {"--shear", "xz", "--h", "0.5"})
+          .at("frames")
+          .at(0)
+          .at("values");
+  const glm::dvec3 t(1.4, 0.3, -0.8), r(0.3, 1, 0.2), s(1.4, 0.7, 1.0);
+  CHECK(
+      slide::test::close(matrix(values, "M"), composed(t, r, 40, s) * slide::H_xz(0.5), 1e-15));
+  CHECK(slide::test::close(matrix(values, "H"), slide::H_xz(0.5), 1e-12));
+  CHECK(slide::test::close(matrix(values, "S"), slide::S(s), 1e-12));
+  CHECK(slide::test::close(matrix(values, "R"),
+                           glm::rotate(glm::dmat4(1.0), glm::radians(40.0), r), 1e-12));
+  CHECK(values.at("same_factors").get<bool>());
+  CHECK(slide::test::close(matrix(values, "M_rebuilt"), matrix(values, "M"), 1e-12));
+}
+
+TEST_CASE("09_decomposition: a lower shear H_yx gives other factors, the same M") {
+  TempDir dir;
+  const hg::json::Value values =
+      lesson_json("09_decomposition", dir, {"--shear", "yx", "--h", "0.7"})
+          .at("frames")
+          .at(0)
+          .at("values");
+  const glm::dmat4 H = matrix(values, "H");
+  check_rotation(matrix(values, "R"));
+  // H is upper triangular with ones on the diagonal: a product of H_xy, H_xz, H_yz.
+  for (int i = 0; i < 3; ++i) {
+    CHECK(slide::at(H, i, i) == doctest::Approx(1.0).epsilon(1e-12));
+    for (int j = 0; j < i; ++j) CHECK(std::abs(slide::at(H, i, j)) < 1e-12);
+  }
+  CHECK(std::abs(slide::at(H, 0, 1)) > 0.1);  // the shear moved above the diagonal
+  CHECK_FALSE(values.at("same_factors").get<bool>());
+  CHECK(slide::test::close(matrix(values, "M_rebuilt"), matrix(values, "M"), 1e-12));
+}
+
+TEST_CASE("09_decomposition: a zero scale factor or a bad shear name exits 2") {
+  check_rejected("09_decomposition", {"--s", "1,0,1"}, 2);
+  check_rejected("09_decomposition", {"--shear", "xx"}, 2);
+}
