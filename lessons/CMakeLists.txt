@@ -10,6 +10,8 @@ set(HOMOGEN_LESSONS
   06_rigid_normals
   07_projection
   08_gimbal_lock
+  09_decomposition
+  10_axis_angle
   12_slerp
   14_skinning
   CACHE INTERNAL "homogen lessons")
