@@ -5,6 +5,7 @@ set(HOMOGEN_LESSONS
   04_shear
   07_projection
   08_gimbal_lock
+  11_quaternion
   12_slerp
   14_skinning
   CACHE INTERNAL "homogen lessons")

@@ -83,6 +83,7 @@ homogen_golden(04_shear.negative 04_shear --shear yx --s -1.2)
 homogen_golden(07_projection.stereo 07_projection --mode stereo)
 homogen_golden(07_projection.asymmetric 07_projection --frustum -0.3,0.9,-0.4,0.5)
 homogen_golden(08_gimbal_lock.no_lock 08_gimbal_lock --p 0)
+homogen_golden(11_quaternion.full_turn 11_quaternion --phi 360)
 homogen_golden(12_slerp.squad 12_slerp
   --keys 0,1,0,120/0.07,0.9,-0.42,162/-0.06,-0.94,-0.34,161/0.05,-0.99,0.09,120 --t 0.4)
 homogen_golden(12_slerp.euler 12_slerp --naive euler --t 0.3)

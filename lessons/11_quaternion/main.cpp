@@ -1,0 +1,165 @@
+// 11 Kvaterniók (Quaternions)
+//
+// Slide: q = (q_v, q_w) = i q_x + j q_y + k q_z + q_w, an egységkvaternió (n(q) = 1)
+//   q = (sin φ u_q, cos φ) turns p̂ = (p, 0) by 2φ about u_q:  p′ = q p̂ q⁻¹,
+//   q⁻¹ = q*/n(q)² = q* = (−q_v, q_w) for a unit q, and
+//          | 1 − s(q_y² + q_z²)  s(q_x q_y − q_w q_z)  s(q_x q_z + q_w q_y)  0 |
+//   M^q =  | s(q_x q_y + q_w q_z)  1 − s(q_x² + q_z²)  s(q_y q_z − q_w q_x)  0 |,  s = 2/n(q)²
+//          | s(q_x q_z − q_w q_y)  s(q_y q_z + q_w q_x)  1 − s(q_x² + q_y²)  0 |
+//          | 0                     0                     0                   1 |
+//   The slide's φ is HALF the rotation angle. Here --phi is the whole angle φ, as in the
+//   other lessons and glm::angleAxis: q = (sin(φ/2) u, cos(φ/2)) turns by φ; the panel
+//   gives the slide's half angle φ/2 too.
+// The picture, two views. Left, q p̂ q⁻¹ on one vector: the axis u (dark), p (grey), p′
+// (orange), and the orange arc p's tip runs along on its circle about u (grey). Right,
+// M^q on a whole object: the airplane in object space (grey ghost) and turned by M^q
+// (coloured), with p and M^q p = p′ again. The animation turns φ from 0 to --phi; at
+// φ = 360° the quaternion is −1 = (0, 0, 0, −1) and M^q = I: q and −q turn alike.
+// Errata: 12 (the slide says q and q⁻¹ give the same rotation: it is q and −q; q⁻¹ turns
+// back, shown as q⁻¹ p′ q = p), 13 (s = 2/n(q)², not 2/n(q)) and 15 (entry (1,1) of the
+// unit form is 1 − 2(q_x² + q_z²), not 1 − s(...)): M^q is slide::to_matrix_unit, which
+// applies both, and equals slide::to_matrix (any length) for this unit q.
+// Left out on purpose: products of two rotations (c = r q, shown by lesson 12's keys),
+// matrix → quaternion (slides.hpp has both methods), exp, log and powers.
+#include "error.hpp"   // hg::UsageError: a zero axis names its option
+#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "slides.hpp"  // slide::Quat, quat_from_axis_angle, inverse, to_matrix_unit
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+using slide::Quat;
+
+constexpr double airplane = 1.0;  // the airplane's scale: about as long as p
+
+// p turned by the angle a about the unit axis u (Rodrigues): for the arc and the circle.
+glm::dvec3 turned(glm::dvec3 p, glm::dvec3 u, double a) {
+  const glm::dvec3 along = glm::dot(p, u) * u, across = p - along;
+  return along + std::cos(a) * across + std::sin(a) * glm::cross(u, across);
+}
+
+hg::json::Value quat_json(const Quat& q) {  // [x, y, z, w]
+  return hg::json::Value::array({q.v.x, q.v.y, q.v.z, q.w});
+}
+std::string quat_text(const Quat& q) {  // [x, y, z, w], as in the JSON
+  return "[" + hg::format_entry(q.v.x) + ", " + hg::format_entry(q.v.y) + ", " +
+         hg::format_entry(q.v.z) + ", " + hg::format_entry(q.w) + "]";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  glm::dvec3 axis{0.25, 1.0, 0.35};  // rotation axis u (normalised by the lesson)
+  double phi = 120;                  // rotation angle φ, degrees: the slide's 2φ
+  glm::dvec3 p{1.2, -0.2, 1.0};      // the vector p that q turns
+
+  hg::Lesson lesson({.id = "11_quaternion",
+                     .title = {"Quaternions", "Kvaterniók"},
+                     .formula = {"p′ = q p q⁻¹,   q = (sin(φ/2) u, cos(φ/2)),   n(q) = 1"},
+                     .summary = "a vector turned by a unit quaternion, q p q^-1, beside the "
+                                "matrix M^q turning an airplane"});
+  lesson.option("--axis", "X,Y,Z", "rotation axis u (non-zero; normalised)", axis, {-10, 10});
+  lesson.option("--phi", "DEG", "rotation angle φ; q = (sin(φ/2) u, cos(φ/2))", phi,
+                {-720, 720});
+  lesson.option("--p", "X,Y,Z", "the vector p turned by q p q^-1", p, {-3, 3});
+  lesson.check([&] {
+    if (glm::length(axis) < 1e-9) throw hg::UsageError("--axis: 0,0,0 has no direction");
+  });
+
+  return lesson.run(argc, argv, [&](hg::Frame& f) {
+    const glm::dvec3 u = glm::normalize(axis);
+    const double phi_now = f.progress * glm::radians(phi);  // the animation turns φ from 0
+    // POI slide: q = (sin(φ/2) u, cos(φ/2)), the slide's (sin φ u_q, cos φ) with half of φ
+    const Quat q = slide::quat_from_axis_angle(u, phi_now);
+    const Quat q_inv = slide::inverse(q);                // slide: q⁻¹ = q*/n(q)² = q*
+    const Quat p_hat{p, 0.0};                            // slide: p̂ = (p, 0)
+    const glm::dvec3 p_rotated = (q * p_hat * q_inv).v;  // POI slide: p′ = q p̂ q⁻¹
+    const glm::dvec3 p_minus_q = (-q * p_hat * slide::inverse(-q)).v;  // −q: the same
+    const glm::dvec3 p_back = (q_inv * Quat{p_rotated, 0.0} * q).v;    // q⁻¹ undoes it
+    const slide::mat4 M_q = slide::to_matrix_unit(q);  // POI slide: M^q (errata 13, 15)
+    const glm::dvec3 M_q_p = slide::transform_direction(M_q, p);
+
+    // What both views keep in view in every frame: the axis through the origin, p's whole
+    // circle about it, and the airplane however it is turned.
+    const double reach = std::max(glm::length(p), 1.2) + 0.35;
+    std::vector<glm::dvec3> circle, seen = {-reach * u, reach * u};
+    for (int k = 0; k < 96; ++k) {
+      circle.push_back(turned(p, u, glm::two_pi<double>() * ((k + 1) / 2) / 48));
+      seen.push_back(circle.back());
+    }
+    for (const glm::dvec3& c : hg::corners(glm::dvec3(-0.9), glm::dvec3(0.9)))
+      seen.push_back(c);
+    const hg::Fit from{.from = {4.6, 3.8, 7.6}, .fill = 0.9};
+    const glm::dvec3 centre = glm::dot(p, u) * u;         // the centre of p's circle
+    const bool on_axis = glm::length(p - centre) < 1e-6;  // p ∥ u: p does not move
+
+    hg::Mesh line;  // the axis through the origin, thinner than the vectors, its head at +u
+    line.add_path({glm::vec3(-reach * u), glm::vec3((reach - 0.3) * u)}, 0.015f,
+                  hg::color::text);
+    const hg::Mesh& axis_line = f.mesh(std::move(line));
+    auto draw_axis = [&](hg::View& view) {
+      view.draw("axis u", axis_line, glm::dmat4(1.0), hg::color::white);
+      view.arrow("u", (reach - 0.4) * u, reach * u, hg::color::text);
+      view.label(reach * u + glm::dvec3(0, 0.12, 0), "u");
+    };
+    auto [left, right] = f.columns<2>();
+    left.heading({"q p q⁻¹ turns one vector", "q p q⁻¹ egy vektort forgat"});
+    left.fit(seen, from);
+    draw_axis(left);
+    if (!left.plain() && !on_axis)
+      left.lines({circle.begin(), circle.end()}, glm::vec4(hg::color::grid, 1));
+    if (!on_axis && std::abs(phi_now) > 1e-9) {
+      std::vector<glm::vec3> arc;  // p's tip from 0 to φ: 2° steps
+      const int steps = std::max(2, int(std::ceil(std::abs(phi_now) / glm::radians(2.0))));
+      for (int k = 0; k <= steps; ++k)
+        arc.push_back(glm::vec3(turned(p, u, phi_now * k / steps)));
+      hg::Mesh path;
+      path.add_path(arc, 0.02f, hg::color::accent);
+      left.draw("arc of p", f.mesh(std::move(path)), glm::dmat4(1.0), hg::color::white);
+      const glm::dvec3 middle = turned(p, u, phi_now / 2);
+      left.label(centre + 0.7 * (middle - centre), "φ = " + hg::format_degrees(phi_now, 0),
+                 hg::color::accent);
+    }
+    left.arrow("p", {0, 0, 0}, p, hg::color::ghost);
+    left.arrow("p′", {0, 0, 0}, p_rotated, hg::color::accent);
+    left.label(p * 1.06, "p = q⁻¹ p′ q", hg::color::muted);
+    left.label(p_rotated * 1.06, "p′ = q p q⁻¹", hg::color::accent);
+
+    right.heading({"M^q turns every point", "M^q minden pontot forgat"});
+    right.fit(seen, from);
+    draw_axis(right);
+    const slide::mat4 scale = slide::S(airplane, airplane, airplane);
+    right.ghost("airplane (object space)", hg::mesh::airplane(), scale);
+    right.draw("airplane", hg::mesh::airplane(), M_q * scale, hg::color::white);
+    right.arrow("M^q p", {0, 0, 0}, M_q_p, hg::color::accent);
+    right.label(M_q_p * 1.06, "M^q p = p′", hg::color::accent);
+
+    f.value("phi", glm::degrees(phi_now));
+    f.value("u", hg::json::vec(u));
+    f.value("q", quat_json(q));
+    f.value("q_inv", quat_json(q_inv));
+    f.value("p", hg::json::vec(p));
+    f.value("p_rotated", hg::json::vec(p_rotated));
+    f.value("p_rotated_minus_q", hg::json::vec(p_minus_q));
+    f.value("p_back", hg::json::vec(p_back));
+    f.value("M_q_p", hg::json::vec(M_q_p));
+    f.note("u = " + hg::format_point(u));
+    f.note("φ = " + hg::format_degrees(phi_now, 1));
+    f.note(hg::Text{"slide's half angle φ/2 = ", "a fólia félszöge: φ/2 = "} +
+           hg::format_degrees(phi_now / 2, 1));
+    f.note("q = " + quat_text(q) + ",  n(q) = " + hg::format_entry(slide::n(q)));
+    f.note("q⁻¹ = q* = " + quat_text(q_inv));
+    f.note("−q = " + quat_text(-q));
+    f.note("p = " + hg::format_point(p), hg::color::muted);
+    f.note("p′ = q p q⁻¹ = " + hg::format_point(p_rotated), hg::color::accent);
+    f.note(hg::Text{"(−q) p (−q)⁻¹ = p′: the same rotation",
+                    "(−q) p (−q)⁻¹ = p′: ugyanaz a forgatás"});
+    f.note(hg::Text{"q⁻¹ p′ q = p: q⁻¹ turns back (erratum 12)",
+                    "q⁻¹ p′ q = p: q⁻¹ visszaforgat (erratum 12)"});
+    f.matrix("M_q", "M^q =", M_q);
+    f.note("M^q p = " + hg::format_point(M_q_p), hg::color::accent);
+    f.note(hg::Text{"s = 2/n(q)² = 2 (errata 13, 15)", "s = 2/n(q)² = 2 (errata 13, 15)"});
+  });
+}
