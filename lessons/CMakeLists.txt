@@ -7,6 +7,7 @@ set(HOMOGEN_LESSONS
   08_gimbal_lock
   11_quaternion
   12_slerp
+  13_rotate_to
   14_skinning
   CACHE INTERNAL "homogen lessons")
 

@@ -87,6 +87,8 @@ homogen_golden(11_quaternion.full_turn 11_quaternion --phi 360)
 homogen_golden(12_slerp.squad 12_slerp
   --keys 0,1,0,120/0.07,0.9,-0.42,162/-0.06,-0.94,-0.34,161/0.05,-0.99,0.09,120 --t 0.4)
 homogen_golden(12_slerp.euler 12_slerp --naive euler --t 0.3)
+homogen_golden(13_rotate_to.near_opposite 13_rotate_to --s 1,0,0 --t -1,3e-7,0)
+homogen_golden(13_rotate_to.opposite 13_rotate_to --s 0,1,0 --t 0,-2,0)
 homogen_golden(14_skinning.candy_wrapper 14_skinning --bend 0 --twist 180)
 
 # The check itself fails on a wrong or missing golden, and leaves its evidence.

@@ -45,6 +45,8 @@ TEST_CASE("labels: no two pieces of text overlap, and no label enters the captio
        {"--axis", "-1,2,-3", "--phi", "-250", "--p", "0.5,-2,1", "--lang", "hu"}},
       {"12_slerp", {}},
       {"12_slerp", {"--keys", "0,1,0,0/1,0,0,90/0,0,1,120/0,1,0,200"}},
+      {"13_rotate_to", {"--frames", "3", "--lang", "hu"}},
+      {"13_rotate_to", {"--s", "0,1,0", "--t", "0,-2,0"}},
       {"14_skinning", {"--lang", "hu"}},
       {"14_skinning", {"--bend", "150", "--twist", "180", "--frames", "3"}},
   };

@@ -1,0 +1,187 @@
+// 13 Egy vektor forgatása egy másikba (Rotating one vector onto another)
+//
+// Slide: s and t normalised; u = (s × t)/‖s × t‖ the unit rotation axis, e = s·t = cos 2φ
+//   and ‖s × t‖ = sin 2φ, 2φ the angle between s and t (erratum 18: printed e = a·t);
+//     q = (q_v, q_w) = ( (s × t)/√(2(1 + e)),  √(2(1 + e))/2 )
+//   and the same rotation as a matrix (erratum 18: printed "from s to r"):
+//              | e + h v_x²        h v_x v_y − v_z   h v_x v_z + v_y   0 |
+//     R(s, t) = | h v_x v_y + v_z   e + h v_y²        h v_y v_z − v_x   0 |,  v = s × t,
+//              | h v_x v_z − v_y   h v_y v_z + v_x   e + h v_z²        0 |   h = 1/(1 + e)
+//              | 0                 0                 0                 1 |
+// The picture: the unit sphere (grey outline), s (grey), t (blue) and the orange arc
+// from s to t on their great circle, fanned in to the centre, and the axis u (dark),
+// perpendicular to both. The animation runs t along the arc from s to --t (t = q^k s q^−k),
+// so e falls from 1 and the panel counts. --s and --t are normalised first (the panel
+// says so).
+// Numerics, as slides.hpp does them (slide::rotation_between, slide::R_between):
+//   - e → −1 (s, t nearly opposite): 1 + e taken from e = s·t keeps few digits (1 + e is
+//     about δ²/2 for an angle π − δ), so the printed q is no longer a unit quaternion. The
+//     lesson computes √(2(1 + e)) as ‖s + t‖ instead, which stays exact, and shows the
+//     printed formula's error beside it on the panel.
+//   - s = −t exactly (‖s + t‖ < 1e-8): s × t = 0 and q is 0/0. The slide: any axis
+//     perpendicular to s will do. The fallback is u = s̄/‖s̄‖ of the stable basis of
+//     "Forgatás tetszőleges tengely körül" (slide::orthonormal_basis(s).s, lesson 10):
+//     q = (u, 0), a half turn, and R = 2uuᵀ − I.
+// Left out on purpose: which of the many rotations taking s to t this one is (the one
+// about s × t, the shortest arc); an up vector kept fixed (a camera's look-at).
+#include "error.hpp"   // hg::UsageError: a zero vector names its option
+#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "slides.hpp"  // slide::rotation_between, R_between, to_matrix_unit, pow_q
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using slide::Quat;
+
+// A circle of radius r about the origin, perpendicular to n, as line pairs.
+std::vector<glm::vec3> circle(glm::dvec3 n, double r) {
+  const slide::Basis b = slide::orthonormal_basis(n);
+  std::vector<glm::vec3> points;
+  for (int k = 0; k < 192; ++k) {
+    const double a = glm::pi<double>() * ((k + 1) / 2) / 48;  // k = 2e, 2e + 1: e → e + 1
+    points.push_back(glm::vec3(r * (std::cos(a) * b.s + std::sin(a) * b.t)));
+  }
+  return points;
+}
+
+hg::json::Value quat_json(const Quat& q) {  // [x, y, z, w]
+  return hg::json::Value::array({q.v.x, q.v.y, q.v.z, q.w});
+}
+std::string quat_text(const Quat& q) {  // [x, y, z, w], as in the JSON
+  return "[" + hg::format_entry(q.v.x) + ", " + hg::format_entry(q.v.y) + ", " +
+         hg::format_entry(q.v.z) + ", " + hg::format_entry(q.w) + "]";
+}
+std::string small(double x, int digits = 1) {  // an error or a tiny number: "3.1e-04"
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*e", digits, x);
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  glm::dvec3 s_given{1.0, 0.1, 0.5};    // direction s (normalised by the lesson)
+  glm::dvec3 t_given{-0.3, 1.0, 0.15};  // direction t that s is turned onto
+
+  hg::Lesson lesson(
+      {.id = "13_rotate_to",
+       .title = {"Rotating one vector onto another", "Egy vektor forgatása egy másikba"},
+       .formula = {"q = ((s × t)/√(2(1+e)), √(2(1+e))/2),   e = s·t = cos 2φ"},
+       .summary = "the quaternion q and matrix R(s, t) that turn direction s "
+                  "onto direction t, near-opposite and opposite included"});
+  lesson.option("--s", "X,Y,Z", "direction s (non-zero; normalised)", s_given, {-10, 10});
+  lesson.option("--t", "X,Y,Z", "direction t (non-zero; normalised)", t_given, {-10, 10});
+  lesson.check([&] {
+    if (glm::length(s_given) < 1e-9) throw hg::UsageError("--s: 0,0,0 has no direction");
+    if (glm::length(t_given) < 1e-9) throw hg::UsageError("--t: 0,0,0 has no direction");
+  });
+
+  return lesson.run(argc, argv, [&](hg::Frame& f) {
+    const glm::dvec3 s = glm::normalize(s_given), t_end = glm::normalize(t_given);
+    // The animation runs t along the arc: t = q^k s (q^k)* for k = 0 → 1; the last frame
+    // (and a still) is --t itself.
+    const Quat q_end = slide::rotation_between(s, t_end);
+    const glm::dvec3 t =
+        f.progress < 1 ? slide::rotate(slide::pow_q(q_end, f.progress), s) : t_end;
+    const glm::dvec3 v = glm::cross(s, t);         // slide: v = s × t
+    const double e = glm::dot(s, t);               // POI slide: e = s·t = cos 2φ (erratum 18)
+    const Quat q = slide::rotation_between(s, t);  // POI slide: q = (v/√(2(1+e)), √(2(1+e))/2)
+    const slide::mat4 R = slide::R_between(s, t);     // POI slide: R(s, t)
+    const bool opposite = glm::length(s + t) < 1e-8;  // slides.hpp's test: the fallback axis
+    // u: the unit axis q turns about, (s × t)/‖s × t‖; for s = ±t, where s × t = 0, the
+    // fallback axis of rotation_between.
+    const glm::dvec3 u =
+        glm::length(q.v) > 0 ? glm::normalize(q.v) : slide::orthonormal_basis(s).s;
+    const double two_phi = slide::rotation_angle(q);  // 2φ, the angle between s and t
+    const double error = glm::length(slide::transform_direction(R, s) - t);  // |R s − t|
+    // The formula as printed, 1 + e taken from e: exact far from e = −1, not near it, and
+    // 0/0 where 1 + e rounds to 0 or below.
+    const bool printed = 1 + e > 0;
+    const double root = std::sqrt(printed ? 2 * (1 + e) : 1.0);
+    const Quat q_printed{v / root, root / 2};
+    const double error_printed =
+        glm::length((q_printed * Quat{s, 0} * slide::conj(q_printed)).v - t);
+
+    // The sphere seen from the lessons' usual direction, kept whole in every frame.
+    const glm::dvec3 from{4.6, 3.35, 7.6};
+    std::vector<glm::dvec3> seen;
+    for (const glm::vec3& point : circle(from, 1.3)) seen.push_back(point);
+    f.fit(seen, {.from = from, .fill = 0.9});
+    if (!f.plain()) {
+      f.lines(circle(from, 1.0), glm::vec4(hg::color::grid, 1));  // the sphere's outline
+      f.lines(circle(u, 1.0), glm::vec4(hg::color::grid, 1));     // the great circle of s, t
+    }
+    if (two_phi > 1e-9) {
+      std::vector<glm::vec3> arc, fan;  // s turned about u by 0 → 2φ, 1° steps
+      const int steps = std::max(2, int(std::ceil(glm::degrees(two_phi))));
+      for (int k = 0; k <= steps; ++k) {
+        arc.push_back(
+            glm::vec3(slide::rotate(slide::quat_from_axis_angle(u, two_phi * k / steps), s)));
+        if (k % 6 == 0) fan.insert(fan.end(), {glm::vec3(0), arc.back()});
+      }
+      hg::Mesh path;
+      path.add_path(arc, 0.018f, hg::color::accent);
+      f.draw("arc from s to t", f.mesh(std::move(path)), glm::dmat4(1.0), hg::color::white);
+      if (!f.plain())
+        f.lines(fan, glm::vec4(glm::mix(hg::color::accent, hg::color::background, 0.5f), 1));
+      const glm::dvec3 middle = slide::rotate(slide::quat_from_axis_angle(u, two_phi / 2), s);
+      // Inside the arc, half a label's width to the left: a label runs right from its point.
+      const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), from));
+      f.label(0.5 * middle - 0.3 * right, "2φ = " + hg::format_degrees(two_phi, 0),
+              hg::color::accent);
+    }
+    f.arrow("s", {0, 0, 0}, s, hg::color::ghost);
+    f.arrow("t", {0, 0, 0}, t, hg::color::object);
+    f.arrow("axis u", {0, 0, 0}, 0.8 * u, hg::color::text);
+    f.label(1.08 * s, "s", hg::color::muted);
+    f.label(1.08 * t + glm::dvec3(0, 0.1, 0), "t = R(s, t) s", hg::color::object);
+    f.label(1.02 * u, hg::Text{"u", "u"} +
+                          (opposite ? hg::Text{" (fallback)", " (tetszőleges)"} : hg::Text()));
+
+    f.value("s", hg::json::vec(s));
+    f.value("t", hg::json::vec(t));
+    f.value("e", e);
+    f.value("v", hg::json::vec(v));
+    f.value("u", hg::json::vec(u));
+    f.value("angle", glm::degrees(two_phi));
+    f.value("q", quat_json(q));
+    f.value("opposite", opposite);
+    f.value("error", error);
+    f.value("q_printed", printed ? quat_json(q_printed) : hg::json::Value());
+    f.value("error_printed", printed ? hg::json::Value(error_printed) : hg::json::Value());
+
+    f.note({"s, t normalised:", "s és t normalizálva:"});
+    f.note("s = " + hg::format_point(s), hg::color::muted);
+    f.note("t = " + hg::format_point(t), hg::color::object);
+    f.note("e = s·t = cos 2φ = " + hg::format_entry(e) +
+           ",  2φ = " + hg::format_degrees(two_phi, 1));
+    f.note((opposite ? "u = " : "u = (s × t)/‖s × t‖ = ") + hg::format_point(u));
+    f.note("q = " + quat_text(q));
+    f.matrix("R", "R(s, t) =", R);
+    f.note("|M^q − R(s, t)| = " + small(slide::max_abs_diff(slide::to_matrix_unit(q), R)) +
+           ",  |R s − t| = " + small(error));
+    const glm::vec3 warn = e < -0.999 ? hg::color::accent : hg::color::muted;
+    if (opposite) {
+      f.note({"s = −t: s × t = 0 and q = 0/0;", "ellentétes s és t: s × t = 0, q = 0/0;"},
+             hg::color::accent);
+      f.note({"any axis perpendicular to s will do:", "bármely s-re merőleges tengely jó:"},
+             hg::color::accent);
+      f.note({"u = s̄/‖s̄‖ of the axis–angle basis", "u = s̄/‖s̄‖, a tetszőleges tengely"},
+             hg::color::accent);
+      f.note({"(lesson 10), a half turn", "körüli forgatás bázisából (10.)"},
+             hg::color::accent);
+    } else {
+      f.note(hg::Text{"here 1 + e = ‖s + t‖²/2 = ", "itt 1 + e = ‖s + t‖²/2 = "} +
+             small(glm::dot(s + t, s + t) / 2, 2));
+      f.note(hg::Text{"as printed, 1 + e = 1 + s·t = ", "a fólia szerint 1 + e = 1 + s·t = "} +
+                 small(1 + e, 2) + (printed ? "" : ": 0/0"),
+             warn);
+      if (printed)
+        f.note("  n(q) − 1 = " + small(slide::n(q_printed) - 1) +
+                   ",  |q s q* − t| = " + small(error_printed),
+               warn);
+    }
+  });
+}
