@@ -12,7 +12,9 @@ set(HOMOGEN_LESSONS
   08_gimbal_lock
   09_decomposition
   10_axis_angle
+  11_quaternion
   12_slerp
+  13_rotate_to
   14_skinning
   CACHE INTERNAL "homogen lessons")
 
