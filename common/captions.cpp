@@ -163,6 +163,18 @@ std::string format_vector(const glm::dvec4& v) {
          format_entry(v.w) + ")";
 }
 
+std::string format_quat(const slide::Quat& q) {
+  return "[" + format_entry(q.v.x) + ", " + format_entry(q.v.y) + ", " + format_entry(q.v.z) +
+         ", " + format_entry(q.w) + "]";
+}
+
+std::string format_small(double x, int digits) {
+  if (x == 0) return "0";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*e", digits, x);
+  return text;
+}
+
 std::string format_degrees(double radians, int decimals) {
   const double scale = std::pow(10.0, decimals);
   const double steps = std::round(glm::degrees(radians) * scale);

@@ -2,6 +2,8 @@
 // formula, the matrix panel and labels at projected points, where the Layout puts them.
 #pragma once
 
+#include "slides.hpp"
+
 #include <OpenImageIO/imagebuf.h>
 #include <glm/glm.hpp>
 
@@ -61,6 +63,10 @@ std::string format_entry(double value);
 std::string format_point(const glm::dvec3& p);
 // A homogeneous vector, w included: "(0.00, 1.00, 0.00, 0.00)".
 std::string format_vector(const glm::dvec4& v);
+// A quaternion as the JSON writes it, vector part first: "[0.20, 0.80, 0.28, 0.50]".
+std::string format_quat(const slide::Quat& q);
+// A rounding error or another tiny number: "4e-16" (digits = 0), "3.1e-04"; exactly 0 is "0".
+std::string format_small(double x, int digits = 1);
 // An angle in radians as the notes print it, in degrees: "40.0°" with one decimal, "25°"
 // with none; halves round away from zero, and there is no "-0.0°".
 std::string format_degrees(double radians, int decimals);

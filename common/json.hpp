@@ -3,6 +3,8 @@
 // a layout that keeps a matrix on 4 lines, and errors as std::runtime_error.
 #pragma once
 
+#include "slides.hpp"
+
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
@@ -23,6 +25,7 @@ struct ParseError : std::runtime_error {
 
 // Matrices as the slides write them: a list of 4 rows, m_ij = row i, column j.
 Value rows(const glm::dmat4& m);
+Value quat(const slide::Quat& q);  // [x, y, z, w], the vector part first
 Value vec(const glm::dvec3& v);
 Value vec(const glm::dvec4& v);
 glm::dmat4 to_mat4(const Value& rows);  // the inverse of rows(), for readers

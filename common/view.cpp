@@ -162,4 +162,27 @@ void View::heading(const Text& text, glm::vec3 colour) {
                              true});
 }
 
+std::vector<glm::vec3> cube_edges(const glm::dmat4& to) {
+  const auto corner = [](int c) {  // corner bits: x, y, z
+    return glm::dvec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+  };
+  std::vector<glm::vec3> points;
+  for (int a = 0; a < 8; ++a)
+    for (int bit : {1, 2, 4})
+      if (!(a & bit))
+        for (int c : {a, a | bit})
+          points.push_back(glm::vec3(slide::transform_point(to, corner(c))));
+  return points;
+}
+
+std::vector<glm::vec3> circle_edges(glm::dvec3 n, double r) {
+  const slide::Basis b = slide::orthonormal_basis(n);
+  std::vector<glm::vec3> points;
+  for (int k = 0; k < 192; ++k) {
+    const double a = glm::pi<double>() * ((k + 1) / 2) / 48;  // k = 2e, 2e + 1: e → e + 1
+    points.push_back(glm::vec3(r * (std::cos(a) * b.s + std::sin(a) * b.t)));
+  }
+  return points;
+}
+
 }  // namespace hg

@@ -148,4 +148,11 @@ class View {
   bool on_top_ = false;
 };
 
+// The 12 edges of the cube [−1,1]³ mapped by `to` (and divided by w), as the point pairs
+// View::lines draws: with to = V⁻¹ P⁻¹, the view volume of a camera in world space.
+std::vector<glm::vec3> cube_edges(const glm::dmat4& to);
+// A circle of radius r about the origin, perpendicular to n, as View::lines point pairs
+// (96 segments): a sphere's outline seen from n, a great circle with normal n.
+std::vector<glm::vec3> circle_edges(glm::dvec3 n, double r);
+
 }  // namespace hg

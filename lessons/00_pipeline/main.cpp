@@ -49,20 +49,6 @@ const hg::Mesh& camera_body() {
   return body;
 }
 
-// The 12 edges of the cube [−1,1]³ (corner bits: x, y, z) through `to`, divided by w.
-std::vector<glm::vec3> cube_edges(const glm::dmat4& to) {
-  auto corner = [](int c) {
-    return glm::dvec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
-  };
-  std::vector<glm::vec3> points;
-  for (int a = 0; a < 8; ++a)
-    for (int bit : {1, 2, 4})
-      if (!(a & bit))
-        for (int c : {a, a | bit})
-          points.push_back(glm::vec3(slide::transform_point(to, corner(c))));
-  return points;
-}
-
 // A mesh with every vertex moved by `map` (faces stay flat: `map` is projective).
 template <class Map>
 hg::Mesh mapped(const hg::Mesh& mesh, Map map) {
@@ -158,7 +144,7 @@ int main(int argc, char** argv) {
     hg::View& world = views[1];  // world space
     world.heading({"world space: M p", "világtér: M p"});
     std::vector<glm::dvec3> seen = {e + 0.2, e - 0.2, {-0.3, 0, -0.3}, {0.3, 1, 0.3}};
-    for (glm::vec3 c : cube_edges(to_world)) seen.push_back(c);
+    for (glm::vec3 c : hg::cube_edges(to_world)) seen.push_back(c);
     world.fit(seen, {.from = {0.4, 1.0, 0.9}, .fovy_degrees = 30});
     world.ground(3);
     world.axes(0.9);
@@ -168,14 +154,14 @@ int main(int argc, char** argv) {
       world.arrow("", glm::dvec3(o_world), glm::dvec3(o_world + 0.95 * M[i]), colours[i]);
     world.draw("camera (world space)", camera_body(), slide::rigid_inverse(V),
                hg::color::ghost);
-    world.lines(cube_edges(to_world), volume);
+    world.lines(hg::cube_edges(to_world), volume);
     world.draw("p (world space)", hg::mesh::sphere(), marker(p_world, 0.06), hg::color::accent);
     world.label(e + glm::dvec3(0, 0.22, 0), {"camera", "kamera"});
     world.label(glm::dvec3(p_world) + glm::dvec3(0, 0.14, 0), "M p", hg::color::accent);
 
     hg::View& eye = views[2];  // eye space
     eye.heading({"eye space: V M p", "kameratér: V M p"});
-    const std::vector<glm::vec3> eye_volume = cube_edges(to_eye);
+    const std::vector<glm::vec3> eye_volume = hg::cube_edges(to_eye);
     eye.fit({eye_volume.begin(), eye_volume.end()},
             {.from = {1.6, 0.8, -0.4}, .fovy_degrees = 30});
     eye.axes(0.5);
@@ -225,7 +211,7 @@ int main(int argc, char** argv) {
     ndc.fit(hg::corners(glm::dvec3(-1.25), glm::dvec3(1.25)),
             {.from = {0.8, 0.7, 1.6}, .fovy_degrees = 30});
     frame_axes(ndc, 1.35, "z");
-    ndc.lines(cube_edges(glm::dmat4(1.0)), volume);
+    ndc.lines(hg::cube_edges(glm::dmat4(1.0)), volume);
     ndc.draw("cube (NDC)", f.mesh(mapped(cube, to_ndc)), glm::dmat4(1.0));
     const glm::dvec3 ndc_at = shown_ndc(p_ndc);
     ndc.draw("p (NDC)", hg::mesh::sphere(), marker(ndc_at, 0.08), hg::color::accent);

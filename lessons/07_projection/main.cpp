@@ -54,20 +54,6 @@ const Props& props() {
   return built;
 }
 
-// The 12 edges of the cube [−1,1]³ (corner bits: x, y, z) mapped by `to_world` = V⁻¹P⁻¹.
-std::vector<glm::vec3> volume_edges(const glm::dmat4& to_world) {
-  auto corner = [](int c) {
-    return glm::dvec3(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
-  };
-  std::vector<glm::vec3> points;
-  for (int a = 0; a < 8; ++a)
-    for (int bit : {1, 2, 4})
-      if (!(a & bit))
-        for (int c : {a, a | bit})
-          points.push_back(glm::vec3(slide::transform_point(to_world, corner(c))));
-  return points;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -178,7 +164,7 @@ int main(int argc, char** argv) {
     std::vector<hg::View> through = bottom.columns(int(volumes.size()));
     std::vector<glm::dvec3> framing;
     for (const Volume& v : volumes) {
-      for (glm::vec3 e : volume_edges(slide::rigid_inverse(v.V) * slide::inverse(v.P)))
+      for (glm::vec3 e : hg::cube_edges(slide::rigid_inverse(v.V) * slide::inverse(v.P)))
         framing.push_back(e);
       framing.insert(framing.end(), {eye + 1.2, eye - 1.2});
     }
@@ -213,7 +199,7 @@ int main(int argc, char** argv) {
       for (double z : {-1.0, 1.0})  // the near and far planes: the cube's faces z = ∓1
         out.ghost((z < 0 ? "near plane: " : "far plane: ") + v.name + out_name,
                   hg::mesh::cube(), to_world * slide::T(0, 0, z) * slide::S(2, 2, 1e-3));
-      out.lines(volume_edges(to_world), glm::vec4(v.colour, 1));
+      out.lines(hg::cube_edges(to_world), glm::vec4(v.colour, 1));
       if (stereo && first) {  // the screen both eyes share, at distance D
         const double h = convergence * std::tan(phi / 2), a = aspect * h;
         std::vector<glm::vec3> screen;

@@ -183,10 +183,8 @@ int main(int argc, char** argv) {
                (reflection ? hg::Text{" < 0: a reflection", " < 0: tükrözés"} : hg::Text()),
            reflection ? hg::color::x : hg::color::text);
     const double rebuilt = slide::max_abs_diff(M_rebuilt, M);
-    char difference[64];
-    std::snprintf(difference, sizeof difference, "%.0e", rebuilt);
     f.note("max |" + product(order, int(order.size())) +
-           " − M| = " + std::string(rebuilt == 0 ? "0" : difference));
+           " − M| = " + hg::format_small(rebuilt, 0));
     if (!same)
       f.note({"≠ the composed R, S, H; same M", "≠ az összefűzött R, S, H; ugyanaz az M"},
              hg::color::x);

@@ -135,9 +135,7 @@ int main(int argc, char** argv) {
     f.note("s = s̄/‖s̄‖ = " + hg::format_point(s), hg::color::muted);
     f.note("t = r × s = " + hg::format_point(t), hg::color::muted);
     const double d = slide::max_abs_diff(X, R);  // rounding only: ~1e-16
-    char difference[64];
-    std::snprintf(difference, sizeof difference,
-                  d == 0 ? "max |X − R| = 0" : "max |X − R| = %.0e", d);
-    f.note("α = φ = " + hg::format_degrees(alpha, 0) + ",   " + difference);
+    f.note("α = φ = " + hg::format_degrees(alpha, 0) +
+           ",   max |X − R| = " + hg::format_small(d, 0));
   });
 }

@@ -40,14 +40,6 @@ glm::dvec3 turned(glm::dvec3 p, glm::dvec3 u, double a) {
   return along + std::cos(a) * across + std::sin(a) * glm::cross(u, across);
 }
 
-hg::json::Value quat_json(const Quat& q) {  // [x, y, z, w]
-  return hg::json::Value::array({q.v.x, q.v.y, q.v.z, q.w});
-}
-std::string quat_text(const Quat& q) {  // [x, y, z, w], as in the JSON
-  return "[" + hg::format_entry(q.v.x) + ", " + hg::format_entry(q.v.y) + ", " +
-         hg::format_entry(q.v.z) + ", " + hg::format_entry(q.w) + "]";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,8 +130,8 @@ int main(int argc, char** argv) {
 
     f.value("phi", glm::degrees(phi_now));
     f.value("u", hg::json::vec(u));
-    f.value("q", quat_json(q));
-    f.value("q_inv", quat_json(q_inv));
+    f.value("q", hg::json::quat(q));
+    f.value("q_inv", hg::json::quat(q_inv));
     f.value("p", hg::json::vec(p));
     f.value("p_rotated", hg::json::vec(p_rotated));
     f.value("p_rotated_minus_q", hg::json::vec(p_minus_q));
@@ -149,9 +141,9 @@ int main(int argc, char** argv) {
     f.note("φ = " + hg::format_degrees(phi_now, 1));
     f.note(hg::Text{"slide's half angle φ/2 = ", "a fólia félszöge: φ/2 = "} +
            hg::format_degrees(phi_now / 2, 1));
-    f.note("q = " + quat_text(q) + ",  n(q) = " + hg::format_entry(slide::n(q)));
-    f.note("q⁻¹ = q* = " + quat_text(q_inv));
-    f.note("−q = " + quat_text(-q));
+    f.note("q = " + hg::format_quat(q) + ",  n(q) = " + hg::format_entry(slide::n(q)));
+    f.note("q⁻¹ = q* = " + hg::format_quat(q_inv));
+    f.note("−q = " + hg::format_quat(-q));
     f.note("p = " + hg::format_point(p), hg::color::muted);
     f.note("p′ = q p q⁻¹ = " + hg::format_point(p_rotated), hg::color::accent);
     f.note(hg::Text{"(−q) p (−q)⁻¹ = p′: the same rotation",

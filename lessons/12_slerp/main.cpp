@@ -53,17 +53,6 @@ std::vector<Quat> parse_keys(const std::string& text) {
   return keys;
 }
 
-// A circle of radius r about the origin, perpendicular to n, as line pairs.
-std::vector<glm::dvec3> circle(glm::dvec3 n, double r) {
-  const slide::Basis b = slide::orthonormal_basis(n);
-  std::vector<glm::dvec3> points;
-  for (int k = 0; k < 192; ++k) {
-    const double a = glm::pi<double>() * ((k + 1) / 2) / 48;  // k = 2e, 2e + 1: e → e + 1
-    points.push_back(r * (std::cos(a) * b.s + std::sin(a) * b.t));
-  }
-  return points;
-}
-
 // Where the label of a mark at p goes: `gap` further out from the sphere's centre as a
 // camera looking from direction `from` sees it, clear of the mark. A label starts at its
 // point: half a short label's width to the left centres it.
@@ -74,17 +63,10 @@ glm::dvec3 outside(glm::dvec3 p, glm::dvec3 from, double gap) {
   return p + gap * glm::normalize(out) - 0.1 * right;
 }
 
-hg::json::Value quat_json(const Quat& q) {
-  return hg::json::Value::array({q.v.x, q.v.y, q.v.z, q.w});
-}
 hg::json::Value quats_json(const std::vector<Quat>& qs) {
   hg::json::Value list = hg::json::Value::array();
-  for (const Quat& q : qs) list.push_back(quat_json(q));
+  for (const Quat& q : qs) list.push_back(hg::json::quat(q));
   return list;
-}
-std::string quat_text(const Quat& q) {  // [x, y, z, w], as in the JSON
-  return "[" + hg::format_entry(q.v.x) + ", " + hg::format_entry(q.v.y) + ", " +
-         hg::format_entry(q.v.z) + ", " + hg::format_entry(q.w) + "]";
 }
 std::string sub(size_t i) {  // ₀, ₁, ...
   const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
@@ -160,12 +142,12 @@ int main(int argc, char** argv) {
     const glm::dvec3 nose{0, 0, -R};            // the traced point, on the nose's axis
     const glm::dvec3 seen_from{6.0, 4.3, 8.0};  // the cameras' direction from the centre
     auto show = [&](hg::View& view, const std::string& which, auto model, bool controls) {
-      view.fit(circle(seen_from, R + 0.6),
+      const std::vector<glm::vec3> room = hg::circle_edges(seen_from, R + 0.6);
+      view.fit({room.begin(), room.end()},
                {.from = seen_from, .fovy_degrees = 28, .fill = 0.92});
-      for (glm::dvec3 normal : {seen_from, glm::dvec3(0, 1, 0)}) {  // outline and equator
-        const std::vector<glm::dvec3> c = circle(normal, R);
-        if (!view.plain()) view.lines({c.begin(), c.end()}, glm::vec4(hg::color::grid, 1));
-      }
+      for (glm::dvec3 normal : {seen_from, glm::dvec3(0, 1, 0)})  // outline and equator
+        if (!view.plain())
+          view.lines(hg::circle_edges(normal, R), glm::vec4(hg::color::grid, 1));
       std::vector<glm::vec3> points;  // 100 per segment: a tick every 0.1 of its t
       const int steps = 100 * int(n - 1);
       for (int k = 0; k <= steps; ++k)
@@ -214,9 +196,9 @@ int main(int argc, char** argv) {
         left, "", [&](double s) { return slide::to_matrix_unit(interpolated(s)); }, bool(keys));
     show(right, keys ? " (per segment)" : " (naive)", compared, false);
 
-    f.value("q0", quat_json(q[i]));  // the keys of this segment
-    f.value("q1", quat_json(q[i + 1]));
-    f.value("q", quat_json(q_t));
+    f.value("q0", hg::json::quat(q[i]));  // the keys of this segment
+    f.value("q1", hg::json::quat(q[i + 1]));
+    f.value("q", hg::json::quat(q_t));
     if (keys) {
       f.formula("squad = slerp(slerp(qᵢ, qᵢ₊₁, t), slerp(aᵢ, aᵢ₊₁, t), 2t(1−t))");
       f.value("keys", quats_json(q));
@@ -226,7 +208,7 @@ int main(int argc, char** argv) {
       f.value("M_naive", hg::json::rows(M_compared));  // the panel has no room for it
       f.note(hg::Text{"segment i = ", "szakasz: i = "} + std::to_string(i));
     }
-    for (size_t k : {i, i + 1}) f.note("q" + sub(k) + " = " + quat_text(q[k]));
+    for (size_t k : {i, i + 1}) f.note("q" + sub(k) + " = " + hg::format_quat(q[k]));
     if (!keys) {
       const double cos_phi = slide::dot(q[0], q[1]);
       f.value("cos_phi", cos_phi);
@@ -242,9 +224,10 @@ int main(int argc, char** argv) {
       f.note("aᵢ = qᵢ exp[−(log(qᵢ⁻¹qᵢ₋₁)");
       f.note("           + log(qᵢ⁻¹qᵢ₊₁))/4]");
       f.note({"ends: q₋₁ = q₀, qₙ = qₙ₋₁", "a végeken: q₋₁ = q₀, qₙ = qₙ₋₁"});
-      for (size_t k : {i, i + 1}) f.note("a" + sub(k) + " = " + quat_text(a[k]), hg::color::y);
+      for (size_t k : {i, i + 1})
+        f.note("a" + sub(k) + " = " + hg::format_quat(a[k]), hg::color::y);
     }
-    f.note((keys ? "squad = " : "slerp = ") + quat_text(q_t));
+    f.note((keys ? "squad = " : "slerp = ") + hg::format_quat(q_t));
     f.matrix("M_q", "M(q) =", M_q);
     if (!keys && naive == "matrix") {
       f.matrix("M_naive", "(1−t)·M₀ + t·M₁ =", M_compared);

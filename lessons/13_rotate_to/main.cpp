@@ -35,30 +35,6 @@ namespace {
 
 using slide::Quat;
 
-// A circle of radius r about the origin, perpendicular to n, as line pairs.
-std::vector<glm::vec3> circle(glm::dvec3 n, double r) {
-  const slide::Basis b = slide::orthonormal_basis(n);
-  std::vector<glm::vec3> points;
-  for (int k = 0; k < 192; ++k) {
-    const double a = glm::pi<double>() * ((k + 1) / 2) / 48;  // k = 2e, 2e + 1: e → e + 1
-    points.push_back(glm::vec3(r * (std::cos(a) * b.s + std::sin(a) * b.t)));
-  }
-  return points;
-}
-
-hg::json::Value quat_json(const Quat& q) {  // [x, y, z, w]
-  return hg::json::Value::array({q.v.x, q.v.y, q.v.z, q.w});
-}
-std::string quat_text(const Quat& q) {  // [x, y, z, w], as in the JSON
-  return "[" + hg::format_entry(q.v.x) + ", " + hg::format_entry(q.v.y) + ", " +
-         hg::format_entry(q.v.z) + ", " + hg::format_entry(q.w) + "]";
-}
-std::string small(double x, int digits = 1) {  // an error or a tiny number: "3.1e-04"
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*e", digits, x);
-  return text;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,11 +83,13 @@ int main(int argc, char** argv) {
     // The sphere seen from the lessons' usual direction, kept whole in every frame.
     const glm::dvec3 from{4.6, 3.35, 7.6};
     std::vector<glm::dvec3> seen;
-    for (const glm::vec3& point : circle(from, 1.3)) seen.push_back(point);
+    for (const glm::vec3& point : hg::circle_edges(from, 1.3)) seen.push_back(point);
     f.fit(seen, {.from = from, .fill = 0.9});
     if (!f.plain()) {
-      f.lines(circle(from, 1.0), glm::vec4(hg::color::grid, 1));  // the sphere's outline
-      f.lines(circle(u, 1.0), glm::vec4(hg::color::grid, 1));     // the great circle of s, t
+      f.lines(hg::circle_edges(from, 1.0),
+              glm::vec4(hg::color::grid, 1));  // the sphere's outline
+      f.lines(hg::circle_edges(u, 1.0),
+              glm::vec4(hg::color::grid, 1));  // the great circle of s, t
     }
     if (two_phi > 1e-9) {
       std::vector<glm::vec3> arc, fan;  // s turned about u by 0 → 2φ, 1° steps
@@ -146,10 +124,10 @@ int main(int argc, char** argv) {
     f.value("v", hg::json::vec(v));
     f.value("u", hg::json::vec(u));
     f.value("angle", glm::degrees(two_phi));
-    f.value("q", quat_json(q));
+    f.value("q", hg::json::quat(q));
     f.value("opposite", opposite);
     f.value("error", error);
-    f.value("q_printed", printed ? quat_json(q_printed) : hg::json::Value());
+    f.value("q_printed", printed ? hg::json::quat(q_printed) : hg::json::Value());
     f.value("error_printed", printed ? hg::json::Value(error_printed) : hg::json::Value());
 
     f.note({"s, t normalised:", "s és t normalizálva:"});
@@ -158,10 +136,11 @@ int main(int argc, char** argv) {
     f.note("e = s·t = cos 2φ = " + hg::format_entry(e) +
            ",  2φ = " + hg::format_degrees(two_phi, 1));
     f.note((opposite ? "u = " : "u = (s × t)/‖s × t‖ = ") + hg::format_point(u));
-    f.note("q = " + quat_text(q));
+    f.note("q = " + hg::format_quat(q));
     f.matrix("R", "R(s, t) =", R);
-    f.note("|M^q − R(s, t)| = " + small(slide::max_abs_diff(slide::to_matrix_unit(q), R)) +
-           ",  |R s − t| = " + small(error));
+    f.note("|M^q − R(s, t)| = " +
+           hg::format_small(slide::max_abs_diff(slide::to_matrix_unit(q), R)) +
+           ",  |R s − t| = " + hg::format_small(error));
     const glm::vec3 warn = e < -0.999 ? hg::color::accent : hg::color::muted;
     if (opposite) {
       f.note({"s = −t: s × t = 0 and q = 0/0;", "ellentétes s és t: s × t = 0, q = 0/0;"},
@@ -174,13 +153,13 @@ int main(int argc, char** argv) {
              hg::color::accent);
     } else {
       f.note(hg::Text{"here 1 + e = ‖s + t‖²/2 = ", "itt 1 + e = ‖s + t‖²/2 = "} +
-             small(glm::dot(s + t, s + t) / 2, 2));
+             hg::format_small(glm::dot(s + t, s + t) / 2, 2));
       f.note(hg::Text{"as printed, 1 + e = 1 + s·t = ", "a fólia szerint 1 + e = 1 + s·t = "} +
-                 small(1 + e, 2) + (printed ? "" : ": 0/0"),
+                 hg::format_small(1 + e, 2) + (printed ? "" : ": 0/0"),
              warn);
       if (printed)
-        f.note("  n(q) − 1 = " + small(slide::n(q_printed) - 1) +
-                   ",  |q s q* − t| = " + small(error_printed),
+        f.note("  n(q) − 1 = " + hg::format_small(slide::n(q_printed) - 1) +
+                   ",  |q s q* − t| = " + hg::format_small(error_printed),
                warn);
     }
   });
