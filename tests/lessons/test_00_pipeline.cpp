@@ -18,26 +18,13 @@ constexpr double deg = std::numbers::pi / 180;
 const glm::dvec3 eye{2.8, 1.6, 0.8}, centre{1.4, 0.45, -1.2}, t{1.4, 0.5, -1.2};
 constexpr double fovy = 40 * deg, aspect = 4.0 / 3.0, N = 0.6, F = 4.2;
 
-glm::dvec3 vec3(const hg::json::Value& v) {
-  return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
-}
 glm::dvec4 vec4(const hg::json::Value& v) { return {vec3(v), v.at(3).get<double>()}; }
-glm::dmat4 mat(const hg::json::Value& frame, const char* key) {
-  return hg::json::to_mat4(frame.at("values").at(key));
-}
-
-const hg::json::Value& object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame.at("objects"))
-    if (o.at("name").get<std::string>() == name) return o;
-  FAIL("no object " << name);
-  throw;  // not reached
-}
 
 // Every stage of one frame against the slides and GLM, for model angle phi (degrees).
 void check_pipeline(const hg::json::Value& frame, glm::dvec3 p, double phi) {
   const hg::json::Value& values = frame.at("values");
   CHECK(values.at("phi").get<double>() == doctest::Approx(phi).epsilon(1e-12));
-  const glm::dmat4 M = mat(frame, "M"), V = mat(frame, "V"), P = mat(frame, "P");
+  const glm::dmat4 M = value(frame, "M"), V = value(frame, "V"), P = value(frame, "P");
   // M = T(t) Ry(φ); as GLM builds it: translate, then rotate about y.
   CHECK(slide::test::close(M, slide::T(t) * slide::Ry(phi * deg), 1e-12));
   CHECK(slide::test::close(

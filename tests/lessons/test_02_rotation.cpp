@@ -10,20 +10,6 @@
 
 using namespace hg::test;
 
-namespace {
-
-const hg::json::Value* object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame.at("objects"))
-    if (o.at("name").get<std::string>() == name) return &o;
-  return nullptr;
-}
-
-glm::dmat4 value(const hg::json::Value& frame, const char* key) {
-  return hg::json::to_mat4(frame.at("values").at(key));
-}
-
-}  // namespace
-
 TEST_CASE("02_rotation: R is Rx(φ) at every frame; R⁻¹ = Rᵀ, det 1, trace 1 + 2 cos φ") {
   TempDir dir;
   const hg::json::Value doc =
@@ -74,13 +60,9 @@ TEST_CASE("02_rotation: X = T(p) Rz(φ) T(−p) keeps p fixed; the airplane is d
   // The airplane starts at p (T(p), scaled 1.25); the right view turns it with X, the left
   // one with R alone.
   const glm::dmat4 start = slide::T(p) * slide::S(1.25, 1.25, 1.25);
-  const hg::json::Value* turned = object(frame, "airplane");
-  const hg::json::Value* wrong = object(frame, "airplane (about the origin)");
-  REQUIRE(turned);
-  REQUIRE(wrong);
-  CHECK(slide::max_abs_diff(hg::json::to_mat4(turned->at("model")), X * start) < 1e-14);
-  CHECK(slide::max_abs_diff(hg::json::to_mat4(wrong->at("model")), slide::Rz(phi) * start) <
-        1e-14);
+  CHECK(slide::max_abs_diff(model_of(frame, "airplane"), X * start) < 1e-14);
+  CHECK(slide::max_abs_diff(model_of(frame, "airplane (about the origin)"),
+                            slide::Rz(phi) * start) < 1e-14);
 }
 
 TEST_CASE("02_rotation: X about a pivot on the x axis, --axis x, is T(p) Rx(φ) T(−p)") {

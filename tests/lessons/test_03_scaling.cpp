@@ -9,20 +9,6 @@
 
 using namespace hg::test;
 
-namespace {
-
-const hg::json::Value* object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame.at("objects"))
-    if (o.at("name").get<std::string>() == name) return &o;
-  return nullptr;
-}
-
-glm::dmat4 value(const hg::json::Value& frame, const char* key) {
-  return hg::json::to_mat4(frame.at("values").at(key));
-}
-
-}  // namespace
-
 TEST_CASE("03_scaling: S is S(s) at every frame, s from (1, 1, 1) to --s; det and mirror") {
   TempDir dir;
   const hg::json::Value doc =
@@ -38,9 +24,7 @@ TEST_CASE("03_scaling: S is S(s) at every frame, s from (1, 1, 1) to --s; det an
     const double det = frame.at("values").at("det").get<double>();
     CHECK(det == doctest::Approx(s[k].x * s[k].y * s[k].z).epsilon(1e-15));
     CHECK(frame.at("values").at("mirror").get<bool>() == (k == 2));  // one negative: mirror
-    const hg::json::Value* F = object(frame, "F");
-    REQUIRE(F);
-    CHECK(hg::json::to_mat4(F->at("model")) == S);  // the letter is drawn with S
+    CHECK(model_of(frame, "F") == S);  // the letter is drawn with S
   }
 }
 
@@ -88,9 +72,7 @@ TEST_CASE("03_scaling: --frame u: F is orthonormal with f^x = u/|u|, F S Fᵀ st
   CHECK(slide::max_abs_diff(slide::transform_direction(X, u), 2.0 * u) < 1e-14);
   CHECK(slide::max_abs_diff(slide::transform_direction(X, {1, -1, 0}), {1, -1, 0}) < 1e-14);
   CHECK(slide::max_abs_diff(slide::transform_direction(X, {0, 0, 1}), {0, 0, 1}) < 1e-14);
-  const hg::json::Value* F_drawn = object(frame, "F");
-  REQUIRE(F_drawn);
-  CHECK(slide::max_abs_diff(hg::json::to_mat4(F_drawn->at("model")), X) < 1e-15);
+  CHECK(slide::max_abs_diff(model_of(frame, "F"), X) < 1e-15);
 }
 
 TEST_CASE("03_scaling: a zero factor or a zero --frame exits 2 and touches no file") {

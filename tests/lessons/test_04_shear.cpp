@@ -7,20 +7,6 @@
 
 using namespace hg::test;
 
-namespace {
-
-const hg::json::Value* object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame.at("objects"))
-    if (o.at("name").get<std::string>() == name) return &o;
-  return nullptr;
-}
-
-glm::dvec3 vec3_of(const hg::json::Value& v) {
-  return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
-}
-
-}  // namespace
-
 TEST_CASE("04_shear: H in the JSON is H_ij(s) for --shear and --s") {
   const std::vector<std::pair<std::string, double>> cases = {
       {"xy", 0.8}, {"xz", -1.2}, {"yx", 3}, {"yz", 0.25}, {"zx", -3}, {"zy", 1.5}};
@@ -87,15 +73,11 @@ TEST_CASE("04_shear: the deck is drawn with H, its ghost with the identity") {
   TempDir dir;
   const hg::json::Value doc = lesson_json("04_shear", dir, {"--shear", "yx", "--s", "-1.2"});
   const hg::json::Value& frame = doc.at("frames").at(0);
-  const hg::json::Value* deck = object(frame, "deck");
-  const hg::json::Value* ghost = object(frame, "deck (object space)");
-  REQUIRE(deck);
-  REQUIRE(ghost);
-  CHECK(hg::json::to_mat4((*deck).at("model")) == slide::H_yx(-1.2));
-  CHECK(hg::json::to_mat4((*ghost).at("model")) == glm::dmat4(1.0));
+  const hg::json::Value& deck = object(frame, "deck");
+  CHECK(hg::json::to_mat4(deck.at("model")) == slide::H_yx(-1.2));
+  CHECK(model_of(frame, "deck (object space)") == glm::dmat4(1.0));
   // The deck is a unit cube whose first card lies on the fixed plane j = x = 0.
-  const glm::dvec3 lo = vec3_of((*deck).at("aabb").at(0)),
-                   hi = vec3_of((*deck).at("aabb").at(1));
+  const glm::dvec3 lo = vec3(deck.at("aabb").at(0)), hi = vec3(deck.at("aabb").at(1));
   CHECK(lo.x == 0);
   CHECK(hi.x == doctest::Approx(1).epsilon(1e-6));
   CHECK(glm::length(hi - lo - glm::dvec3(1)) < 1e-6);
@@ -113,11 +95,9 @@ TEST_CASE("04_shear: no axis runs through the deck, sheared or not (issue 9)") {
   for (const std::vector<std::string>& args : cases) {
     TempDir dir;
     const hg::json::Value frame = lesson_json("04_shear", dir, args).at("frames").at(0);
-    const hg::json::Value* deck = object(frame, "deck");
-    REQUIRE(deck);
-    const glm::dvec3 lo = vec3_of((*deck).at("aabb").at(0)),
-                     hi = vec3_of((*deck).at("aabb").at(1));
-    const glm::dmat4 H = hg::json::to_mat4((*deck).at("model"));
+    const hg::json::Value& deck = object(frame, "deck");
+    const glm::dvec3 lo = vec3(deck.at("aabb").at(0)), hi = vec3(deck.at("aabb").at(1));
+    const glm::dmat4 H = hg::json::to_mat4(deck.at("model"));
     // A world point p is in the sheared deck where H⁻¹ p is in its box (here with 0.02 to
     // spare). The lesson draws its axes 0.5 long; the check runs further, to 0.8.
     int inside = 0;
@@ -140,10 +120,8 @@ TEST_CASE("04_shear: no axis runs through the deck, sheared or not (issue 9)") {
 TEST_CASE("04_shear: the arrow is the top card's shift s along i") {
   TempDir dir;
   const hg::json::Value doc = lesson_json("04_shear", dir, {"--shear", "xy", "--s", "2"});
-  const hg::json::Value* arrow = object(doc.at("frames").at(0), "shift of the top card");
-  REQUIRE(arrow);
   // The arrow mesh runs along +y from 0 to 1, so the model's column 1 is the arrow vector.
-  const glm::dmat4 model = hg::json::to_mat4((*arrow).at("model"));
+  const glm::dmat4 model = model_of(doc.at("frames").at(0), "shift of the top card");
   CHECK(glm::length(glm::dvec3(model[1]) - glm::dvec3(2, 0, 0)) < 1e-12);
 }
 

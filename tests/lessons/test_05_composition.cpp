@@ -8,20 +8,6 @@
 
 using namespace hg::test;
 
-namespace {
-
-const hg::json::Value* object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame.at("objects"))
-    if (o.at("name").get<std::string>() == name) return &o;
-  return nullptr;
-}
-
-glm::dmat4 matrix(const hg::json::Value& values, const std::string& key) {
-  return hg::json::to_mat4(values.at(key));
-}
-
-}  // namespace
-
 TEST_CASE("05_composition: by default T R S beside R T S, products of the slide's T, R, S") {
   TempDir dir;
   const hg::json::Value doc = lesson_json("05_composition", dir, {});
@@ -30,34 +16,27 @@ TEST_CASE("05_composition: by default T R S beside R T S, products of the slide'
   // Defaults: t = (2.2, 0, 0), φ = 90° about y, s = (1.5, 1, 0.7).
   const glm::dvec3 t(2.2, 0, 0), s(1.5, 1, 0.7);
   const double phi = glm::radians(90.0);
-  CHECK(matrix(values, "T") == slide::T(t));
-  CHECK(matrix(values, "R") == slide::Ry(phi));
-  CHECK(matrix(values, "S") == slide::S(s));
+  CHECK(value(frame, "T") == slide::T(t));
+  CHECK(value(frame, "R") == slide::Ry(phi));
+  CHECK(value(frame, "S") == slide::S(s));
   // Expected from GLM, built independently of slides.hpp: translate · rotate · scale.
   const glm::dmat4 I(1.0);
   const glm::dmat4 T = glm::translate(I, t), R = glm::rotate(I, phi, {0, 1, 0}),
                    S = glm::scale(I, s);
-  CHECK(slide::max_abs_diff(matrix(values, "TRS"), T * R * S) < 1e-15);
-  CHECK(slide::max_abs_diff(matrix(values, "RTS"), R * T * S) < 1e-15);
+  CHECK(slide::max_abs_diff(value(frame, "TRS"), T * R * S) < 1e-15);
+  CHECK(slide::max_abs_diff(value(frame, "RTS"), R * T * S) < 1e-15);
   // T R S puts the centre at t; R T S swings it about y: Ry(90°) (2.2, 0, 0) = (0, 0, −2.2).
-  CHECK(slide::max_abs_diff(slide::translation_of(matrix(values, "TRS")), t) < 1e-15);
-  CHECK(slide::max_abs_diff(slide::translation_of(matrix(values, "RTS")), {0, 0, -2.2}) <
-        1e-15);
+  CHECK(slide::max_abs_diff(slide::translation_of(value(frame, "TRS")), t) < 1e-15);
+  CHECK(slide::max_abs_diff(slide::translation_of(value(frame, "RTS")), {0, 0, -2.2}) < 1e-15);
   CHECK(values.at("TR_RT_max_diff").get<double>() == doctest::Approx(2.2));  // |t − R t|
   // Erratum 2: Ry(φ) Ry(30°) = Ry(30°) Ry(φ) (exactly, up to rounding).
   CHECK(values.at("same_axis_max_diff").get<double>() < 1e-15);
   // The airplane is drawn with each order's M, its ghosts with the products so far.
   for (const std::string order : {"TRS", "RTS"}) {
-    const hg::json::Value* airplane = object(frame, "airplane (" + order + ")");
-    REQUIRE(airplane);
-    CHECK(hg::json::to_mat4(airplane->at("model")) == matrix(values, order));
+    CHECK(model_of(frame, "airplane (" + order + ")") == value(frame, order));
   }
-  const hg::json::Value* ghost_TS = object(frame, "T S (RTS)");
-  const hg::json::Value* ghost_RS = object(frame, "R S (TRS)");
-  REQUIRE(ghost_TS);
-  REQUIRE(ghost_RS);
-  CHECK(slide::max_abs_diff(hg::json::to_mat4(ghost_TS->at("model")), T * S) < 1e-15);
-  CHECK(slide::max_abs_diff(hg::json::to_mat4(ghost_RS->at("model")), R * S) < 1e-15);
+  CHECK(slide::max_abs_diff(model_of(frame, "T S (RTS)"), T * S) < 1e-15);
+  CHECK(slide::max_abs_diff(model_of(frame, "R S (TRS)"), R * S) < 1e-15);
 }
 
 TEST_CASE("05_composition: --order names the two products, --axis picks R") {
@@ -65,14 +44,15 @@ TEST_CASE("05_composition: --order names the two products, --axis picks R") {
   const hg::json::Value doc = lesson_json(
       "05_composition", dir,
       {"--order", "TRS,SRT", "--axis", "z", "--phi", "45", "--t", "0,0,1.5", "--s", "2,1,0.5"});
-  const hg::json::Value& values = doc.at("frames").at(0).at("values");
+  const hg::json::Value& frame = doc.at("frames").at(0);
+  const hg::json::Value& values = frame.at("values");
   const glm::dmat4 I(1.0);
   const glm::dmat4 T = glm::translate(I, {0, 0, 1.5}),
                    R = glm::rotate(I, glm::radians(45.0), {0, 0, 1}),
                    S = glm::scale(I, {2, 1, 0.5});
-  CHECK(slide::max_abs_diff(matrix(values, "R"), R) < 1e-15);
-  CHECK(slide::max_abs_diff(matrix(values, "TRS"), T * R * S) < 1e-15);
-  CHECK(slide::max_abs_diff(matrix(values, "SRT"), S * R * T) < 1e-15);
+  CHECK(slide::max_abs_diff(value(frame, "R"), R) < 1e-15);
+  CHECK(slide::max_abs_diff(value(frame, "TRS"), T * R * S) < 1e-15);
+  CHECK(slide::max_abs_diff(value(frame, "SRT"), S * R * T) < 1e-15);
   CHECK(!values.contains("RTS"));
   // t lies on R's axis, so R t = t and T R = R T: the slide's NM ≠ MN is "in general".
   CHECK(values.at("TR_RT_max_diff").get<double>() < 1e-15);
@@ -84,16 +64,16 @@ TEST_CASE("05_composition: the animation applies the factors one after another")
   const glm::dvec3 t(2.2, 0, 0), s(1.5, 1, 0.7);
   const double phi = glm::radians(90.0);
   // Frame k of N = 3 is 3k/2 steps along: 0, 1.5 (S done, the second factor half way), 3.
-  const hg::json::Value& first = doc.at("frames").at(0).at("values");
-  const hg::json::Value& middle = doc.at("frames").at(1).at("values");
-  const hg::json::Value& last = doc.at("frames").at(2).at("values");
-  CHECK(matrix(first, "TRS") == glm::dmat4(1.0));
-  CHECK(middle.at("steps").get<double>() == 1.5);
-  CHECK(slide::max_abs_diff(matrix(middle, "TRS"), slide::Ry(phi / 2) * slide::S(s)) < 1e-15);
-  CHECK(slide::max_abs_diff(matrix(middle, "RTS"), slide::T(t / 2.0) * slide::S(s)) < 1e-15);
-  CHECK(slide::max_abs_diff(matrix(last, "RTS"), slide::Ry(phi) * slide::T(t) * slide::S(s)) <
+  const hg::json::Value& first = doc.at("frames").at(0);
+  const hg::json::Value& middle = doc.at("frames").at(1);
+  const hg::json::Value& last = doc.at("frames").at(2);
+  CHECK(value(first, "TRS") == glm::dmat4(1.0));
+  CHECK(middle.at("values").at("steps").get<double>() == 1.5);
+  CHECK(slide::max_abs_diff(value(middle, "TRS"), slide::Ry(phi / 2) * slide::S(s)) < 1e-15);
+  CHECK(slide::max_abs_diff(value(middle, "RTS"), slide::T(t / 2.0) * slide::S(s)) < 1e-15);
+  CHECK(slide::max_abs_diff(value(last, "RTS"), slide::Ry(phi) * slide::T(t) * slide::S(s)) <
         1e-15);
-  CHECK(matrix(middle, "T") == slide::T(t));  // T, R, S are the whole factors in every frame
+  CHECK(value(middle, "T") == slide::T(t));  // T, R, S are the whole factors in every frame
 }
 
 TEST_CASE("05_composition: bad --order and --s exit 2 and touch no file") {

@@ -13,12 +13,6 @@ using namespace hg::test;
 
 namespace {
 
-const hg::json::Value* object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame.at("objects"))
-    if (o.at("name").get<std::string>() == name) return &o;
-  return nullptr;
-}
-
 glm::dmat3 mat3_of(const hg::json::Value& rows) {  // 3 rows, m_ij = rows[i][j]
   REQUIRE(rows.size() == 3);
   glm::dmat3 A;
@@ -30,9 +24,7 @@ glm::dmat3 mat3_of(const hg::json::Value& rows) {  // 3 rows, m_ij = rows[i][j]
 // The vector an arrow object stands for: the arrow mesh runs along +y from 0 to 1, so the
 // model's column 1 is the arrow's vector.
 glm::dvec3 arrow_vector(const hg::json::Value& frame, const std::string& name) {
-  const hg::json::Value* arrow = object(frame, name);
-  REQUIRE_MESSAGE(arrow, name);
-  return glm::dvec3(hg::json::to_mat4(arrow->at("model"))[1]);
+  return glm::dvec3(model_of(frame, name)[1]);
 }
 
 }  // namespace
@@ -74,7 +66,7 @@ TEST_CASE("06_rigid_normals: X⁻¹ = Rᵀ T(−t) is the inverse, N = (M̄⁻¹
     CHECK(std::abs(glm::dot(right, tangent)) < 1e-9);
     CHECK(std::abs(glm::dot(glm::normalize(wrong), glm::normalize(tangent))) > 0.2);
   }
-  CHECK(object(frame, "adj(M)T n 0") == nullptr);  // no mirror: no inward arrows
+  CHECK_FALSE(has_object(frame, "adj(M)T n 0"));  // no mirror: no inward arrows
 }
 
 TEST_CASE("06_rigid_normals: a mirror flips adj(M̄)ᵀ n inward; N keeps pointing out") {

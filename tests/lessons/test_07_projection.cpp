@@ -15,18 +15,6 @@ namespace {
 constexpr double deg = std::numbers::pi / 180;
 constexpr double aspect = 4.0 / 3.0;  // the lesson's camera screen for a symmetric frustum
 
-glm::dmat4 value(const hg::json::Value& frame, const char* key) {
-  return hg::json::to_mat4(frame.at("values").at(key));
-}
-
-// The object called `name` in a frame (REQUIRE that it is there).
-const hg::json::Value& object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame.at("objects"))
-    if (o.at("name").get<std::string>() == name) return o;
-  FAIL("no object " << name);
-  throw;  // not reached
-}
-
 }  // namespace
 
 TEST_CASE(
@@ -131,7 +119,7 @@ TEST_CASE("07_projection: the near and far planes drawn are P⁻¹ of the cube's
       hg::json::to_mat4(object(frame, "columns (perspective, camera)").at("view"));
   for (const auto& [plane, z] : {std::pair{"near", -1.0}, std::pair{"far", 1.0}}) {
     const std::string name = std::string(plane) + " plane: perspective (perspective, outside)";
-    const glm::dmat4 M = hg::json::to_mat4(object(frame, name).at("model"));
+    const glm::dmat4 M = model_of(frame, name);
     for (glm::dvec3 c : {glm::dvec3(-0.5, -0.5, 0), {0.5, -0.5, 0}, {0.5, 0.5, 0}})
       CHECK(slide::test::close(slide::transform_point(P_p * V * M, c), {2 * c.x, 2 * c.y, z},
                                1e-6));

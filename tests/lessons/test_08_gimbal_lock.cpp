@@ -22,19 +22,9 @@ std::vector<std::string> args(Angles a) {
   return {"--h", std::to_string(a.h), "--p", std::to_string(a.p), "--r", std::to_string(a.r)};
 }
 
-glm::dvec3 extracted(const hg::json::Value& values) {
-  const hg::json::Value& e = values.at("extracted");
-  return {e.at(0).get<double>(), e.at(1).get<double>(), e.at(2).get<double>()};
-}
+glm::dvec3 extracted(const hg::json::Value& values) { return vec3(values.at("extracted")); }
 
 bool gimbal_lock(const hg::json::Value& values) { return values.at("gimbal_lock").get<bool>(); }
-
-glm::dmat4 model_of(const hg::json::Value& frame, const std::string& object) {
-  for (const hg::json::Value& o : frame.at("objects"))
-    if (o.at("name").get<std::string>() == object) return hg::json::to_mat4(o.at("model"));
-  FAIL("no object " << object);
-  return glm::dmat4(0.0);
-}
 
 // The option sets of the lesson: default-like lock, both locks, near lock, no lock, large.
 const std::vector<Angles> cases = {{40, 90, 30},   {40, -90, 30},     {40, 89.99999, 30},

@@ -12,19 +12,6 @@ using namespace hg::test;
 
 namespace {
 
-glm::dmat4 matrix(const hg::json::Value& values, const char* name) {
-  return hg::json::to_mat4(values.at(name));
-}
-
-// The model matrix of the object called `name` in a frame.
-glm::dmat4 model_of(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& object : frame.at("objects"))
-    if (object.at("name").get<std::string>() == name)
-      return hg::json::to_mat4(object.at("model"));
-  FAIL("no object " << name);
-  return {};
-}
-
 // M = T(t) R(r, φ) S(s), composed by GLM (φ in degrees).
 glm::dmat4 composed(glm::dvec3 t, glm::dvec3 r, double phi, glm::dvec3 s) {
   const glm::dmat4 I(1.0);
@@ -45,17 +32,18 @@ TEST_CASE("09_decomposition: without shear, T, R, S come back as composed") {
   // The defaults: --t 1.4,0.3,-0.8 --axis 0.3,1,0.2 --phi 40 --s 1.4,0.7,1.
   const glm::dvec3 t(1.4, 0.3, -0.8), r(0.3, 1, 0.2), s(1.4, 0.7, 1.0);
   const glm::dmat4 R_expected = glm::rotate(glm::dmat4(1.0), glm::radians(40.0), r);
-  const hg::json::Value& values = doc.at("frames").at(2).at("values");
-  CHECK(slide::test::close(matrix(values, "M"), composed(t, r, 40, s), 1e-15));
-  CHECK(slide::test::close(matrix(values, "T"), slide::T(t), 0.0));  // the last column
-  CHECK(slide::test::close(matrix(values, "R"), R_expected, 1e-12));
-  CHECK(slide::test::close(matrix(values, "S"), slide::S(s), 1e-12));
-  CHECK(slide::test::close(matrix(values, "H"), glm::dmat4(1.0), 1e-12));
+  const hg::json::Value& frame = doc.at("frames").at(2);
+  const hg::json::Value& values = frame.at("values");
+  CHECK(slide::test::close(value(frame, "M"), composed(t, r, 40, s), 1e-15));
+  CHECK(slide::test::close(value(frame, "T"), slide::T(t), 0.0));  // the last column
+  CHECK(slide::test::close(value(frame, "R"), R_expected, 1e-12));
+  CHECK(slide::test::close(value(frame, "S"), slide::S(s), 1e-12));
+  CHECK(slide::test::close(value(frame, "H"), glm::dmat4(1.0), 1e-12));
   // det M̄ = det R · s_x s_y s_z = 0.98; no reflection; the column lengths are s.
   CHECK(values.at("det").get<double>() == doctest::Approx(1.4 * 0.7 * 1.0).epsilon(1e-12));
   CHECK_FALSE(values.at("reflection").get<bool>());
   CHECK(values.at("same_factors").get<bool>());
-  CHECK(slide::test::close(matrix(values, "M_rebuilt"), matrix(values, "M"), 1e-12));
+  CHECK(slide::test::close(value(frame, "M_rebuilt"), value(frame, "M"), 1e-12));
   // The middle frame grows each step's factor halfway from I: view 2 shows R at φ/2
   // (slerp from the identity) after S, view 3 T(t/2) after R S.
   const hg::json::Value& middle = doc.at("frames").at(1);
@@ -68,19 +56,19 @@ TEST_CASE("09_decomposition: without shear, T, R, S come back as composed") {
 
 TEST_CASE("09_decomposition: a reflection shows as det < 0, and the mirror goes to S") {
   TempDir dir;
-  const hg::json::Value values =
+  const hg::json::Value frame =
       lesson_json("09_decomposition", dir, {"--s", "1.2,-0.8,1", "--phi", "-65"})
           .at("frames")
-          .at(0)
-          .at("values");
+          .at(0);
+  const hg::json::Value& values = frame.at("values");
   // det M̄ = det R · (1.2 · −0.8 · 1) = −0.96 (erratum 1: one negative factor, a mirror).
   CHECK(values.at("det").get<double>() == doctest::Approx(-0.96).epsilon(1e-12));
   CHECK(values.at("reflection").get<bool>());
   // R stays a rotation (−Q of Gram–Schmidt), so S = −(the column lengths): three negatives.
-  const glm::dmat4 R = matrix(values, "R");
+  const glm::dmat4 R = value(frame, "R");
   check_rotation(R);
   const hg::json::Value& lengths = values.at("column_lengths");
-  CHECK(slide::test::close(matrix(values, "S"),
+  CHECK(slide::test::close(value(frame, "S"),
                            slide::S(-lengths.at(0).get<double>(), -lengths.at(1).get<double>(),
                                     -lengths.at(2).get<double>()),
                            1e-12));
@@ -89,36 +77,31 @@ TEST_CASE("09_decomposition: a reflection shows as det < 0, and the mirror goes 
                                     lengths.at(2).get<double>()),
                            1e-12));
   CHECK_FALSE(values.at("same_factors").get<bool>());  // R differs from the composed one
-  CHECK(slide::test::close(matrix(values, "M_rebuilt"), matrix(values, "M"), 1e-12));
+  CHECK(slide::test::close(value(frame, "M_rebuilt"), value(frame, "M"), 1e-12));
 }
 
 TEST_CASE("09_decomposition: an upper-triangular shear H_xz comes back exactly") {
   TempDir dir;
-  const hg::json::Value values =
-      lesson_json("09_decomposition", dir, {"--shear", "xz", "--h", "0.5"})
-          .at("frames")
-          .at(0)
-          .at("values");
+  const hg::json::Value frame =
+      lesson_json("09_decomposition", dir, {"--shear", "xz", "--h", "0.5"}).at("frames").at(0);
+  const hg::json::Value& values = frame.at("values");
   const glm::dvec3 t(1.4, 0.3, -0.8), r(0.3, 1, 0.2), s(1.4, 0.7, 1.0);
-  CHECK(
-      slide::test::close(matrix(values, "M"), composed(t, r, 40, s) * slide::H_xz(0.5), 1e-15));
-  CHECK(slide::test::close(matrix(values, "H"), slide::H_xz(0.5), 1e-12));
-  CHECK(slide::test::close(matrix(values, "S"), slide::S(s), 1e-12));
-  CHECK(slide::test::close(matrix(values, "R"),
+  CHECK(slide::test::close(value(frame, "M"), composed(t, r, 40, s) * slide::H_xz(0.5), 1e-15));
+  CHECK(slide::test::close(value(frame, "H"), slide::H_xz(0.5), 1e-12));
+  CHECK(slide::test::close(value(frame, "S"), slide::S(s), 1e-12));
+  CHECK(slide::test::close(value(frame, "R"),
                            glm::rotate(glm::dmat4(1.0), glm::radians(40.0), r), 1e-12));
   CHECK(values.at("same_factors").get<bool>());
-  CHECK(slide::test::close(matrix(values, "M_rebuilt"), matrix(values, "M"), 1e-12));
+  CHECK(slide::test::close(value(frame, "M_rebuilt"), value(frame, "M"), 1e-12));
 }
 
 TEST_CASE("09_decomposition: a lower shear H_yx gives other factors, the same M") {
   TempDir dir;
-  const hg::json::Value values =
-      lesson_json("09_decomposition", dir, {"--shear", "yx", "--h", "0.7"})
-          .at("frames")
-          .at(0)
-          .at("values");
-  const glm::dmat4 H = matrix(values, "H");
-  check_rotation(matrix(values, "R"));
+  const hg::json::Value frame =
+      lesson_json("09_decomposition", dir, {"--shear", "yx", "--h", "0.7"}).at("frames").at(0);
+  const hg::json::Value& values = frame.at("values");
+  const glm::dmat4 H = value(frame, "H");
+  check_rotation(value(frame, "R"));
   // H is upper triangular with ones on the diagonal: a product of H_xy, H_xz, H_yz.
   for (int i = 0; i < 3; ++i) {
     CHECK(slide::at(H, i, i) == doctest::Approx(1.0).epsilon(1e-12));
@@ -126,7 +109,7 @@ TEST_CASE("09_decomposition: a lower shear H_yx gives other factors, the same M"
   }
   CHECK(std::abs(slide::at(H, 0, 1)) > 0.1);  // the shear moved above the diagonal
   CHECK_FALSE(values.at("same_factors").get<bool>());
-  CHECK(slide::test::close(matrix(values, "M_rebuilt"), matrix(values, "M"), 1e-12));
+  CHECK(slide::test::close(value(frame, "M_rebuilt"), value(frame, "M"), 1e-12));
 }
 
 TEST_CASE("09_decomposition: a zero scale factor or a bad shear name exits 2") {

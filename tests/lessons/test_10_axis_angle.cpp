@@ -10,35 +10,12 @@
 
 using namespace hg::test;
 
-namespace {
-
-glm::dvec3 vec(const hg::json::Value& v) {
-  return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
-}
-
-glm::dmat4 matrix(const hg::json::Value& values, const char* name) {
-  return hg::json::to_mat4(values.at(name));
-}
-
-// The model matrix of the object called `name` in a frame.
-glm::dmat4 model_of(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& object : frame.at("objects"))
-    if (object.at("name").get<std::string>() == name)
-      return hg::json::to_mat4(object.at("model"));
-  FAIL("no object " << name);
-  return {};
-}
-
-}  // namespace
-
 TEST_CASE("10_axis_angle: r, s, t follow the slide's rule, normalised (erratum 11)") {
   TempDir dir;
-  const hg::json::Value values =
-      lesson_json("10_axis_angle", dir, {"--axis", "3,1,2", "--phi", "-75"})
-          .at("frames")
-          .at(0)
-          .at("values");
-  const glm::dvec3 r = vec(values.at("r")), s = vec(values.at("s")), t = vec(values.at("t"));
+  const hg::json::Value frame =
+      lesson_json("10_axis_angle", dir, {"--axis", "3,1,2", "--phi", "-75"}).at("frames").at(0);
+  const hg::json::Value& values = frame.at("values");
+  const glm::dvec3 r = vec3(values.at("r")), s = vec3(values.at("s")), t = vec3(values.at("t"));
   // Expected by hand: r = (3, 1, 2)/√14; |r_y| is the smallest, so s̄ = (−r_z, 0, r_x),
   // s = s̄/‖s̄‖; t = r × s.
   const glm::dvec3 r_expected = glm::dvec3(3, 1, 2) / std::sqrt(14.0);
@@ -49,17 +26,17 @@ TEST_CASE("10_axis_angle: r, s, t follow the slide's rule, normalised (erratum 1
   CHECK(std::abs(glm::length(s) - 1) < 1e-15);
   CHECK(std::abs(glm::dot(r, s)) < 1e-15);
   // M holds them as rows, so M r = x, M s = y, M t = z (the slide's sentence).
-  const glm::dmat4 M = matrix(values, "M");
+  const glm::dmat4 M = value(frame, "M");
   CHECK(slide::test::close(slide::transform_direction(M, r), {1, 0, 0}, 1e-15));
   CHECK(slide::test::close(slide::transform_direction(M, s), {0, 1, 0}, 1e-15));
   CHECK(slide::test::close(slide::transform_direction(M, t), {0, 0, 1}, 1e-15));
   // X = Mᵀ Rx(α) M and Goldman's R are glm::rotate(−75°, axis), which normalises the axis.
   const glm::dmat4 expected =
       glm::rotate(glm::dmat4(1.0), glm::radians(-75.0), {3.0, 1.0, 2.0});
-  CHECK(slide::test::close(matrix(values, "R"), expected, 1e-15));
-  CHECK(slide::test::close(matrix(values, "R_goldman"), expected, 1e-15));
-  CHECK(slide::test::close(matrix(values, "R_goldman"),
-                           slide::R_goldman(r, glm::radians(-75.0)), 1e-15));
+  CHECK(slide::test::close(value(frame, "R"), expected, 1e-15));
+  CHECK(slide::test::close(value(frame, "R_goldman"), expected, 1e-15));
+  CHECK(slide::test::close(value(frame, "R_goldman"), slide::R_goldman(r, glm::radians(-75.0)),
+                           1e-15));
 }
 
 TEST_CASE("10_axis_angle: the animation runs α from 0 to --phi; stages drawn with M, X") {
@@ -72,23 +49,21 @@ TEST_CASE("10_axis_angle: the animation runs α from 0 to --phi; stages drawn wi
     const double phi = 60.0 * double(k);  // frame k of N = 3 has 120° · k/(N−1)
     INFO("frame " << k);
     CHECK(values.at("phi").get<double>() == doctest::Approx(phi));
-    const glm::dmat4 X = matrix(values, "R");
+    const glm::dmat4 X = value(frame, "R");
     CHECK(slide::test::close(X, glm::rotate(glm::dmat4(1.0), glm::radians(phi), axis), 1e-15));
-    CHECK(slide::test::close(X, matrix(values, "R_goldman"), 1e-15));
+    CHECK(slide::test::close(X, value(frame, "R_goldman"), 1e-15));
     // The slide's identities of a rotation: tr = 1 + 2 cos φ, det = 1, the axis stays.
     CHECK(std::abs(slide::trace(slide::upper3x3(X)) - (1 + 2 * std::cos(glm::radians(phi)))) <
           1e-15);
     CHECK(std::abs(slide::det4(X) - 1) < 1e-15);
-    const glm::dvec3 r = vec(values.at("r"));
+    const glm::dvec3 r = vec3(values.at("r"));
     CHECK(slide::test::close(slide::transform_direction(X, r), r, 1e-15));
     // The airplane (scale 0.85) of stage 1 is drawn with M, of stage 3 with X.
     const glm::dmat4 scale = slide::S(0.85, 0.85, 0.85);
-    CHECK(
-        slide::test::close(model_of(frame, "airplane (1)"), matrix(values, "M") * scale, 0.0));
+    CHECK(slide::test::close(model_of(frame, "airplane (1)"), value(frame, "M") * scale, 0.0));
     CHECK(slide::test::close(model_of(frame, "airplane (3)"), X * scale, 1e-15));
     CHECK(slide::test::close(model_of(frame, "airplane (2)"),
-                             slide::Rx(glm::radians(phi)) * matrix(values, "M") * scale,
-                             1e-15));
+                             slide::Rx(glm::radians(phi)) * value(frame, "M") * scale, 1e-15));
   }
 }
 

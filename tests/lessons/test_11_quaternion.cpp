@@ -15,14 +15,6 @@ using slide::Quat;
 
 namespace {
 
-Quat quat(const hg::json::Value& v) {  // JSON [x, y, z, w]
-  return Quat{{v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()},
-              v.at(3).get<double>()};
-}
-glm::dvec3 vec(const hg::json::Value& v) {
-  return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
-}
-
 // Every identity of one frame, for the axis and the vector p given on the command line.
 void check_frame(const hg::json::Value& values, glm::dvec3 axis, double phi_degrees,
                  glm::dvec3 p) {
@@ -39,15 +31,15 @@ void check_frame(const hg::json::Value& values, glm::dvec3 axis, double phi_degr
   const Quat q_inv = quat(values.at("q_inv"));
   CHECK(slide::test::close(q_inv, slide::conj(q), 1e-15));
   CHECK(slide::test::close(q_inv, slide::from_glm(glm::inverse(slide::to_glm(q))), 1e-15));
-  CHECK(slide::test::close(vec(values.at("p")), p, 0));
+  CHECK(slide::test::close(vec3(values.at("p")), p, 0));
   // p′ = q p q⁻¹: glm::rotate(q, p) and Goldman's matrix (glm::rotate(φ, u)) agree.
-  const glm::dvec3 p_rotated = vec(values.at("p_rotated"));
+  const glm::dvec3 p_rotated = vec3(values.at("p_rotated"));
   CHECK(slide::test::close(p_rotated, glm::rotate(slide::to_glm(q), p), 1e-14));
   CHECK(slide::test::close(
       p_rotated, slide::transform_direction(glm::rotate(slide::mat4(1.0), phi, u), p), 1e-14));
   // −q turns p alike (erratum 12); q⁻¹ turns it back.
-  CHECK(slide::test::close(vec(values.at("p_rotated_minus_q")), p_rotated, 1e-14));
-  CHECK(slide::test::close(vec(values.at("p_back")), p, 1e-14));
+  CHECK(slide::test::close(vec3(values.at("p_rotated_minus_q")), p_rotated, 1e-14));
+  CHECK(slide::test::close(vec3(values.at("p_back")), p, 1e-14));
   // M^q: GLM's mat4_cast, the general form with s = 2/n(q)² (erratum 13) for 2q, a
   // rotation (det 1, tr = 1 + 2 cos φ of the 3×3), and M^q p = p′.
   const slide::mat4 M_q = hg::json::to_mat4(values.at("M_q"));
@@ -55,7 +47,7 @@ void check_frame(const hg::json::Value& values, glm::dvec3 axis, double phi_degr
   CHECK(slide::test::close(M_q, slide::to_matrix(2.0 * q), 1e-15));
   CHECK(slide::det4(M_q) == doctest::Approx(1.0).epsilon(1e-14));
   CHECK(slide::trace(slide::upper3x3(M_q)) == doctest::Approx(1 + 2 * std::cos(phi)));
-  CHECK(slide::test::close(vec(values.at("M_q_p")), p_rotated, 1e-14));
+  CHECK(slide::test::close(vec3(values.at("M_q_p")), p_rotated, 1e-14));
 }
 
 }  // namespace
@@ -105,7 +97,7 @@ TEST_CASE("11_quaternion: 90 degrees about z turns x into y: M^q = Rz(90)") {
   CHECK(slide::test::close(quat(values.at("q")), Quat{{0, 0, h}, h}, 1e-15));
   CHECK(slide::test::close(hg::json::to_mat4(values.at("M_q")),
                            slide::Rz(glm::half_pi<double>()), 1e-15));
-  CHECK(slide::test::close(vec(values.at("p_rotated")), {0, 1, 0}, 1e-15));
+  CHECK(slide::test::close(vec3(values.at("p_rotated")), {0, 1, 0}, 1e-15));
 }
 
 TEST_CASE("11_quaternion: a full turn is q = -1, the same rotation as 1: M^q = I") {
@@ -115,7 +107,7 @@ TEST_CASE("11_quaternion: a full turn is q = -1, the same rotation as 1: M^q = I
   // Expected: q = (sin 180° u, cos 180°) = (0, −1) = −î, and M^(−î) = M^î = I.
   CHECK(slide::test::close(quat(values.at("q")), -slide::identity_quat(), 1e-15));
   CHECK(slide::test::close(hg::json::to_mat4(values.at("M_q")), slide::mat4(1.0), 1e-15));
-  CHECK(slide::test::close(vec(values.at("p_rotated")), {1.2, -0.2, 1.0}, 1e-14));
+  CHECK(slide::test::close(vec3(values.at("p_rotated")), {1.2, -0.2, 1.0}, 1e-14));
 }
 
 TEST_CASE("11_quaternion: a zero axis and an angle out of range exit 2") {

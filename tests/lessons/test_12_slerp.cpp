@@ -12,22 +12,8 @@ using slide::Quat;
 
 namespace {
 
-Quat quat(const hg::json::Value& v) {  // JSON [x, y, z, w]
-  return Quat{{v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()},
-              v.at(3).get<double>()};
-}
-
 Quat key(double x, double y, double z, double degrees) {
   return slide::quat_from_axis_angle({x, y, z}, glm::radians(degrees));
-}
-
-// The model matrix of the object called `name` in a frame.
-glm::dmat4 model_of(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& object : frame.at("objects"))
-    if (object.at("name").get<std::string>() == name)
-      return hg::json::to_mat4(object.at("model"));
-  FAIL("no object " << name);
-  return {};
 }
 
 }  // namespace

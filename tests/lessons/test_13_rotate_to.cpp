@@ -13,17 +13,9 @@ using slide::Quat;
 
 namespace {
 
-Quat quat(const hg::json::Value& v) {  // JSON [x, y, z, w]
-  return Quat{{v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()},
-              v.at(3).get<double>()};
-}
-glm::dvec3 vec(const hg::json::Value& v) {
-  return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
-}
-
 // R s = t, R a rotation (RᵀR = I, det 1) and the matrix of the unit quaternion q.
 void check_rotation(const hg::json::Value& values, double tol) {
-  const glm::dvec3 s = vec(values.at("s")), t = vec(values.at("t"));
+  const glm::dvec3 s = vec3(values.at("s")), t = vec3(values.at("t"));
   const slide::mat4 R = hg::json::to_mat4(values.at("R"));
   const Quat q = quat(values.at("q"));
   CHECK(glm::length(s) == doctest::Approx(1.0).epsilon(1e-15));  // normalised
@@ -50,17 +42,17 @@ TEST_CASE("13_rotate_to: every frame's s, t, e, u, q, R; t runs along the arc") 
     const hg::json::Value& values = doc.at("frames").at(k).at("values");
     INFO("frame " << k);
     check_rotation(values, 1e-14);
-    const glm::dvec3 t = vec(values.at("t"));
-    CHECK(slide::test::close(vec(values.at("s")), s, 1e-15));
+    const glm::dvec3 t = vec3(values.at("t"));
+    CHECK(slide::test::close(vec3(values.at("s")), s, 1e-15));
     // The animation: t turned by k/2 of the whole angle, on the arc from s to --t.
     CHECK(values.at("angle").get<double>() == doctest::Approx(angle_end * k / 2));
     CHECK(glm::dot(t, glm::cross(s, t_end)) == doctest::Approx(0.0).epsilon(1e-14));
     if (k == 2) CHECK(slide::test::close(t, t_end, 1e-15));
     // The slide's quantities: e = s·t, v = s × t, u = v/‖v‖ (k = 0: t = s, u = fallback).
     CHECK(values.at("e").get<double>() == doctest::Approx(glm::dot(s, t)).epsilon(1e-15));
-    CHECK(slide::test::close(vec(values.at("v")), glm::cross(s, t), 1e-15));
+    CHECK(slide::test::close(vec3(values.at("v")), glm::cross(s, t), 1e-15));
     if (k > 0)
-      CHECK(slide::test::close(vec(values.at("u")), glm::normalize(glm::cross(s, t)), 1e-12));
+      CHECK(slide::test::close(vec3(values.at("u")), glm::normalize(glm::cross(s, t)), 1e-12));
     // slides.hpp and GLM agree on q and R.
     const Quat q = quat(values.at("q"));
     CHECK(slide::test::close(q, slide::rotation_between(s, t), 1e-15));
@@ -80,7 +72,7 @@ TEST_CASE("13_rotate_to: nearly opposite s and t: exact, where the printed 1 + e
           .at("values");
   check_rotation(values, 1e-14);
   CHECK_FALSE(values.at("opposite").get<bool>());
-  CHECK(slide::test::close(vec(values.at("u")), {0, 0, 1}, 1e-12));  // s × t ∥ +z
+  CHECK(slide::test::close(vec3(values.at("u")), {0, 0, 1}, 1e-12));  // s × t ∥ +z
   // The printed formula's q, with 1 + e taken from e ≈ −1 + 4.5e-14, is off by far more.
   CHECK(values.at("error_printed").get<double>() > 1e-6);
 }
@@ -112,7 +104,7 @@ TEST_CASE("13_rotate_to: opposite s and t turn by 180 degrees about the fallback
   // Expected: u = s̄/‖s̄‖ of the stable basis (slides.hpp), perpendicular to s; q = (u, 0);
   // R = 2uuᵀ − I.
   const glm::dvec3 u = slide::orthonormal_basis({0, 1, 0}).s;
-  CHECK(slide::test::close(vec(values.at("u")), u, 0));
+  CHECK(slide::test::close(vec3(values.at("u")), u, 0));
   CHECK(glm::dot(u, glm::dvec3(0, 1, 0)) == 0.0);
   CHECK(slide::test::close(quat(values.at("q")), Quat{u, 0.0}, 1e-15));
   CHECK(slide::test::close(hg::json::to_mat4(values.at("R")),

@@ -22,13 +22,6 @@ std::vector<slide::Bone> slide_bones(double bend, double twist) {
           {B_1, slide::inverse(slide::T(l_0, 0, 0))}};
 }
 
-const hg::json::Value& object(const hg::json::Value& frame, const std::string& name) {
-  for (const hg::json::Value& o : frame.at("objects"))
-    if (o.at("name").get<std::string>() == name) return o;
-  FAIL("no object " << name);
-  throw;
-}
-
 // The pixel (column, row from the top) where `object`'s camera shows the world point p.
 glm::ivec2 pixel(const hg::json::Value& object, int height, glm::dvec3 p) {
   const glm::dvec4 clip = hg::json::to_mat4(object.at("projection")) *
@@ -143,7 +136,7 @@ TEST_CASE("14_skinning: --mode both puts rigid left and blend right; one mode fi
   CHECK(object(both, "skin (blend)").at("viewport").at(0).get<double>() == 80);
   CHECK(object(both, "skin (blend)").at("viewport").at(2).get<double>() == 80);
   // The skin is defined in model space = world: all motion is in u_bones.
-  CHECK(hg::json::to_mat4(object(both, "skin (blend)").at("model")) == glm::dmat4(1.0));
+  CHECK(model_of(both, "skin (blend)") == glm::dmat4(1.0));
   for (const char* mode : {"rigid", "blend"}) {
     TempDir one;
     const hg::json::Value frame =

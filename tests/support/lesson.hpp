@@ -9,6 +9,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <string>
+
 namespace hg::test {
 
 // The built lesson executable (HOMOGEN_LESSON_DIR comes from tests/CMakeLists.txt).
@@ -65,6 +67,43 @@ inline int gif_frames(const std::filesystem::path& gif) {
   int count = 0;
   while (in->seek_subimage(count, 0)) ++count;
   return count;
+}
+
+// Readers of a lesson's JSON frame: its "objects" and its "values".
+
+// Whether a frame has an object called `name`.
+inline bool has_object(const json::Value& frame, const std::string& name) {
+  for (const json::Value& o : frame.at("objects"))
+    if (o.at("name").get<std::string>() == name) return true;
+  return false;
+}
+
+// The object called `name` in a frame; FAILs, naming it, when the frame has none.
+inline const json::Value& object(const json::Value& frame, const std::string& name) {
+  for (const json::Value& o : frame.at("objects"))
+    if (o.at("name").get<std::string>() == name) return o;
+  FAIL("no object " << name);
+  throw;  // not reached: FAIL throws
+}
+
+// The model matrix of the object called `name` in a frame (FAILs when there is none).
+inline glm::dmat4 model_of(const json::Value& frame, const std::string& name) {
+  return json::to_mat4(object(frame, name).at("model"));
+}
+
+// The 4x4 matrix `key` of a frame's "values".
+inline glm::dmat4 value(const json::Value& frame, const std::string& key) {
+  return json::to_mat4(frame.at("values").at(key));
+}
+
+// A vector from JSON [x, y, z].
+inline glm::dvec3 vec3(const json::Value& v) {
+  return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
+}
+
+// A quaternion from JSON [x, y, z, w], w the scalar part.
+inline slide::Quat quat(const json::Value& v) {
+  return slide::Quat{vec3(v), v.at(3).get<double>()};
 }
 
 }  // namespace hg::test
