@@ -41,6 +41,16 @@ endfunction()
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   homogen_add_lesson(${lesson})
 endforeach()
+# Every lesson includes lesson.hpp (and slides.hpp), which is most of its compile time
+# (OpenImageIO's headers): compiled once, by the first lesson, for all of them.
+list(GET HOMOGEN_LESSONS 0 first_lesson)
+target_precompile_headers(${first_lesson} PRIVATE
+  ${PROJECT_SOURCE_DIR}/common/lesson.hpp ${PROJECT_SOURCE_DIR}/common/slides.hpp)
+foreach(lesson IN LISTS HOMOGEN_LESSONS)
+  if(NOT lesson STREQUAL first_lesson)
+    target_precompile_headers(${lesson} REUSE_FROM ${first_lesson})
+  endif()
+endforeach()
 
 get_property(renders GLOBAL PROPERTY HOMOGEN_RENDERS)
 get_property(animations GLOBAL PROPERTY HOMOGEN_ANIMATIONS)

@@ -24,6 +24,10 @@ target_compile_definitions(lesson_tests PRIVATE
   HOMOGEN_LESSON_DIR="${PROJECT_BINARY_DIR}/lessons"
   HOMOGEN_LESSON_NAMES="${lesson_names}")
 add_dependencies(lesson_tests ${HOMOGEN_LESSONS})
+# The headers every lesson test reads, compiled once (main.cpp defines doctest's main
+# before including it, so it is left out).
+target_precompile_headers(lesson_tests PRIVATE support/lesson.hpp ${PROJECT_SOURCE_DIR}/common/slides.hpp)
+set_source_files_properties(lessons/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # One CTest entry per lesson for the contract and for its own cases, so they run in
 # parallel; HOMOGEN_LESSON narrows the contract's loop over the lessons to one.
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
