@@ -127,7 +127,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const std::string& a : args) argv.push_back(a.c_str());
   try {
     const hg::CommonOptions common = cli.parse(int(argv.size()), argv.data());
-    if (!common.help && !common.diagnose) {  // both end the run before any output
+    if (!common.help && !common.about && !common.diagnose) {  // all end the run at once
       check_in(common.width, {16, 16384}, "--size");
       check_in(common.height, {16, 16384}, "--size");
       check_in(common.frames, {1, 600}, "--frames");

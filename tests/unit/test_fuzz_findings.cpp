@@ -63,6 +63,17 @@ TEST_CASE("fuzz finding: deep nesting is a JSON error, not a stack overflow") {
 // fuzz_cli: its own check expected every parse to plan a .png, but --diagnose renders and
 // writes nothing, so parse returns before the output is set (the harness now skips it, as
 // it skips --help). Found as the argv "--diagnose".
+// fuzz_cli: the same for --about, which prints one line and writes nothing. Found as the
+// argv "--about".
+TEST_CASE("fuzz finding: --about alone parses, as the about line and nothing else") {
+  hg::CommandLine cli("00_test", "test");
+  const char* argv[] = {"00_test", "--about"};
+  const hg::CommonOptions common = cli.parse(2, argv);
+  CHECK(common.about);
+  CHECK_FALSE(common.help);
+  CHECK_FALSE(common.diagnose);
+}
+
 TEST_CASE("fuzz finding: --diagnose alone parses, as the diagnosis and nothing else") {
   hg::CommandLine cli("00_test", "test");
   const char* argv[] = {"00_test", "--diagnose"};
