@@ -18,7 +18,6 @@
 #include "signals.hpp"
 
 #include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imageio.h>
 
 #include <filesystem>
 #include <memory>
