@@ -77,46 +77,34 @@ void FrameWriter::failed(std::exception_ptr error) {
   changed_.notify_all();
 }
 
+std::optional<FrameWriter::Job> FrameWriter::next(std::deque<Job>& queue) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return error_ || closing_ || !queue.empty(); });
+  if (error_ || queue.empty()) return std::nullopt;  // failed, or closing with all done
+  Job job = std::move(queue.front());
+  queue.pop_front();
+  changed_.notify_all();
+  return job;
+}
+
 void FrameWriter::encode_pngs() {
   leave_interrupts_to_the_main_thread();
-  for (;;) {
-    Job job;
-    {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return error_ || closing_ || !pngs_.empty(); });
-      if (error_ || pngs_.empty()) return;
-      job = std::move(pngs_.front());
-      pngs_.pop_front();
-      changed_.notify_all();
-    }
-    try {
-      outputs_.write_frame(job.index, *job.image);
-    } catch (...) {
-      return failed(std::current_exception());
-    }
+  try {
+    while (const std::optional<Job> job = next(pngs_))
+      outputs_.write_frame(job->index, *job->image);
+  } catch (...) {
+    failed(std::current_exception());
   }
 }
 
 void FrameWriter::encode_gif() {
   leave_interrupts_to_the_main_thread();
-  for (;;) {
-    Job job;
-    {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return error_ || closing_ || !gifs_.empty(); });
-      if (error_) return;
-      if (gifs_.empty()) break;  // closing, and every frame is in
-      job = std::move(gifs_.front());
-      gifs_.pop_front();
-      changed_.notify_all();
-    }
-    try {
-      gif_.add(*job.image);
-    } catch (...) {
-      return failed(std::current_exception());
-    }
-  }
   try {
+    while (const std::optional<Job> job = next(gifs_)) gif_.add(*job->image);
+    {
+      std::lock_guard lock(mutex_);
+      if (error_) return;  // no trailer on a failed run: the file is discarded
+    }
     gif_.close();
   } catch (...) {
     failed(std::current_exception());

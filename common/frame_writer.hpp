@@ -16,6 +16,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -42,6 +43,8 @@ class FrameWriter {
     int index;
     std::shared_ptr<const OIIO::ImageBuf> image;
   };
+  // The next frame of `queue`; none once a thread failed, or when closing and all taken.
+  std::optional<Job> next(std::deque<Job>& queue);
   void encode_pngs();
   void encode_gif();
   void failed(std::exception_ptr error);
