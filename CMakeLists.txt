@@ -21,6 +21,8 @@ find_package(PkgConfig REQUIRED)
 # (OpenImageIO's GIF writer quantises the lessons' colours away; README, Notes).
 find_package(GIF 5 REQUIRED)
 pkg_check_modules(IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
+# MP4 videos (--anim mp4): FFmpeg's libraries, with libx264 (video.hpp).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 # OpenImageIO through pkg-config: Debian 12's CMake config of it names files of packages
 # it does not depend on (/usr/include/opencv4, /usr/bin/iconvert) and fails without them.

@@ -13,6 +13,8 @@ packages="cmake ninja-build g++ pkg-config
 packages="$packages nlohmann-json3-dev"
 # Animated GIFs: libimagequant chooses each frame's palette, giflib writes the file.
 packages="$packages libimagequant-dev libgif-dev"
+# MP4 videos (--anim mp4): FFmpeg's libraries; Debian's libavcodec encodes with libx264.
+packages="$packages libavformat-dev libavcodec-dev libswscale-dev libavutil-dev"
 # The fuzz preset (CI): clang-14 builds the libFuzzer targets; libclang-rt-14-dev holds
 # their runtimes (libclang_rt.fuzzer, asan, ubsan), which clang-14 pulls in only as a
 # recommendation, skipped by --no-install-recommends. g++ brings gcc's for `asan`.

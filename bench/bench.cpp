@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     // Written as a lesson writes, but never committed: the temporaries vanish at the end.
     hg::Outputs scratch(
         {{{"bench", "bench.gif"}}, hg::OutputPath{"bench", "bench-frames"}, {}});
-    hg::Outputs::Gif gif = scratch.gif("bench.gif", 30);
+    hg::Outputs::Animation gif = scratch.animation("bench.gif", 30);
     double draw_ms = 0, caption_ms = 0, png_ms = 0, gif_ms = 0;
     for (int k = 0; k < frames; ++k) {
       auto start = Clock::now();

@@ -17,14 +17,15 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
 add_library(homogen_common STATIC
   camera.cpp captions.cpp cli.cpp context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp
   frame.cpp frame_writer.cpp gif.cpp gl.cpp json.cpp layout.cpp lesson.cpp mesh.cpp meshes.cpp offscreen.cpp output.cpp
-  program.cpp renderer.cpp signals.cpp view.cpp ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp)
+  program.cpp renderer.cpp signals.cpp video.cpp view.cpp ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp)
 target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(homogen_common
   PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>)
 # EGL is linked; GL itself never is: every GL function comes from the backend (gl.hpp).
 target_link_libraries(homogen_common
   PUBLIC homogen_math PkgConfig::OIIO nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::EGL Freetype::Freetype GIF::GIF PkgConfig::IMAGEQUANT homogen_warnings)
+  PRIVATE PkgConfig::EGL Freetype::Freetype GIF::GIF PkgConfig::IMAGEQUANT PkgConfig::FFMPEG
+          homogen_warnings)
 if(OSMESA_FOUND)
   target_compile_definitions(homogen_common PRIVATE HOMOGEN_HAVE_OSMESA)
   target_link_libraries(homogen_common PRIVATE PkgConfig::OSMESA)

@@ -4,6 +4,7 @@
 
 #include <OpenImageIO/argparse.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -119,6 +120,22 @@ glm::ivec2 parse_size(std::string_view text, std::string_view option) {
           parse_int(text.substr(x + 1), option, pixels)};
 }
 
+std::vector<std::string> parse_animations(std::string_view text) {
+  if (text == "none") return {};
+  std::vector<std::string> formats;
+  for (size_t start = 0;;) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    std::string format =
+        parse_choice(text.substr(start, comma - start), "--anim", {"gif", "mp4", "none"});
+    if (format == "none") throw UsageError("--anim: none stands alone");
+    if (std::find(formats.begin(), formats.end(), format) != formats.end())
+      throw UsageError("--anim: " + format + " is given twice");
+    formats.push_back(std::move(format));
+    if (comma == text.size()) return formats;
+    start = comma + 1;
+  }
+}
+
 std::string parse_choice(std::string_view text, std::string_view option,
                          const std::vector<std::string>& choices) {
   std::string list;
@@ -204,7 +221,7 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   std::vector<std::unique_ptr<Binding>> lesson_bindings = std::move(bindings_);
   bindings_.clear();
   add("--out", "FILE.png",
-      "the still image; animations write STEM.gif and STEM/frame_NNNN.png "
+      "the still image; animations write STEM/frame_NNNN.png and the --anim files "
       "beside it (default out/" +
           program_ +
           ".png; out/ is made if missing, any other "
@@ -235,10 +252,14 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
       [&common](std::string_view text) {
         common.frames = parse_int(text, "--frames", {1, 600});
       });
-  add("--fps", "F", "GIF frame rate (default 30, range [1, 100])",
+  add("--fps", "F", "animation frame rate (default 30, range [1, 100])",
       [&common](std::string_view text) {
         common.fps = parse_number(text, "--fps", {1, 100});
       });
+  add("--anim", "LIST",
+      "what an animation writes besides its frames: gif, mp4, gif,mp4 or none "
+      "(default gif)",
+      [&common](std::string_view text) { common.animations = parse_animations(text); });
   add("--json", "FILE", "write the numbers behind every frame as JSON",
       [&json](std::string_view text) { json = parse_path(text, "--json"); });
   add(

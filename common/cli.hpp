@@ -32,20 +32,23 @@ std::vector<double> parse_list(std::string_view text, std::string_view option, s
 glm::ivec2 parse_size(std::string_view text, std::string_view option);  // "WxH"
 std::string parse_choice(std::string_view text, std::string_view option,
                          const std::vector<std::string>& choices);
+// --anim: "gif", "mp4", "gif,mp4" (in the order given) or "none" (an empty list).
+std::vector<std::string> parse_animations(std::string_view text);
 
 enum class DiagnoseFormat { text, json };  // --diagnose, --diagnose=json
 
 // The options every lesson has.
 struct CommonOptions {
-  std::filesystem::path out;       // still image; animations write STEM.gif and STEM/
+  std::filesystem::path out;       // still image; animations write STEM/ and STEM.gif
   bool out_is_default = false;     // out/NN_name.png: out/ may be created
   int width = 1280, height = 720;  // pixels
   int samples = 4;                 // MSAA samples, 0 = off
   bool samples_given = false;      // an explicit --samples is never clamped
   Backend backend = Backend::automatic;
-  std::optional<int> device;  // EGL device index
-  int frames = 1;             // >= 2: an animation
-  double fps = 30;            // GIF frame rate
+  std::optional<int> device;                      // EGL device index
+  int frames = 1;                                 // >= 2: an animation
+  double fps = 30;                                // animation frame rate
+  std::vector<std::string> animations = {"gif"};  // --anim: STEM.gif, STEM.mp4 (none: {})
   std::optional<std::filesystem::path> json;
   bool plain = false;       // only the lesson's objects, no grid/axes/captions
   std::string lang = "en";  // caption language: en or hu

@@ -23,9 +23,14 @@ int FrameWriter::default_workers() {
   return std::clamp(int(std::thread::hardware_concurrency()), 1, 4);
 }
 
-FrameWriter::FrameWriter(Outputs& outputs, Outputs::Gif& gif, int workers, int in_flight)
-    : outputs_(outputs), gif_(gif), in_flight_(size_t(std::max(in_flight, 1))) {
-  threads_.emplace_back(&FrameWriter::encode_gif, this);
+FrameWriter::FrameWriter(Outputs& outputs, std::vector<Outputs::Animation*> animations,
+                         int workers, int in_flight)
+    : outputs_(outputs),
+      animations_(std::move(animations)),
+      in_flight_(size_t(std::max(in_flight, 1))),
+      frames_(animations_.size()) {
+  for (size_t a = 0; a < animations_.size(); ++a)
+    threads_.emplace_back(&FrameWriter::encode_animation, this, a);
   for (int k = 0; k < std::max(workers, 1); ++k)
     threads_.emplace_back(&FrameWriter::encode_pngs, this);
 }
@@ -36,7 +41,7 @@ FrameWriter::~FrameWriter() {
     closing_ = true;
     if (!error_) error_ = std::make_exception_ptr(std::runtime_error("stopped"));
     pngs_.clear();
-    gifs_.clear();
+    for (auto& queue : frames_) queue.clear();
   }
   changed_.notify_all();
   for (std::thread& t : threads_)
@@ -51,11 +56,14 @@ void FrameWriter::add(int index, OIIO::ImageBuf image) {
   auto shared = std::make_shared<const OIIO::ImageBuf>(std::move(image));
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] {
-    return error_ || (pngs_.size() < in_flight_ && gifs_.size() < in_flight_);
+    return error_ || (pngs_.size() < in_flight_ &&
+                      std::all_of(frames_.begin(), frames_.end(), [this](const auto& queue) {
+                        return queue.size() < in_flight_;
+                      }));
   });
   rethrow();
   pngs_.push_back({index, shared});
-  gifs_.push_back({index, std::move(shared)});
+  for (auto& queue : frames_) queue.push_back({index, shared});
   changed_.notify_all();
 }
 
@@ -73,7 +81,7 @@ void FrameWriter::failed(std::exception_ptr error) {
   std::lock_guard lock(mutex_);
   if (!error_) error_ = error;
   pngs_.clear();
-  gifs_.clear();
+  for (auto& queue : frames_) queue.clear();
   changed_.notify_all();
 }
 
@@ -97,15 +105,16 @@ void FrameWriter::encode_pngs() {
   }
 }
 
-void FrameWriter::encode_gif() {
+void FrameWriter::encode_animation(size_t which) {
   leave_interrupts_to_the_main_thread();
   try {
-    while (const std::optional<Job> job = next(gifs_)) gif_.add(*job->image);
+    Outputs::Animation& animation = *animations_[which];
+    while (const std::optional<Job> job = next(frames_[which])) animation.add(*job->image);
     {
       std::lock_guard lock(mutex_);
       if (error_) return;  // no trailer on a failed run: the file is discarded
     }
-    gif_.close();
+    animation.close();
   } catch (...) {
     failed(std::current_exception());
   }

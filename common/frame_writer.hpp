@@ -1,8 +1,8 @@
 // frame_writer.hpp: an animation's frames written while the GL thread draws the next.
 //
 // The GL thread renders, reads back and captions frame k, then hands the image over.
-// Each frame's PNG is encoded on one of `workers` threads; the GIF, whose frames depend
-// on the frame before, on one thread of its own, in frame order. At most `in_flight`
+// Each frame's PNG is encoded on one of `workers` threads; each animation (GIF, MP4),
+// whose frames depend on the frames before, on one thread of its own, in frame order. At most `in_flight`
 // frames wait at once, so memory stays flat however long the animation. The files are
 // the same bytes for any number of workers.
 #pragma once
@@ -27,7 +27,8 @@ class FrameWriter {
   // The workers a machine gets: its cores, at most 4 (PNG encoding stops gaining there).
   static int default_workers();
 
-  FrameWriter(Outputs& outputs, Outputs::Gif& gif, int workers, int in_flight = 8);
+  FrameWriter(Outputs& outputs, std::vector<Outputs::Animation*> animations, int workers,
+              int in_flight = 8);
   ~FrameWriter();  // without finish(): stops the workers, drops what waits
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
@@ -35,7 +36,7 @@ class FrameWriter {
   // Frame `index` (0, 1, 2, ... in order). Waits while `in_flight` frames are queued;
   // throws what a worker threw, if one failed.
   void add(int index, OIIO::ImageBuf image);
-  // Waits for every frame to be written and the GIF closed; throws a worker's error.
+  // Waits for every frame to be written and the animations closed; throws a worker's error.
   void finish();
 
  private:
@@ -46,18 +47,19 @@ class FrameWriter {
   // The next frame of `queue`; none once a thread failed, or when closing and all taken.
   std::optional<Job> next(std::deque<Job>& queue);
   void encode_pngs();
-  void encode_gif();
+  void encode_animation(size_t which);
   void failed(std::exception_ptr error);
   void rethrow();  // with mutex_ held
 
   Outputs& outputs_;
-  Outputs::Gif& gif_;
+  std::vector<Outputs::Animation*> animations_;
   const size_t in_flight_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<Job> pngs_, gifs_;  // waiting for a PNG worker, for the GIF thread
-  int busy_ = 0;                 // frames taken by a thread and not yet written
-  bool closing_ = false;         // no more frames will come
+  std::deque<Job> pngs_;                 // waiting for a PNG worker
+  std::vector<std::deque<Job>> frames_;  // waiting for each animation's thread
+  int busy_ = 0;                         // frames taken by a thread and not yet written
+  bool closing_ = false;                 // no more frames will come
   std::exception_ptr error_;
   std::vector<std::thread> threads_;
 };

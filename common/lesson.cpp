@@ -15,12 +15,14 @@ namespace hg {
 
 namespace {
 
-// What the run writes: a still, or an animation's GIF (first) and frames folder; the JSON.
+// What the run writes: a still, or an animation's files (first, in --anim's order) and
+// frames folder; the JSON.
 OutputPlan plan_outputs(const CommonOptions& options) {
   OutputPlan plan;
   if (options.frames >= 2) {
     const std::filesystem::path stem = options.out.parent_path() / options.out.stem();
-    plan.files.push_back({"--out", stem.string() + ".gif"});
+    for (const std::string& format : options.animations)
+      plan.files.push_back({"--out", stem.string() + "." + format});
     plan.frames = OutputPath{"--out", stem};
   } else {
     plan.files.push_back({"--out", options.out});
@@ -45,11 +47,14 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
   Offscreen target(options.width, options.height, samples);
   Renderer renderer;
   const bool animated = plan.frames.has_value();
-  std::optional<Outputs::Gif> gif;
-  std::optional<FrameWriter> writer;  // an animation's PNGs and GIF, on worker threads
+  std::vector<Outputs::Animation> animations;
+  std::optional<FrameWriter> writer;  // an animation's PNGs and files, on worker threads
   if (animated) {
-    gif.emplace(outputs.gif(plan.files[0].path, options.fps));
-    writer.emplace(outputs, *gif, FrameWriter::default_workers());
+    for (size_t a = 0; a < options.animations.size(); ++a)
+      animations.push_back(outputs.animation(plan.files[a].path, options.fps));
+    std::vector<Outputs::Animation*> each;
+    for (Outputs::Animation& animation : animations) each.push_back(&animation);
+    writer.emplace(outputs, std::move(each), FrameWriter::default_workers());
   }
   json::Value frames = json::Value::array();
   for (int k = 0; k < options.frames; ++k) {

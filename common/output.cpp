@@ -317,25 +317,34 @@ void Outputs::write_frame(int index, const OIIO::ImageBuf& image) {
   throw std::logic_error("no frames folder was planned");
 }
 
-struct Outputs::Gif::Sink : CheckedFile {
+struct Outputs::Animation::Sink : CheckedFile {
   using CheckedFile::CheckedFile;
 };
 
-Outputs::Gif Outputs::gif(const fs::path& file, double fps) {
-  return Gif(std::make_unique<Gif::Sink>(entry(file).temporary, file, O_TRUNC), fps);
+Outputs::Animation Outputs::animation(const fs::path& file, double fps) {
+  const fs::path extension = file.extension();
+  if (extension != ".gif" && extension != ".mp4")
+    throw std::logic_error("no animation format for " + file.string());
+  return Animation(std::make_unique<Animation::Sink>(entry(file).temporary, file, O_TRUNC),
+                   extension == ".mp4", fps);
 }
 
-Outputs::Gif::Gif(std::unique_ptr<Sink> sink, double fps) : sink_(std::move(sink)), fps_(fps) {}
+Outputs::Animation::Animation(std::unique_ptr<Sink> sink, bool video, double fps)
+    : sink_(std::move(sink)), video_file_(video), fps_(fps) {}
 
-Outputs::Gif::Gif(Gif&&) noexcept = default;
-Outputs::Gif::~Gif() = default;
+Outputs::Animation::Animation(Animation&&) noexcept = default;
+Outputs::Animation::~Animation() = default;
 
-void Outputs::Gif::add(const OIIO::ImageBuf& frame) {
+void Outputs::Animation::add(const OIIO::ImageBuf& frame) {
   try {
-    if (!writer_)
-      writer_ =
-          std::make_unique<GifWriter>(*sink_, frame.spec().width, frame.spec().height, fps_);
-    writer_->add(frame);
+    const int width = frame.spec().width, height = frame.spec().height;
+    if (video_file_) {
+      if (!video_) video_ = std::make_unique<VideoWriter>(*sink_, width, height, fps_);
+      video_->add(frame);
+    } else {
+      if (!gif_) gif_ = std::make_unique<GifWriter>(*sink_, width, height, fps_);
+      gif_->add(frame);
+    }
   } catch (const std::runtime_error& error) {
     sink_->check();  // a write error is the better account
     fail(sink_->shown(), error.what());
@@ -343,9 +352,10 @@ void Outputs::Gif::add(const OIIO::ImageBuf& frame) {
   sink_->check();
 }
 
-void Outputs::Gif::close() {
+void Outputs::Animation::close() {
   try {
-    if (writer_) writer_->close();
+    if (gif_) gif_->close();
+    if (video_) video_->close();
   } catch (const std::runtime_error& error) {
     sink_->check();
     fail(sink_->shown(), error.what());

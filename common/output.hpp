@@ -16,6 +16,7 @@
 
 #include "gif.hpp"
 #include "signals.hpp"
+#include "video.hpp"
 
 #include <OpenImageIO/imagebuf.h>
 
@@ -57,24 +58,27 @@ class Outputs {
   // frame_NNNN.png in the planned frames folder.
   void write_frame(int index, const OIIO::ImageBuf& image);
 
-  // An animated GIF in a planned file, a frame at a time, at a fixed frame rate
-  // (gif.hpp: how it is encoded).
-  class Gif {
+  // An animation in a planned file, a frame at a time in order, at a fixed frame rate:
+  // by the file's extension, a GIF (".gif", gif.hpp) or an MP4 video (".mp4", video.hpp).
+  class Animation {
    public:
     void add(const OIIO::ImageBuf& frame);
     void close();  // before commit()
-    Gif(Gif&&) noexcept;
-    ~Gif();
+    Animation(Animation&&) noexcept;
+    ~Animation();
 
    private:
     friend class Outputs;
     struct Sink;
-    Gif(std::unique_ptr<Sink> sink, double fps);
+    Animation(std::unique_ptr<Sink> sink, bool video, double fps);
     std::unique_ptr<Sink> sink_;
-    std::unique_ptr<GifWriter> writer_;  // made with the first frame, which gives the size
+    bool video_file_;
     double fps_;
+    // Made with the first frame, which gives the size.
+    std::unique_ptr<GifWriter> gif_;
+    std::unique_ptr<VideoWriter> video_;
   };
-  Gif gif(const fs::path& file, double fps);
+  Animation animation(const fs::path& file, double fps);
 
   // Puts every output in place, or none (see above).
   void commit();

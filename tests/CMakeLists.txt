@@ -5,8 +5,9 @@ add_subdirectory(math)
 # test_fuzz_findings: one regression case per finding of tests/fuzz.
 add_executable(unit_tests unit/main.cpp unit/test_captions.cpp unit/test_cli.cpp unit/test_json.cpp
   unit/test_output.cpp unit/test_readback.cpp unit/test_soak.cpp unit/test_uploads.cpp
-  unit/test_views.cpp unit/test_fuzz_findings.cpp unit/test_gif.cpp)
-target_link_libraries(unit_tests PRIVATE homogen_common doctest::doctest GIF::GIF homogen_warnings)
+  unit/test_views.cpp unit/test_fuzz_findings.cpp unit/test_gif.cpp unit/test_video.cpp)
+target_link_libraries(unit_tests PRIVATE homogen_common doctest::doctest GIF::GIF PkgConfig::FFMPEG
+  homogen_warnings)
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 

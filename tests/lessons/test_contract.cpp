@@ -41,8 +41,9 @@ TEST_CASE("contract: --help lists every common option and exits 0") {
   for (const std::string& name : lessons()) {
     const Run r = run({lesson(name), "--help"});
     CHECK(r.exit_code == 0);
-    for (const char* option : {"--out", "--size", "--samples", "--backend", "--device",
-                               "--frames", "--fps", "--json", "--plain", "--lang", "--about"})
+    for (const char* option :
+         {"--out", "--size", "--samples", "--backend", "--device", "--frames", "--fps",
+          "--anim", "--json", "--plain", "--lang", "--about"})
       CHECK_MESSAGE(r.out.find(option) != std::string::npos,
                     name << " --help lacks " << option);
   }
@@ -63,7 +64,7 @@ TEST_CASE(
                          (dir.path / (std::string(stem) + ".json")).string()});
       REQUIRE_MESSAGE(r.exit_code == 0, r.err);
     }
-    CHECK(gif_frames(dir.path / "a.gif") == 3);
+    CHECK(frames_in(dir.path / "a.gif") == 3);
     for (const char* frame : {"frame_0000.png", "frame_0002.png"})
       CHECK(std::filesystem::exists(dir.path / "a" / frame));
     CHECK_FALSE(std::filesystem::exists(dir.path / "a" / "frame_0003.png"));
@@ -124,6 +125,25 @@ TEST_CASE("common contract: --about prints the lesson's one line, exits 0, write
   CHECK(r.out.rfind(first_lesson() + "  ", 0) == 0);
   CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
   CHECK(std::filesystem::is_empty(dir.path));
+}
+
+TEST_CASE(
+    "common contract: --anim chooses the animation's files; the frames are always there") {
+  TempDir dir;
+  const auto animate = [&](const std::string& stem, const char* anim) {
+    const Run r = run({lesson(first_lesson()), "--size", "160x90", "--frames", "3", "--anim",
+                       anim, "--out", (dir.path / (stem + ".png")).string()});
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  };
+  animate("both", "mp4,gif");
+  CHECK(frames_in(dir.path / "both.mp4") == 3);
+  CHECK(frames_in(dir.path / "both.gif") == 3);
+  animate("none", "none");
+  CHECK(std::filesystem::exists(dir.path / "none" / "frame_0002.png"));
+  const auto files = std::filesystem::directory_iterator(dir.path);
+  CHECK(std::distance(begin(files), end(files)) == 4);  // both.mp4, both.gif, both/, none/
+  for (const char* anim : {"webp", "gif,gif", "none,gif", ""})
+    check_rejected(first_lesson(), {"--frames", "3", "--anim", anim}, 2);
 }
 
 TEST_CASE("common contract: --samples above GL_MAX_SAMPLES exits 2, never clamped") {

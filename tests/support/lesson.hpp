@@ -60,9 +60,9 @@ inline Run check_rejected(const std::string& name, std::vector<std::string> args
   return check_rejected_in(dir, name, args, code);
 }
 
-// The number of frames in a GIF.
-inline int gif_frames(const std::filesystem::path& gif) {
-  auto in = OIIO::ImageInput::open(gif.string());
+// The number of frames in a GIF or an MP4 (OpenImageIO reads both as subimages).
+inline int frames_in(const std::filesystem::path& animation) {
+  auto in = OIIO::ImageInput::open(animation.string());
   if (!in) return 0;
   int count = 0;
   while (in->seek_subimage(count, 0)) ++count;

@@ -76,6 +76,15 @@ TEST_CASE("cli: a choice must be one of the listed words") {
   CHECK_THROWS_AS(hg::parse_choice("HU", "--lang", {"en", "hu"}), hg::UsageError);
 }
 
+TEST_CASE("cli: --anim is gif, mp4, both in the order given, or none") {
+  using List = std::vector<std::string>;
+  CHECK(hg::parse_animations("gif") == List{"gif"});
+  CHECK(hg::parse_animations("mp4,gif") == List{"mp4", "gif"});
+  CHECK(hg::parse_animations("none").empty());
+  for (const char* bad : {"", "webp", "gif,", ",gif", "gif,gif", "none,gif", "GIF", "gif mp4"})
+    CHECK_THROWS_AS(hg::parse_animations(bad), hg::UsageError);
+}
+
 TEST_CASE("cli: a lesson option keeps its default unless given") {
   glm::dvec3 t{1, 2, 3};
   hg::CommandLine cli("00_test", "test");

@@ -2,6 +2,8 @@
 // over each other as the format says) stays within 24 levels of each frame given.
 #include "gif.hpp"
 
+#include "../support/frames.hpp"
+
 #include <doctest/doctest.h>
 #include <gif_lib.h>
 
@@ -14,26 +16,7 @@
 
 namespace {
 
-constexpr int W = 96, H = 54;
-
-// A lesson-like frame: a light background, a shaded (gradient) square moving right by
-// `k` pixels, a fixed red line, and one antialiased-looking grey edge.
-OIIO::ImageBuf frame(int k) {
-  OIIO::ImageBuf image(OIIO::ImageSpec(W, H, 3, OIIO::TypeDesc::UINT8));
-  std::vector<uint8_t> rgb(W * H * 3);
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      uint8_t* p = &rgb[3 * (y * W + x)];
-      p[0] = 245, p[1] = 245, p[2] = 240;
-      if (y == 40) p[0] = 200, p[1] = 40, p[2] = 40;
-      if (x >= 10 + k && x < 40 + k && y >= 8 && y < 38) {
-        p[0] = uint8_t(40 + 2 * (x - 10 - k)), p[1] = uint8_t(80 + y), p[2] = 180;
-      }
-      if (x == 70) p[0] = p[1] = p[2] = uint8_t(128 + y);
-    }
-  image.set_pixels(OIIO::ROI(0, W, 0, H, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, rgb.data());
-  return image;
-}
+using test_frames::frame, test_frames::share_off, test_frames::W, test_frames::H;
 
 // Decodes `bytes` and returns what a viewer shows after each frame, with each frame's
 // delay and box.
@@ -89,20 +72,6 @@ Shown decode(const std::vector<unsigned char>& bytes) {
   }
   DGifCloseFile(gif, &error);
   return shown;
-}
-
-// The share of pixels more than 24 levels off on some channel.
-double share_off(const std::vector<uint8_t>& shown, const OIIO::ImageBuf& given) {
-  std::vector<uint8_t> rgb(W * H * 3);
-  given.get_pixels(OIIO::ROI(0, W, 0, H, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, rgb.data());
-  int off = 0;
-  for (int i = 0; i < W * H; ++i)
-    for (int c = 0; c < 3; ++c)
-      if (std::abs(int(shown[3 * i + c]) - int(rgb[3 * i + c])) > 24) {
-        ++off;
-        break;
-      }
-  return double(off) / (W * H);
 }
 
 std::vector<unsigned char> encode(const std::vector<int>& steps, double fps) {

@@ -106,7 +106,7 @@ TEST_CASE("output: an animation replaces a frames folder of its own frames whole
   put(frames / "frame_0099.png", "stale");
   hg::Outputs outputs(animation(dir.path / "anim.gif", frames));
   outputs.write_frame(0, grey_image());
-  hg::Outputs::Gif gif = outputs.gif(dir.path / "anim.gif", 30);
+  hg::Outputs::Animation gif = outputs.animation(dir.path / "anim.gif", 30);
   gif.add(grey_image());
   gif.close();
   outputs.commit();
@@ -260,11 +260,15 @@ OIIO::ImageBuf ramp(int k) {
   return image;
 }
 
-// Writes `count` frames with `workers` PNG workers into dir/anim.gif and dir/anim/.
+// Writes `count` frames with `workers` PNG workers into dir/anim.gif, dir/anim.mp4 and
+// dir/anim/.
 void write_animation(const fs::path& dir, int count, int workers) {
-  hg::Outputs outputs(animation(dir / "anim.gif", dir / "anim"));
-  hg::Outputs::Gif gif = outputs.gif(dir / "anim.gif", 30);
-  hg::FrameWriter writer(outputs, gif, workers, 2);
+  hg::OutputPlan plan = animation(dir / "anim.gif", dir / "anim");
+  plan.files.push_back({"--out", dir / "anim.mp4"});
+  hg::Outputs outputs(plan);
+  hg::Outputs::Animation gif = outputs.animation(dir / "anim.gif", 30);
+  hg::Outputs::Animation mp4 = outputs.animation(dir / "anim.mp4", 30);
+  hg::FrameWriter writer(outputs, {&gif, &mp4}, workers, 2);
   for (int k = 0; k < count; ++k) writer.add(k, ramp(k));
   writer.finish();
   outputs.commit();
@@ -277,6 +281,7 @@ TEST_CASE("output: an animation's files are the same bytes for any number of wor
   write_animation(one.path, 12, 1);
   write_animation(three.path, 12, 3);
   CHECK(slurp(one.path / "anim.gif") == slurp(three.path / "anim.gif"));
+  CHECK(slurp(one.path / "anim.mp4") == slurp(three.path / "anim.mp4"));
   CHECK(entries(one.path / "anim") == 12);
   for (int k = 0; k < 12; ++k) {
     char name[32];

@@ -1,0 +1,46 @@
+// video.hpp: an MP4 video (H.264) written a frame at a time, for the projector and the
+// gallery.
+//
+// FFmpeg's libraries do the work: libswscale turns each RGB frame into Y′CbCr 4:4:4
+// (BT.709, limited range), libavcodec's libx264 encodes it (preset "veryfast", constant
+// quality crf 14), libavformat puts it in an MP4. 4:4:4 keeps the colour of a two-pixel
+// axis line that 4:2:0 would halve: at 4:2:0, 0.19% of a lesson frame's pixels end more
+// than 24 levels off; at 4:4:4 crf 14, 0.03% (docs/performance.md). Browsers (Chromium,
+// Firefox) and desktop players play it; some hardware decoders take only 4:2:0.
+//
+// The bytes are the same run to run and machine to machine: x264 runs on a fixed number
+// of threads, and both libraries are asked for bit-exact output (no version or time
+// stamps).
+#pragma once
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imagebuf.h>
+
+#include <memory>
+
+namespace hg {
+
+class VideoWriter {
+ public:
+  static constexpr int crf = 14;  // x264's constant quality: 0 lossless, 51 worst
+
+  // Writes into `sink` (seeks back at close() to finish the MP4 header). Throws
+  // std::runtime_error naming FFmpeg's error; a write error of the sink is left to the
+  // sink to report.
+  VideoWriter(OIIO::Filesystem::IOProxy& sink, int width, int height, double fps);
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  // One frame, RGB (8 bits per channel) of the size given above, shown for 1 / fps s.
+  void add(const OIIO::ImageBuf& frame);
+  void close();
+
+ private:
+  struct Codec;  // FFmpeg's objects
+  std::unique_ptr<Codec> codec_;
+  int width_, height_;
+  long frames_ = 0;
+};
+
+}  // namespace hg
