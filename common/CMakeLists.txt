@@ -15,7 +15,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
   COMMENT "Building the shaders into the lessons" VERBATIM)
 
 add_library(homogen_common STATIC
-  camera.cpp captions.cpp cli.cpp context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp
+  camera.cpp captions.cpp cli.cpp compare.cpp context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp
   frame.cpp frame_writer.cpp gif.cpp gl.cpp json.cpp layout.cpp lesson.cpp mesh.cpp meshes.cpp offscreen.cpp output.cpp
   program.cpp renderer.cpp signals.cpp view.cpp ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp)
 target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

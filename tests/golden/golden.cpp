@@ -5,24 +5,12 @@
 // it writes the golden and NAME.txt (the GL renderer it was made with) instead.
 // Exit: 0 pass, 1 fail (actual and diff images written to WORK_DIR), 77 backend missing.
 #include "../support/run.hpp"
+#include "compare.hpp"  // hg::compare, the limits golden_max and golden_mean
 #include "json.hpp"
-
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <iostream>
 
 namespace fs = std::filesystem;
-namespace IBA = OIIO::ImageBufAlgo;
-
-// Same Mesa, any backend or thread count: bit-identical pixels (docs/HEADLESS.md), so both
-// thresholds are far above what a correct render shows and far below a wrong one.
-// max: an antialiased edge pixel of a neighbouring Mesa release may move by about a
-// third of the object/background contrast; a missing or misplaced object differs by
-// 0.6 or more (object blue vs background in red, arrow orange vs background in blue).
-constexpr float max_threshold = 0.5f;
-// mean: the ghost alone (alpha 0.28, about 0.15 per channel over a few % of the image)
-// moves the mean by ~0.004; one level in 255 over the whole image is 0.004.
-constexpr float mean_threshold = 0.002f;
 
 int main(int argc, char** argv) {
   if (argc < 6) {
@@ -75,23 +63,26 @@ int main(int argc, char** argv) {
               << " (make one with: cmake --build --preset debug --target update-goldens)\n";
     return 1;
   }
-  OIIO::ImageBuf expected(golden.string()), got(actual.string());
-  if (!expected.read() || !got.read()) {
-    std::cerr << "FAIL: cannot read " << golden << " or " << actual << "\n";
+  OIIO::ImageBuf expected, got;
+  try {
+    expected = hg::read_image(golden), got = hg::read_image(actual);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "FAIL: " << e.what() << "\n";
     return 1;
   }
-  // result.error only says that some pixel passed failthresh; the verdict is below.
-  const IBA::CompareResults result = IBA::compare(got, expected, max_threshold, 0.0f);
+  if (!hg::same_shape(got, expected)) {
+    std::cerr << "FAIL: " << actual << " and " << golden << " differ in size or channels\n";
+    return 1;
+  }
+  const hg::Difference d = hg::compare(got, expected, hg::golden_max);
   // As Magnum's CompareImage: where the worst pixel is, and how many are over the limit.
-  std::cout << name << " on " << backend << ": max " << result.maxerror << " (limit "
-            << max_threshold << ") at pixel (" << result.maxx << ", " << result.maxy
-            << ") channel " << result.maxc << ", " << result.nfail << " pixel(s) over it, mean "
-            << result.meanerror << " (limit " << mean_threshold << ")\n";
-  if (result.maxerror <= max_threshold && result.meanerror <= mean_threshold) return 0;
+  std::cout << name << " on " << backend << ": max " << d.max << " (limit " << hg::golden_max
+            << ") at pixel (" << d.max_x << ", " << d.max_y << ") channel " << d.max_channel
+            << ", " << d.over << " pixel(s) over it, mean " << d.mean << " (limit "
+            << hg::golden_mean << ")\n";
+  if (hg::within(d, hg::golden_max, hg::golden_mean)) return 0;
   const fs::path diff = work_dir / (name + "." + backend + ".diff.png");
-  OIIO::ImageBuf difference = IBA::absdiff(got, expected);
-  difference = IBA::mul(difference, 4.0f);  // small differences made visible
-  difference.write(diff.string());
+  hg::difference_image(got, expected).write(diff.string());
   std::cerr << "FAIL: " << name << " differs from " << golden << "\n  golden " << info << ":\n"
             << hg::test::slurp(info) << "  this run: made with " << made_with
             << "\n  actual: " << actual << "\n  diff:   " << diff << "\n";
