@@ -24,6 +24,7 @@ function(homogen_add_lesson name)
   add_executable(${name} ${name}/main.cpp)
   target_link_libraries(${name} PRIVATE homogen_common homogen_warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lessons)
+  install(TARGETS ${name})  # into bin/: shaders and fonts need no files beside it
   add_custom_command(OUTPUT ${HOMOGEN_OUT_DIR}/${name}.png
     COMMAND ${CMAKE_COMMAND} -E make_directory ${HOMOGEN_OUT_DIR}
     COMMAND ${name} --out ${HOMOGEN_OUT_DIR}/${name}.png

@@ -128,3 +128,15 @@ find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
 add_test(NAME format COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
   -DCLANG_FORMAT=${CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/format.cmake)
 set_tests_properties(format PROPERTIES LABELS docs)
+
+# homogen-compare's verdicts and exit codes, on two goldens.
+add_test(NAME compare COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:homogen-compare>
+  -DSAME=${HOMOGEN_GOLDEN_DIR}/01_translation.png -DOTHER=${HOMOGEN_GOLDEN_DIR}/04_shear.png
+  -DWORK=${PROJECT_BINARY_DIR}/compare_test -P ${CMAKE_CURRENT_SOURCE_DIR}/compare.cmake)
+set_tests_properties(compare PROPERTIES LABELS compare)
+
+# cmake --install, then installed lessons run from / and from a fresh directory.
+add_test(NAME install COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+  -DPREFIX=${PROJECT_BINARY_DIR}/install_test -DGOLDEN=${HOMOGEN_GOLDEN_DIR}
+  "-DLESSONS=${lesson_names}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+set_tests_properties(install PROPERTIES LABELS "install;gl")

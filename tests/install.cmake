@@ -1,0 +1,45 @@
+# An installed lesson runs from any directory: the shaders are built in and the font is a
+# system one. Run by CTest with BUILD (the build tree), PREFIX (an install folder of its
+# own), GOLDEN (tests/golden) and LESSONS (the list, comma-separated).
+file(REMOVE_RECURSE ${PREFIX})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${PREFIX}
+                RESULT_VARIABLE code OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed (${code}): ${err}")
+endif()
+string(REPLACE "," ";" LESSONS "${LESSONS}")
+foreach(program IN LISTS LESSONS ITEMS homogen-compare)
+  if(NOT EXISTS ${PREFIX}/bin/${program})
+    message(FATAL_ERROR "cmake --install put no ${program} into ${PREFIX}/bin")
+  endif()
+endforeach()
+set(bin ${PREFIX}/bin)
+
+# run(DIR ARGS...): runs an installed program with DIR as the current directory.
+function(run dir)
+  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${dir} RESULT_VARIABLE code
+                  OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    list(JOIN ARGN " " command)
+    message(FATAL_ERROR "${command} in ${dir}: exit ${code}: ${err}")
+  endif()
+endfunction()
+
+# From /, with captions (the font) and --out elsewhere: a whole PNG where --out says; and
+# --plain, the golden's picture.
+file(MAKE_DIRECTORY ${PREFIX}/work)
+run(/ ${bin}/01_translation --size 640x360 --out ${PREFIX}/work/captioned.png)
+run(/ ${bin}/homogen-compare ${PREFIX}/work/captioned.png ${PREFIX}/work/captioned.png)
+run(/ ${bin}/01_translation --plain --size 320x180 --out ${PREFIX}/work/plain.png)
+run(/ ${bin}/homogen-compare ${PREFIX}/work/plain.png ${GOLDEN}/01_translation.png)
+
+# Without --out, from a fresh folder (where no relative path of the sources resolves):
+# out/NN_name.png under the current directory, captions and all.
+file(MAKE_DIRECTORY ${PREFIX}/cwd)
+run(${PREFIX}/cwd ${bin}/02_rotation --size 640x360)
+if(NOT EXISTS ${PREFIX}/cwd/out/02_rotation.png)
+  message(FATAL_ERROR "02_rotation without --out should write out/02_rotation.png under "
+                      "the current directory (${PREFIX}/cwd)")
+endif()
+run(/ ${bin}/homogen-compare ${PREFIX}/cwd/out/02_rotation.png
+    ${PREFIX}/cwd/out/02_rotation.png)
