@@ -140,3 +140,9 @@ add_test(NAME install COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
   -DPREFIX=${PROJECT_BINARY_DIR}/install_test -DGOLDEN=${HOMOGEN_GOLDEN_DIR}
   "-DLESSONS=${lesson_names}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
 set_tests_properties(install PROPERTIES LABELS "install;gl")
+
+# docs/lessons.md: a section per lesson, every line link, erratum and option still true.
+add_test(NAME guide COMMAND ${CMAKE_COMMAND} -DGUIDE=${PROJECT_SOURCE_DIR}/docs/lessons.md
+  -DSOURCE=${PROJECT_SOURCE_DIR} "-DLESSONS=${lesson_names}"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/guide.cmake)
+set_tests_properties(guide PROPERTIES LABELS docs)
