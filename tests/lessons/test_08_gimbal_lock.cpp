@@ -35,9 +35,7 @@ const std::vector<Angles> cases = {{40, 90, 30},   {40, -90, 30},     {40, 89.99
 
 TEST_CASE("08_gimbal_lock: E in the JSON is slide::E(h, p, r) for --h --p --r") {
   for (const Angles a : cases) {
-    TempDir dir;
-    const hg::json::Value values =
-        lesson_json(name, dir, args(a)).at("frames").at(0).at("values");
+    const hg::json::Value& values = still(name, args(a)).at("values");
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     // std::to_string prints 6 decimals: exact for every case above.
     CHECK(slide::max_abs_diff(hg::json::to_mat4(values.at("E")),
@@ -47,9 +45,7 @@ TEST_CASE("08_gimbal_lock: E in the JSON is slide::E(h, p, r) for --h --p --r") 
 
 TEST_CASE("08_gimbal_lock: extracted is slide::extract_euler(E) in degrees") {
   for (const Angles a : cases) {
-    TempDir dir;
-    const hg::json::Value values =
-        lesson_json(name, dir, args(a)).at("frames").at(0).at("values");
+    const hg::json::Value& values = still(name, args(a)).at("values");
     const slide::Euler expected = slide::extract_euler(slide::E(rad(a.h), rad(a.p), rad(a.r)));
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     const glm::dvec3 found = extracted(values);
@@ -64,9 +60,7 @@ TEST_CASE("08_gimbal_lock: away from the lock the extraction gives back h, p, r"
   // Errata 6-9 (atan2, not arctan): every quadrant of h and r comes back.
   for (const Angles a : {Angles{40, 0, 30}, Angles{180, 45, -179.5}, Angles{-135, 60, 170},
                          Angles{-100, -30, -120}}) {
-    TempDir dir;
-    const hg::json::Value values =
-        lesson_json(name, dir, args(a)).at("frames").at(0).at("values");
+    const hg::json::Value& values = still(name, args(a)).at("values");
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     const glm::dvec3 found = extracted(values);
     // h = 180 and −180 are the same angle; it comes back as 180 (SLIDE_ERRATA convention 4).
@@ -96,9 +90,7 @@ TEST_CASE("08_gimbal_lock: extracted h and r stay in (−180, 180], −180 comes
 TEST_CASE("08_gimbal_lock: at p = ±90 the lock branch gives h = 0 and r = r ± h") {
   // Slide "cos p = 0": h := 0, r = atan2(f10, f00); E(h, ±π/2, r) = Rz(r ± h) Rx(±π/2).
   for (const Angles a : {Angles{40, 90, 30}, Angles{40, -90, 30}, Angles{-150, 90, 120}}) {
-    TempDir dir;
-    const hg::json::Value values =
-        lesson_json(name, dir, args(a)).at("frames").at(0).at("values");
+    const hg::json::Value& values = still(name, args(a)).at("values");
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     const int sin_p = a.p > 0 ? 1 : -1;
     const glm::dvec3 found = extracted(values);
@@ -131,8 +123,7 @@ TEST_CASE("08_gimbal_lock: near the lock (p = 89.99999) h and r stay apart") {
 
 TEST_CASE("08_gimbal_lock: rings drawn with Rz(r), Rz(r) Rx(p), E; the airplane with E") {
   for (const Angles a : {Angles{40, 90, 30}, Angles{-135, 60, 170}}) {
-    TempDir dir;
-    const hg::json::Value frame = lesson_json(name, dir, args(a)).at("frames").at(0);
+    const hg::json::Value& frame = still(name, args(a));
     const double h = rad(a.h), p = rad(a.p), r = rad(a.r);
     const glm::dmat4 E = slide::E(h, p, r);
     CHECK(slide::max_abs_diff(model_of(frame, "outer ring r (about z)"), slide::Rz(r)) < 1e-15);
@@ -147,8 +138,7 @@ TEST_CASE("08_gimbal_lock: the shared axis of h and r (world z) is drawn in the 
   // Erratum 10: at p = ±90° h and r both turn about world z; the picture draws that axis.
   for (const Angles a :
        {Angles{40, 90, 30}, Angles{40, -90, 30}, Angles{40, 89.99999, 30}, Angles{40, 0, 30}}) {
-    TempDir dir;
-    const hg::json::Value frame = lesson_json(name, dir, args(a)).at("frames").at(0);
+    const hg::json::Value& frame = still(name, args(a));
     INFO("h p r = " << a.h << " " << a.p << " " << a.r);
     bool drawn = false;
     for (const hg::json::Value& o : frame.at("objects"))
@@ -159,8 +149,7 @@ TEST_CASE("08_gimbal_lock: the shared axis of h and r (world z) is drawn in the 
 
 TEST_CASE("08_gimbal_lock: the nose cone rides the airplane and points along E (0, 0, −1)") {
   for (const Angles a : {Angles{40, 90, 30}, Angles{-135, 60, 170}}) {
-    TempDir dir;
-    const hg::json::Value frame = lesson_json(name, dir, args(a)).at("frames").at(0);
+    const hg::json::Value& frame = still(name, args(a));
     const glm::dmat4 E = slide::E(rad(a.h), rad(a.p), rad(a.r));
     const glm::dmat4 cone = model_of(frame, "nose cone");
     // The cone mesh runs along its +y from base to tip: E's nose direction −z.

@@ -39,18 +39,24 @@ TEST_CASE("12_slerp: q0 and q1 in the JSON are the keys of --from and --to") {
 }
 
 TEST_CASE("12_slerp: q in the JSON is slide::slerp(q0, q1, t) for --t") {
-  for (const char* t : {"0", "0.25", "0.5", "0.9", "1"})
-    for (const char* to : {"0.46,-0.61,-0.65,130", "1,1,0,-170", "0,1,0,330"}) {
-      TempDir dir;
-      const hg::json::Value values =
-          lesson_json("12_slerp", dir, {"--to", to, "--t", t}).at("frames").at(0).at("values");
-      const Quat expected =
-          slide::slerp(quat(values.at("q0")), quat(values.at("q1")), std::stod(t));
-      INFO("--to " << to << " --t " << t);
+  // --t itself once; the rest of t in [0, 1] along an animation (frame k at t = k/4).
+  for (const char* to : {"0.46,-0.61,-0.65,130", "1,1,0,-170", "0,1,0,330"}) {
+    TempDir dir;
+    const hg::json::Value still =
+        lesson_json("12_slerp", dir, {"--to", to, "--t", "0.9"}).at("frames").at(0);
+    const hg::json::Value frames =
+        lesson_json("12_slerp", dir, {"--to", to, "--frames", "5", "--anim", "none"})
+            .at("frames");
+    std::vector<std::pair<double, hg::json::Value>> cases = {{0.9, still.at("values")}};
+    for (size_t k = 0; k < 5; ++k) cases.push_back({k / 4.0, frames.at(k).at("values")});
+    for (const auto& [t, values] : cases) {
+      const Quat expected = slide::slerp(quat(values.at("q0")), quat(values.at("q1")), t);
+      INFO("--to " << to << " t " << t);
       CHECK(slide::test::close(quat(values.at("q")), expected, 1e-12));
       CHECK(slide::test::close(hg::json::to_mat4(values.at("M_q")),
                                slide::to_matrix_unit(expected), 1e-12));
     }
+  }
 }
 
 TEST_CASE("12_slerp: keys more than 90 degrees apart take the short path (q1 -> -q1)") {

@@ -9,6 +9,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <map>
 #include <string>
 
 namespace hg::test {
@@ -29,6 +30,21 @@ inline json::Value lesson_json(const std::string& name, const TempDir& dir,
   const Run r = run(command);
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   return json::parse(slurp(dir.path / "x.json"));
+}
+
+// Frame 0 of lesson_json(name, args), run once per test program for each lesson and
+// option set: for the cases that read only the numbers, several of which ask for the same
+// run (each run costs most of a second, mostly loading shared libraries).
+inline const json::Value& still(const std::string& name, const std::vector<std::string>& args) {
+  static std::map<std::vector<std::string>, json::Value> runs;
+  std::vector<std::string> key = args;
+  key.insert(key.begin(), name);
+  auto found = runs.find(key);
+  if (found == runs.end()) {
+    TempDir dir;
+    found = runs.emplace(key, lesson_json(name, dir, args).at("frames").at(0)).first;
+  }
+  return found->second;
 }
 
 // Runs lesson `name` small (64x36) in `dir` with `args`, and checks that it exits with
