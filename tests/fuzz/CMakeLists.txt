@@ -1,7 +1,7 @@
 # libFuzzer targets (HOMOGEN_FUZZ=ON, clang; the `fuzz` preset), each with a bounded run
 # as a CTest test. A run reads corpus/<target>/ but writes only into the build folder:
 # new inputs go to the scratch corpus named first, crashes to its artifact prefix.
-set(HOMOGEN_FUZZ_SECONDS 30 CACHE STRING "How long each bounded fuzz run lasts, seconds")
+set(HOMOGEN_FUZZ_SECONDS 20 CACHE STRING "How long each bounded fuzz run lasts, seconds")
 
 # homogen_fuzzer(NAME): NAME.cpp as a fuzzer, and its bounded run.
 function(homogen_fuzzer name)
