@@ -253,7 +253,8 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   const Binding& help = *bindings_.back();
   add(
       "--about", "",
-      "print one line: the lesson, its slide section and what it shows; then exit",
+      "print one line: the lesson, its slide section and what it shows (--about=json: its "
+      "id, titles, formula and summary as JSON); then exit",
       [&common](std::string_view) { common.about = true; }, true);
   const Binding& about = *bindings_.back();
   add(
@@ -267,17 +268,20 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   const Binding& diagnose = *bindings_.back();
   for (auto& binding : lesson_bindings) bindings_.push_back(std::move(binding));
 
-  // --diagnose=json is read here, as ArgParse has no "=" form. Any other word that starts
-  // with --diagnose is refused: ArgParse would read "--diagnose:json" as --diagnose (it
-  // ignores what follows a colon).
+  // --diagnose=json and --about=json are read here, as ArgParse has no "=" form. Any other
+  // word that starts with --diagnose or --about is refused: ArgParse would read
+  // "--diagnose:json" as --diagnose (it ignores what follows a colon).
   std::vector<const char*> arguments(argv, argv + argc);
   for (const char*& arg : arguments) {
     const std::string_view text = arg ? arg : "";
-    if (text.rfind("--diagnose", 0) != 0 || text == "--diagnose") continue;
-    if (text != "--diagnose=json")
-      throw UsageError(in_quotes(text) + " is not --diagnose or --diagnose=json");
-    common.diagnose = DiagnoseFormat::json;
-    arg = "--diagnose";
+    for (const char* name : {"--diagnose", "--about"}) {
+      if (text.rfind(name, 0) != 0 || text == name) continue;
+      if (text != std::string(name) + "=json")
+        throw UsageError(in_quotes(text) + " is not " + name + " or " + name + "=json");
+      if (text == "--diagnose=json") common.diagnose = DiagnoseFormat::json;
+      if (text == "--about=json") common.about_json = true;
+      arg = name;
+    }
   }
 
   OIIO::ArgParse ap;

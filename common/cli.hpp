@@ -51,6 +51,7 @@ struct CommonOptions {
   std::string lang = "en";  // caption language: en or hu
   bool help = false;        // --help was given: usage is printed, nothing rendered
   bool about = false;       // --about: the lesson's one line is printed, nothing rendered
+  bool about_json = false;  // --about=json: the same as one JSON object
   std::optional<DiagnoseFormat> diagnose;  // --diagnose[=json]: probe GL, render nothing
 };
 

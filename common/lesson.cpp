@@ -92,6 +92,17 @@ json::Value document(const LessonInfo& info, const CommonOptions& options,
        {"frames", std::move(frames)}});
 }
 
+// --about=json: what a gallery or a script needs to name the lesson.
+json::Value about(const LessonInfo& info) {
+  const auto both = [](const Text& text) {
+    return json::Value::object({{"en", text.en}, {"hu", text.hu}});
+  };
+  return json::Value::object({{"id", info.id},
+                              {"title", both(info.title)},
+                              {"formula", both(info.formula)},
+                              {"summary", info.summary}});
+}
+
 }  // namespace
 
 Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std::move(info)) {}
@@ -106,8 +117,12 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     const CommonOptions options = parse(argc, argv);
     if (options.help) return 0;
     if (options.about) {
-      std::cout << info_.id << "  " << info_.title.in("hu") << " (" << info_.title.in("en")
-                << "): " << info_.summary << "\n";
+      if (options.about_json)
+        std::cout << json::dump(about(info_));
+      else
+        std::cout << info_.id << "  " << info_.title.in("hu") << " (" << info_.title.in("en")
+                  << "): " << info_.summary << "\n";
+      if (!std::cout.flush()) throw OutputError("cannot write --about to stdout");
       return 0;
     }
     if (options.diagnose) return diagnose(info_.id, *options.diagnose);  // renders nothing

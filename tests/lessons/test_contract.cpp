@@ -126,6 +126,34 @@ TEST_CASE("common contract: --about prints the lesson's one line, exits 0, write
   CHECK(std::filesystem::is_empty(dir.path));
 }
 
+TEST_CASE(
+    "common contract: --about=json is the same lesson as one JSON object, writes nothing") {
+  TempDir dir;
+  const Run r = run({lesson(first_lesson()), "--about=json"}, dir.path.string());
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  CHECK(std::filesystem::is_empty(dir.path));
+  const hg::json::Value about = hg::json::parse(r.out);
+  const auto text = [&about](const char* key, const char* lang) {
+    return about.at(key).at(lang).get<std::string>();
+  };
+  CHECK(about.at("id").get<std::string>() == first_lesson());
+  // The text form says the same: "NN_name  Hungarian title (English title): summary".
+  CHECK(run({lesson(first_lesson()), "--about"}).out ==
+        first_lesson() + "  " + text("title", "hu") + " (" + text("title", "en") +
+            "): " + about.at("summary").get<std::string>() + "\n");
+  CHECK_FALSE(text("formula", "en").empty());
+  CHECK_FALSE(text("formula", "hu").empty());
+}
+
+TEST_CASE("common contract: --about to a full stdout, or --about=xml, exits with one line") {
+  const Run full = run({"/bin/sh", "-c", lesson(first_lesson()) + " --about=json >/dev/full"});
+  CHECK(full.exit_code == 3);
+  CHECK(full.err_lines() ==
+        std::vector<std::string>{first_lesson() + ": cannot write --about to stdout"});
+  check_rejected(first_lesson(), {"--about=xml"}, 2);
+}
+
 TEST_CASE("common contract: --samples above GL_MAX_SAMPLES exits 2, never clamped") {
   check_rejected(first_lesson(), {"--samples", "64"}, 2);
 }
