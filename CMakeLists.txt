@@ -55,6 +55,7 @@ set(HOMOGEN_OUT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/out")
 
 add_subdirectory(common)
 add_subdirectory(lessons)
+add_subdirectory(tools/gallery)
 add_subdirectory(bench)
 if(HOMOGEN_TESTS)
   enable_testing()

@@ -19,6 +19,9 @@ packages="$packages libimagequant-dev libgif-dev"
 packages="$packages clang-14 libclang-rt-14-dev"
 # The `format` test: clang-format-14 over the files git tracks.
 packages="$packages clang-format-14 git"
+# The `browser` test: headless Chromium opens the gallery (out/index.html) as a
+# lecturer's browser would, and shows what it loaded.
+packages="$packages chromium"
 
 missing=""
 for p in $packages; do
@@ -35,4 +38,4 @@ fi
 
 [ "${1:-}" = --install-only ] && exit 0
 cmake --workflow --preset render
-echo "setup: every lesson is in out/"
+echo "setup: every lesson is in out/; the gallery is out/index.html (out/index.hu.html)"

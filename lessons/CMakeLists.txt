@@ -18,24 +18,106 @@ set(HOMOGEN_LESSONS
   14_skinning
   CACHE INTERNAL "homogen lessons")
 
-# One lesson: lessons/NN_name/main.cpp -> executable NN_name, its still rendered by
-# `render` and its animation by `render-animations`.
+# One lesson: lessons/NN_name/main.cpp -> executable NN_name (rendered by homogen_renders).
 function(homogen_add_lesson name)
   add_executable(${name} ${name}/main.cpp)
   target_link_libraries(${name} PRIVATE homogen_common homogen_warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lessons)
-  add_custom_command(OUTPUT ${HOMOGEN_OUT_DIR}/${name}.png
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${HOMOGEN_OUT_DIR}
-    COMMAND ${name} --out ${HOMOGEN_OUT_DIR}/${name}.png
-    DEPENDS ${name}
-    COMMENT "Rendering out/${name}.png")
-  add_custom_command(OUTPUT ${HOMOGEN_OUT_DIR}/${name}.gif
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${HOMOGEN_OUT_DIR}
-    COMMAND ${name} --frames 60 --out ${HOMOGEN_OUT_DIR}/${name}.png
-    DEPENDS ${name}
-    COMMENT "Rendering out/${name}.gif and out/${name}/")
-  set_property(GLOBAL APPEND PROPERTY HOMOGEN_RENDERS ${HOMOGEN_OUT_DIR}/${name}.png)
-  set_property(GLOBAL APPEND PROPERTY HOMOGEN_ANIMATIONS ${HOMOGEN_OUT_DIR}/${name}.gif)
+endfunction()
+
+# The variants (variants.cmake), kept for the renders below and the goldens (tests/).
+function(homogen_variant name lesson)
+  set_property(GLOBAL APPEND PROPERTY HOMOGEN_VARIANTS ${name})
+  set_property(GLOBAL PROPERTY HOMOGEN_VARIANT_LESSON_${name} ${lesson})
+  set_property(GLOBAL PROPERTY HOMOGEN_VARIANT_ARGS_${name} ${ARGN})
+endfunction()
+include(variants.cmake)
+
+# TEXT as a JSON string, in `var`.
+function(homogen_json_string var text)
+  string(REPLACE "\\" "\\\\" text "${text}")
+  string(REPLACE "\"" "\\\"" text "${text}")
+  set(${var} "\"${text}\"" PARENT_SCOPE)
+endfunction()
+
+# ARGN as a JSON list of strings, in `var`.
+function(homogen_json_strings var)
+  set(items "")
+  foreach(item IN LISTS ARGN)
+    homogen_json_string(item "${item}")
+    list(APPEND items "${item}")
+  endforeach()
+  list(JOIN items ", " items)
+  set(${var} "[${items}]" PARENT_SCOPE)
+endfunction()
+
+# One render into DIR/IMAGE (a .png, or an animation's .gif): LESSON ARGS... --out FILE.png
+# run from the repository root, word for word as the gallery shows it. Appends IMAGE to
+# `images` and sets `render` to its manifest entry, {"file": IMAGE, "command": [...]}.
+function(homogen_render dir image lesson)
+  file(RELATIVE_PATH program ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/lessons/${lesson})
+  string(REGEX REPLACE "\\.gif$" ".png" out ${dir}/${image})
+  file(RELATIVE_PATH out ${PROJECT_SOURCE_DIR} ${out})
+  set(command ${program} ${ARGN} --out ${out})
+  get_filename_component(folder ${dir}/${image} DIRECTORY)
+  add_custom_command(OUTPUT ${dir}/${image}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${folder}
+    COMMAND ${command}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DEPENDS ${lesson}
+    COMMENT "Rendering ${image}" VERBATIM)
+  homogen_json_strings(command ${command})
+  set(images ${images} ${dir}/${image} PARENT_SCOPE)
+  set(render "{\"file\": \"${image}\", \"command\": ${command}}" PARENT_SCOPE)
+endfunction()
+
+# homogen_renders(TARGET DIR FRAMES N LESSONS NAMES... [ARGS ...]): into DIR, each
+# lesson's still NN_name.png and NN_name.hu.png (--lang hu) and each of its variants'
+# stills variants/NAME.png (target TARGET), its animation NN_name.gif of N frames with the
+# frames in NN_name/ (target TARGET-animations); ARGS (e.g. --size) go into every command.
+# The manifest TARGET.json lists them with their commands, in the slides' order, for
+# tools/gallery.
+function(homogen_renders target dir)
+  cmake_parse_arguments(PARSE_ARGV 2 renders "" FRAMES "LESSONS;ARGS")
+  get_property(variants GLOBAL PROPERTY HOMOGEN_VARIANTS)
+  set(stills_images "")
+  set(animation_images "")
+  set(lessons "")
+  foreach(lesson IN LISTS renders_LESSONS)
+    set(images "")
+    homogen_render(${dir} ${lesson}.png ${lesson} ${renders_ARGS})
+    set(still "${render}")
+    homogen_render(${dir} ${lesson}.hu.png ${lesson} --lang hu ${renders_ARGS})
+    set(still_hu "${render}")
+    set(shown "")
+    foreach(variant IN LISTS variants)
+      get_property(of GLOBAL PROPERTY HOMOGEN_VARIANT_LESSON_${variant})
+      if(of STREQUAL lesson)
+        get_property(args GLOBAL PROPERTY HOMOGEN_VARIANT_ARGS_${variant})
+        homogen_render(${dir} variants/${variant}.png ${lesson} ${args} ${renders_ARGS})
+        homogen_json_strings(args ${args})
+        list(APPEND shown
+          "{\"name\": \"${variant}\", \"options\": ${args}, \"still\": ${render}}")
+      endif()
+    endforeach()
+    list(APPEND stills_images ${images})
+    set(images "")
+    homogen_render(${dir} ${lesson}.gif ${lesson} --frames ${renders_FRAMES} ${renders_ARGS})
+    list(APPEND animation_images ${images})
+    list(JOIN shown ",\n      " shown)
+    string(JOIN ",\n    " entry "{\"id\": \"${lesson}\"" "\"still\": ${still}"
+      "\"still_hu\": ${still_hu}" "\"animation\": ${render}" "\"variants\": [${shown}]}")
+    list(APPEND lessons "${entry}")
+  endforeach()
+  list(JOIN lessons ",\n  " lessons)
+  homogen_json_string(root_json "${PROJECT_SOURCE_DIR}")
+  homogen_json_string(dir_json "${dir}")
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${target}.json @ONLY CONTENT
+    "{\"root\": ${root_json}, \"dir\": ${dir_json},\n\"lessons\": [\n  ${lessons}\n]}\n")
+  add_custom_target(${target} DEPENDS ${stills_images}
+    COMMENT "Every lesson's still, in English and Hungarian, and each variant's")
+  add_custom_target(${target}-animations DEPENDS ${animation_images}
+    COMMENT "Every lesson's animation")
 endfunction()
 
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
@@ -52,8 +134,6 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
   endif()
 endforeach()
 
-get_property(renders GLOBAL PROPERTY HOMOGEN_RENDERS)
-get_property(animations GLOBAL PROPERTY HOMOGEN_ANIMATIONS)
 # `cmake --build build/default --target list`: every lesson's one line, in the slides' order.
 set(about_commands "")
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
@@ -62,6 +142,12 @@ endforeach()
 add_custom_target(list ${about_commands} DEPENDS ${HOMOGEN_LESSONS} USES_TERMINAL
   COMMENT "The lessons, in the slides' order")
 
-add_custom_target(render DEPENDS ${renders} COMMENT "Every lesson rendered into out/")
-add_custom_target(render-animations DEPENDS ${animations}
-  COMMENT "Every lesson's animation rendered into out/")
+# `render` and `render-animations`: every lesson into out/ (the gallery's pictures).
+homogen_renders(render ${HOMOGEN_OUT_DIR} FRAMES 60 LESSONS ${HOMOGEN_LESSONS})
+# The browser test's small gallery, in the build tree: the first three lessons (one with
+# no variant), small, each animation two frames.
+if(HOMOGEN_TESTS)
+  list(SUBLIST HOMOGEN_LESSONS 0 3 gallery_test_lessons)
+  homogen_renders(render-gallery-test ${PROJECT_BINARY_DIR}/gallery_test FRAMES 2
+    LESSONS ${gallery_test_lessons} ARGS --size 320x180)
+endif()

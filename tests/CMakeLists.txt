@@ -84,28 +84,13 @@ endfunction()
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   homogen_golden(${lesson} ${lesson})
 endforeach()
-# Unusual options worth a picture of their own.
-homogen_golden(00_pipeline.clipped 00_pipeline --point -1,-1,1)
-homogen_golden(02_rotation.pivot 02_rotation --axis z --pivot 1.8,1,0)
-homogen_golden(03_scaling.mirror 03_scaling --s -1,1,1)
-homogen_golden(03_scaling.frame 03_scaling --s 1.8,1,1 --frame 1,1,0)
-homogen_golden(04_shear.h_prime 04_shear --shear xz --s 0.8 --t 0.5)
-homogen_golden(04_shear.negative 04_shear --shear yx --s -1.2)
-homogen_golden(05_composition.srt 05_composition --order TRS,SRT --phi 60 --t 1.5,0,1)
-homogen_golden(06_rigid_normals.mirror 06_rigid_normals --s -0.6,1.8,1 --shear xy --h 0.6)
-homogen_golden(07_projection.stereo 07_projection --mode stereo)
-homogen_golden(07_projection.asymmetric 07_projection --frustum -0.3,0.9,-0.4,0.5)
-homogen_golden(08_gimbal_lock.no_lock 08_gimbal_lock --p 0)
-homogen_golden(09_decomposition.reflection 09_decomposition --s 1.2,-0.8,1)
-homogen_golden(09_decomposition.shear 09_decomposition --shear yx --h 0.7)
-homogen_golden(10_axis_angle.tilted 10_axis_angle --axis 3,1,2 --phi -75)
-homogen_golden(11_quaternion.full_turn 11_quaternion --phi 360)
-homogen_golden(12_slerp.squad 12_slerp
-  --keys 0,1,0,120/0.07,0.9,-0.42,162/-0.06,-0.94,-0.34,161/0.05,-0.99,0.09,120 --t 0.4)
-homogen_golden(12_slerp.euler 12_slerp --naive euler --t 0.3)
-homogen_golden(13_rotate_to.near_opposite 13_rotate_to --s 1,0,0 --t -1,3e-7,0)
-homogen_golden(13_rotate_to.opposite 13_rotate_to --s 0,1,0 --t 0,-2,0)
-homogen_golden(14_skinning.candy_wrapper 14_skinning --bend 0 --twist 180)
+# Unusual options worth a picture of their own: the variants of lessons/variants.cmake.
+get_property(variants GLOBAL PROPERTY HOMOGEN_VARIANTS)
+foreach(variant IN LISTS variants)
+  get_property(lesson GLOBAL PROPERTY HOMOGEN_VARIANT_LESSON_${variant})
+  get_property(args GLOBAL PROPERTY HOMOGEN_VARIANT_ARGS_${variant})
+  homogen_golden(${variant} ${lesson} ${args})
+endforeach()
 
 # The check itself fails on a wrong or missing golden, and leaves its evidence.
 add_test(NAME golden.self_test COMMAND ${CMAKE_COMMAND} -DGOLDEN=$<TARGET_FILE:golden>
@@ -117,6 +102,30 @@ set_tests_properties(golden.self_test PROPERTIES LABELS "golden;gl")
 # committing it.
 add_custom_target(update-goldens ${golden_updates} DEPENDS golden ${HOMOGEN_LESSONS}
   COMMENT "Rewriting tests/golden/*.png: open and check each before committing")
+
+# The gallery in a browser: gallery-test (tools/gallery) writes a small gallery in the build
+# tree, then headless Chromium opens both pages: every file they name is there and
+# decodes, every anchor exists, every render is shown, the first screen is not blank.
+find_program(CHROMIUM chromium)  # setup.sh installs it; a missing one fails the test
+add_executable(browser_tests gallery/browser.cpp)
+target_link_libraries(browser_tests PRIVATE homogen_common doctest::doctest GIF::GIF
+  homogen_warnings)
+target_compile_definitions(browser_tests PRIVATE
+  HOMOGEN_GALLERY_TEST_DIR="${PROJECT_BINARY_DIR}/gallery_test"
+  HOMOGEN_GALLERY_TEST_MANIFEST="${PROJECT_BINARY_DIR}/lessons/render-gallery-test.json"
+  HOMOGEN_CHROMIUM="${CHROMIUM}")
+add_test(NAME browser.gallery
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target gallery-test --parallel 2)
+set_tests_properties(browser.gallery PROPERTIES LABELS browser FIXTURES_SETUP gallery)
+add_test(NAME browser COMMAND browser_tests)
+set_tests_properties(browser PROPERTIES LABELS browser FIXTURES_REQUIRED gallery)
+
+# The gallery's own failures: no or a bad manifest, a missing picture, a page that cannot
+# be written; each one line and an exit code, no page changed.
+add_test(NAME gallery.errors COMMAND ${CMAKE_COMMAND} -DGALLERY=$<TARGET_FILE:homogen_gallery>
+  -DLESSON=$<TARGET_FILE:01_translation> -DPICTURE=${HOMOGEN_GOLDEN_DIR}/01_translation.png
+  -DWORK=${PROJECT_BINARY_DIR}/gallery_errors -P ${CMAKE_CURRENT_SOURCE_DIR}/gallery/errors.cmake)
+set_tests_properties(gallery.errors PROPERTIES LABELS gallery)
 
 # The README's lesson table names every lesson of the list.
 add_test(NAME readme COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
