@@ -279,7 +279,7 @@ document.addEventListener("keydown", function (event) {
   var back = at >= 0 && lessons[at].getBoundingClientRect().top < -8;  // inside lesson `at`
   var to = event.key === "ArrowRight" ? at + 1 : (back ? at : at - 1);
   if (to < 0 || to >= lessons.length) return;
-  location.hash = "#" + lessons[to].id;
+  lessons[to].scrollIntoView();
   event.preventDefault();
 });
 </script>
