@@ -167,9 +167,9 @@ TEST_CASE("browser: the first screen of each page shows the pictures, not a blan
     REQUIRE_MESSAGE(image.read(0, 0, true, OIIO::TypeDesc::UINT8), image.geterror());
     REQUIRE(image.spec().width == 1280);
     REQUIRE(image.spec().height == 1000);
-    // Blank: every pixel the page's ground (the top-left pixel). Text alone, in a few
-    // colours with their antialiased edges, makes about 1,200 colours here (measured with
-    // the first lesson's pictures missing); its two pictures, about 14,000.
+    // Blank: every pixel the page's ground (the top-left pixel). Measured with the first
+    // lesson's still missing, the text alone covers 9% of the screen in about 950 colours
+    // (a few, with their antialiased edges); with the still, 64% in about 20,000.
     size_t ground = 0, pixels = 0;
     std::set<uint32_t> colours;
     const OIIO::ImageBuf::ConstIterator<uint8_t> corner(image, 0, 0);
