@@ -180,7 +180,7 @@ TEST_CASE("browser: the first screen of each page shows the pictures, not a blan
     }
     INFO(page << ": " << pixels - ground << " of " << pixels << " pixels are not the ground; "
               << colours.size() << " colours");
-    CHECK(pixels - ground > pixels / 10);
+    CHECK(pixels - ground > pixels / 4);
     CHECK(colours.size() > 4000);
   }
 }
