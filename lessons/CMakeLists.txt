@@ -52,12 +52,12 @@ function(homogen_json_strings var)
   set(${var} "[${items}]" PARENT_SCOPE)
 endfunction()
 
-# One render into DIR/IMAGE (a .png, or an animation's .gif): LESSON ARGS... --out FILE.png
+# One render into DIR/IMAGE (a .png, or an animation's .mp4 or .gif): LESSON ARGS... --out FILE.png
 # run from the repository root, word for word as the gallery shows it. Appends IMAGE to
 # `images` and sets `render` to its manifest entry, {"file": IMAGE, "command": [...]}.
 function(homogen_render dir image lesson)
   file(RELATIVE_PATH program ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/lessons/${lesson})
-  string(REGEX REPLACE "\\.gif$" ".png" out ${dir}/${image})
+  string(REGEX REPLACE "\\.(gif|mp4)$" ".png" out ${dir}/${image})
   file(RELATIVE_PATH out ${PROJECT_SOURCE_DIR} ${out})
   set(command ${program} ${ARGN} --out ${out})
   get_filename_component(folder ${dir}/${image} DIRECTORY)
@@ -74,8 +74,8 @@ endfunction()
 
 # homogen_renders(TARGET DIR FRAMES N LESSONS NAMES... [ARGS ...]): into DIR, each
 # lesson's still NN_name.png and NN_name.hu.png (--lang hu) and each of its variants'
-# stills variants/NAME.png (target TARGET), its animation NN_name.gif of N frames with the
-# frames in NN_name/ (target TARGET-animations); ARGS (e.g. --size) go into every command.
+# stills variants/NAME.png (target TARGET), its animation of N frames as NN_name.mp4 and
+# NN_name.gif with the frames in NN_name/ (target TARGET-animations); ARGS (e.g. --size) go into every command.
 # The manifest TARGET.json lists them with their commands, in the slides' order, for
 # tools/gallery.
 function(homogen_renders target dir)
@@ -103,7 +103,9 @@ function(homogen_renders target dir)
     endforeach()
     list(APPEND stills_images ${images})
     set(images "")
-    homogen_render(${dir} ${lesson}.gif ${lesson} --frames ${renders_FRAMES} ${renders_ARGS})
+    # The video for the page and the projector, and the GIF beside it for slides and chat.
+    homogen_render(${dir} ${lesson}.mp4 ${lesson} --frames ${renders_FRAMES} --anim mp4,gif
+                   ${renders_ARGS})
     list(APPEND animation_images ${images})
     list(JOIN shown ",\n      " shown)
     string(JOIN ",\n    " entry "{\"id\": \"${lesson}\"" "\"still\": ${still}"

@@ -109,7 +109,7 @@ add_custom_target(update-goldens ${golden_updates} DEPENDS golden ${HOMOGEN_LESS
 # decodes, every anchor exists, every render is shown, the first screen is not blank.
 find_program(CHROMIUM chromium)  # setup.sh installs it; a missing one fails the test
 add_executable(browser_tests gallery/browser.cpp)
-target_link_libraries(browser_tests PRIVATE homogen_common doctest::doctest GIF::GIF
+target_link_libraries(browser_tests PRIVATE homogen_common doctest::doctest GIF::GIF PkgConfig::FFMPEG
   homogen_warnings)
 target_compile_definitions(browser_tests PRIVATE
   HOMOGEN_GALLERY_TEST_DIR="${PROJECT_BINARY_DIR}/gallery_test"

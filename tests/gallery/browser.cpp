@@ -5,6 +5,7 @@
 // the manifest, and its first screen shows the pictures.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "../support/run.hpp"
+#include "../support/video.hpp"
 #include "json.hpp"
 
 #include <OpenImageIO/imagebuf.h>
@@ -81,8 +82,15 @@ std::set<std::string> references(const std::string& html) {
 }
 
 // Whether an image decodes whole: a PNG through OpenImageIO, a GIF (every frame) through
-// giflib. Says why not in `why`.
+// giflib, an MP4 (every frame) through FFmpeg. Says why not in `why`.
 bool decodes(const fs::path& file, std::string& why) {
+  if (file.extension() == ".mp4") {
+    const std::string bytes = hg::test::slurp(file);
+    const test_video::Decoded video =
+        test_video::decode(std::vector<unsigned char>(bytes.begin(), bytes.end()));
+    if (video.frames.empty()) why = "no frame";
+    return !video.frames.empty();
+  }
   if (file.extension() == ".gif") {
     int error = 0;
     GifFileType* gif = DGifOpenFileName(file.c_str(), &error);
@@ -123,7 +131,7 @@ TEST_CASE("browser: each page names only local files, each there and decoding") 
       if (!there) continue;
       const std::string ext = target.extension().string();
       std::string why;
-      if (ext == ".png" || ext == ".gif") {
+      if (ext == ".png" || ext == ".gif" || ext == ".mp4") {
         const bool whole = decodes(target, why);
         CHECK_MESSAGE(whole, target << " does not decode: " << why);
       }
@@ -155,7 +163,8 @@ TEST_CASE("browser: each page shows every render of the manifest, in the slides'
       for (const hg::json::Value& variant : lesson.at("variants"))
         files.push_back(variant.at("still").at("file"));
       for (const std::string& file : files)
-        CHECK_MESSAGE(html.find("<img src=\"" + file + "\"") != std::string::npos,
+        CHECK_MESSAGE((html.find("<img src=\"" + file + "\"") != std::string::npos ||
+                       html.find("<video src=\"" + file + "\"") != std::string::npos),
                       page << " does not show " << file);
     }
   }

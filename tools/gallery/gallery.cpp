@@ -208,12 +208,26 @@ std::vector<LessonEntry> read_lessons(const Value& manifest, const fs::path& roo
   return lessons;
 }
 
-// A picture that opens full size when clicked, its caption, and the command under it.
+// A picture that opens full size when clicked, its caption, and the command under it. An
+// MP4 is a video the lecturer can pause and step through, with its GIF (the same command
+// writes both) linked in the caption.
 std::string figure(const Picture& p, const std::string& alt, const std::string& caption) {
-  return "<figure><a href=\"" + url(p.file) + "\"><img src=\"" + url(p.file) + "\" alt=\"" +
-         escape(alt) + "\" width=\"" + std::to_string(p.width) + "\" height=\"" +
-         std::to_string(p.height) + "\" loading=\"lazy\"></a>\n<figcaption>" + caption +
-         "</figcaption>\n<pre><code>" + escape(p.command) + "</code></pre></figure>\n";
+  const std::string size =
+      "width=\"" + std::to_string(p.width) + "\" height=\"" + std::to_string(p.height) + "\"";
+  std::string html = "<figure>";
+  std::string under = caption;
+  if (fs::path(p.file).extension() == ".mp4") {
+    const std::string gif = fs::path(p.file).replace_extension(".gif").string();
+    html += "<video src=\"" + url(p.file) + "\" " + size +
+            " controls loop muted autoplay playsinline preload=\"metadata\" title=\"" +
+            escape(alt) + "\"></video>\n";
+    under += " · <a href=\"" + url(gif) + "\">GIF</a>";
+  } else {
+    html += "<a href=\"" + url(p.file) + "\"><img src=\"" + url(p.file) + "\" alt=\"" +
+            escape(alt) + "\" " + size + " loading=\"lazy\"></a>\n";
+  }
+  return html + "<figcaption>" + under + "</figcaption>\n<pre><code>" + escape(p.command) +
+         "</code></pre></figure>\n";
 }
 
 // "01 Translation" in the page's language.
@@ -330,7 +344,7 @@ p.summary { margin: 0.2rem 0 0.6rem; }
 .pictures { grid-template-columns: repeat(auto-fit, minmax(min(100%, 900px), 1fr)); }
 .variants { grid-template-columns: repeat(auto-fill, minmax(min(100%, 560px), 1fr)); }
 figure { margin: 0; }
-img { display: block; width: 100%; height: auto; border: 1px solid #888; }
+img, video { display: block; width: 100%; height: auto; border: 1px solid #888; }
 figcaption { font-weight: bold; margin: 0.2rem 0; }
 pre { font-size: 0.72rem; background: #efefe8; color: #000; padding: 0.3rem 0.5rem; margin: 0;
       white-space: pre-wrap; overflow-wrap: break-word; }
