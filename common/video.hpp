@@ -5,8 +5,8 @@
 // (BT.709, limited range), libavcodec's libx264 encodes it (preset "veryfast", constant
 // quality crf 14), libavformat puts it in an MP4. 4:4:4 keeps the colour of a two-pixel
 // axis line that 4:2:0 would halve: at 4:2:0, 0.19% of a lesson frame's pixels end more
-// than 24 levels off; at 4:4:4 crf 14, 0.03% (docs/performance.md). Browsers (Chromium,
-// Firefox) and desktop players play it; some hardware decoders take only 4:2:0.
+// than 24 levels off; at 4:4:4 crf 14, 0.03% (docs/performance.md). Chromium and
+// FFmpeg-based players play it; a hardware or system decoder may take only 4:2:0.
 //
 // The bytes are the same run to run and machine to machine: x264 runs on a fixed number
 // of threads, and both libraries are asked for bit-exact output (no version or time
