@@ -20,7 +20,8 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
 endforeach()
 add_executable(lesson_tests ${lesson_test_sources})
-target_link_libraries(lesson_tests PRIVATE homogen_common doctest::doctest homogen_warnings)
+target_link_libraries(lesson_tests PRIVATE homogen_common doctest::doctest PkgConfig::FFMPEG
+  homogen_warnings)
 target_compile_definitions(lesson_tests PRIVATE
   HOMOGEN_LESSON_DIR="${PROJECT_BINARY_DIR}/lessons"
   HOMOGEN_LESSON_NAMES="${lesson_names}")

@@ -4,6 +4,7 @@
 #include "close.hpp"
 #include "json.hpp"
 #include "run.hpp"
+#include "video.hpp"
 
 #include <doctest/doctest.h>
 
@@ -76,8 +77,14 @@ inline Run check_rejected(const std::string& name, std::vector<std::string> args
   return check_rejected_in(dir, name, args, code);
 }
 
-// The number of frames in a GIF or an MP4 (OpenImageIO reads both as subimages).
+// The number of frames in a GIF (OpenImageIO reads its frames as subimages) or an MP4
+// (decoded through FFmpeg: OpenImageIO's FFmpeg reader loses frames of short videos, and
+// leaks).
 inline int frames_in(const std::filesystem::path& animation) {
+  if (animation.extension() == ".mp4") {
+    const std::string bytes = slurp(animation);
+    return int(test_video::decode({bytes.begin(), bytes.end()}).frames.size());
+  }
   auto in = OIIO::ImageInput::open(animation.string());
   if (!in) return 0;
   int count = 0;
