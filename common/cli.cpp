@@ -38,8 +38,8 @@ std::string parse_path(std::string_view text, std::string_view option) {
   if (text.empty()) throw UsageError(std::string(option) + ": the file name is empty");
   if (text[0] == '-')
     throw UsageError(std::string(option) + ": " + in_quotes(text) +
-                     " looks like an option, not a file (write ./" + std::string(text) +
-                     " for a file of that name)");
+                     " looks like an option, not a file (write " +
+                     in_quotes("./" + std::string(text)) + " for a file of that name)");
   return std::string(text);
 }
 

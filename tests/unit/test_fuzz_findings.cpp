@@ -27,6 +27,20 @@ TEST_CASE("fuzz finding: a value with a newline still gives a one-line error") {
   }
 }
 
+// fuzz_cli: the hint for a file name that starts with "-" repeated the name verbatim,
+// newline and all. Found as the argv "--json\0--\377…\377-t\n0=\nm".
+TEST_CASE("fuzz finding: a file name like an option, with a newline, gives a one-line error") {
+  hg::CommandLine cli("00_test", "test");
+  const char* argv[] = {"00_test", "--json", "--x\ny"};
+  try {
+    cli.parse(3, argv);
+    FAIL("no error");
+  } catch (const hg::UsageError& e) {
+    CHECK(one_line(e.what()));
+    CHECK(std::string(e.what()).find("\"./--x\\ny\"") != std::string::npos);
+  }
+}
+
 TEST_CASE("fuzz finding: a lesson option's value with a newline gives a one-line error") {
   double s = 0;
   hg::CommandLine cli("00_test", "test");
