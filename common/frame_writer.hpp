@@ -58,7 +58,6 @@ class FrameWriter {
   std::condition_variable changed_;
   std::deque<Job> pngs_;                 // waiting for a PNG worker
   std::vector<std::deque<Job>> frames_;  // waiting for each animation's thread
-  int busy_ = 0;                         // frames taken by a thread and not yet written
   bool closing_ = false;                 // no more frames will come
   std::exception_ptr error_;
   std::vector<std::thread> threads_;
