@@ -21,6 +21,7 @@ find_package(PkgConfig REQUIRED)
 # (OpenImageIO's GIF writer quantises the lessons' colours away; README, Notes).
 find_package(GIF 5 REQUIRED)
 pkg_check_modules(IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)  # CRCs of a PNG checked before decoding
 # MP4 videos (--anim mp4): FFmpeg's libraries, with libx264 (video.hpp).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

@@ -13,6 +13,9 @@ packages="cmake ninja-build g++ pkg-config
 packages="$packages nlohmann-json3-dev"
 # Animated GIFs: libimagequant chooses each frame's palette, giflib writes the file.
 packages="$packages libimagequant-dev libgif-dev"
+# A PNG's chunks and CRCs are checked with zlib before OpenImageIO decodes it (libpng
+# would print errors of its own).
+packages="$packages zlib1g-dev"
 # MP4 videos (--anim mp4): FFmpeg's libraries; Debian's libavcodec encodes with libx264.
 packages="$packages libavformat-dev libavcodec-dev libswscale-dev libavutil-dev"
 # The fuzz preset (CI): clang-14 builds the libFuzzer targets; libclang-rt-14-dev holds

@@ -15,16 +15,16 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
   COMMENT "Building the shaders into the lessons" VERBATIM)
 
 add_library(homogen_common STATIC
-  camera.cpp captions.cpp cli.cpp compare.cpp context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp
+  camera.cpp captions.cpp cli.cpp compare.cpp context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp stamp.cpp
   frame.cpp frame_writer.cpp gif.cpp gl.cpp json.cpp layout.cpp lesson.cpp mesh.cpp meshes.cpp offscreen.cpp output.cpp
-  program.cpp renderer.cpp signals.cpp video.cpp view.cpp ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp)
+  png_check.cpp program.cpp renderer.cpp signals.cpp video.cpp view.cpp ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp)
 target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(homogen_common
   PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>)
 # EGL is linked; GL itself never is: every GL function comes from the backend (gl.hpp).
 target_link_libraries(homogen_common
   PUBLIC homogen_math PkgConfig::OIIO nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::EGL Freetype::Freetype GIF::GIF PkgConfig::IMAGEQUANT PkgConfig::FFMPEG
+  PRIVATE PkgConfig::EGL PkgConfig::ZLIB Freetype::Freetype GIF::GIF PkgConfig::IMAGEQUANT PkgConfig::FFMPEG
           homogen_warnings)
 if(OSMESA_FOUND)
   target_compile_definitions(homogen_common PRIVATE HOMOGEN_HAVE_OSMESA)

@@ -252,14 +252,16 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
       [&common](std::string_view text) {
         common.frames = parse_int(text, "--frames", {1, 600});
       });
-  add("--fps", "F", "animation frame rate (default 30, range [1, 100])",
+  add("--fps", "F", "animation frame rate, with --frames (default 30, range [1, 100])",
       [&common](std::string_view text) {
         common.fps = parse_number(text, "--fps", {1, 100});
       });
+  const Binding& fps = *bindings_.back();
   add("--anim", "LIST",
-      "what an animation writes besides its frames: gif, mp4, gif,mp4 or none "
-      "(default gif)",
+      "what an animation writes besides its frames, with --frames: gif, mp4, gif,mp4 or "
+      "none (default gif)",
       [&common](std::string_view text) { common.animations = parse_animations(text); });
+  const Binding& anim = *bindings_.back();
   add("--json", "FILE", "write the numbers behind every frame as JSON",
       [&json](std::string_view text) { json = parse_path(text, "--json"); });
   add(
@@ -269,25 +271,48 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
     common.lang = parse_choice(text, "--lang", {"en", "hu"});
   });
   add(
-      "--help", "", "print this help and exit: nothing is rendered or written",
+      "--help", "",
+      "print this help and exit, whatever else is given: nothing is rendered or written",
       [&common](std::string_view) { common.help = true; }, true);
   const Binding& help = *bindings_.back();
   add(
       "--about", "",
       "print one line: the lesson, its slide section and what it shows (--about=json: its "
-      "id, titles, formula and summary as JSON); then exit",
+      "id, titles, formula and summary as JSON); then exit; takes no other option",
       [&common](std::string_view) { common.about = true; }, true);
   const Binding& about = *bindings_.back();
   add(
       "--diagnose", "",
       "print which GL backend works here and why the others fail (--diagnose=json: as "
-      "JSON), then exit: 0 if one works, 5 if none; nothing is rendered or written",
+      "JSON), then exit: 0 if one works, 5 if none; nothing is rendered or written; takes "
+      "no other option",
       [&common](std::string_view) {
         if (!common.diagnose) common.diagnose = DiagnoseFormat::text;
       },
       true);
   const Binding& diagnose = *bindings_.back();
   for (auto& binding : lesson_bindings) bindings_.push_back(std::move(binding));
+
+  OIIO::ArgParse ap;
+  ap.prog(program_).intro(program_ + " -- " + summary_).usage(program_ + " [options]");
+  ap.exit_on_error(false).add_help(false);
+  for (const auto& owned : bindings_) {
+    Binding* binding = owned.get();
+    const bool is_flag = binding->declaration.find(' ') == std::string::npos;
+    ap.add_argument(binding->declaration.c_str())
+        .help(binding->help)
+        .action([binding, is_flag](OIIO::cspan<const char*> args) {
+          binding->given = is_flag ? std::string() : std::string(args[1]);
+          ++binding->times;
+        });
+  }
+  // --help answers whatever else is given, even an option that would fail to parse.
+  for (int i = 1; i < argc; ++i)
+    if (argv[i] && std::string_view(argv[i]) == "--help") {
+      help.assign("");
+      ap.print_help();
+      return common;
+    }
 
   // --diagnose=json and --about=json are read here, as ArgParse has no "=" form. Any other
   // word that starts with --diagnose or --about is refused: ArgParse would read
@@ -305,39 +330,23 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
     }
   }
 
-  OIIO::ArgParse ap;
-  ap.prog(program_).intro(program_ + " -- " + summary_).usage(program_ + " [options]");
-  ap.exit_on_error(false).add_help(false);
-  for (const auto& owned : bindings_) {
-    Binding* binding = owned.get();
-    const bool is_flag = binding->declaration.find(' ') == std::string::npos;
-    ap.add_argument(binding->declaration.c_str())
-        .help(binding->help)
-        .action([binding, is_flag](OIIO::cspan<const char*> args) {
-          binding->given = is_flag ? std::string() : std::string(args[1]);
-        });
-  }
   if (ap.parse_args(int(arguments.size()), arguments.data()) < 0) {
     std::string why = ap.geterror();
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     throw UsageError(why.substr(0, why.find('\n')));
   }
-  if (help.given) {  // before any value is checked: --help always answers
-    help.assign("");
-    ap.print_help();
-    return common;
-  }
-  if (about.given) {  // like --help
-    about.assign("");
-    return common;
-  }
-  if (diagnose.given) {  // before any value is checked: none would be used
+  // --about and --diagnose render and write nothing, so no other option would mean
+  // anything: each stands alone, once (--diagnose --diagnose=json is two answers).
+  for (const Binding* word : {&about, &diagnose}) {
+    if (!word->given) continue;
+    const std::string name = word->declaration;
+    if (word->times > 1) throw UsageError(name + " is given twice");
     for (const auto& binding : bindings_)
-      if (binding->given && binding.get() != &diagnose)
-        throw UsageError("--diagnose takes no other option (it renders and writes nothing): " +
+      if (binding->given && binding.get() != word)
+        throw UsageError(name + " takes no other option (it renders and writes nothing): " +
                          binding->declaration.substr(0, binding->declaration.find(' ')) +
                          " was given");
-    diagnose.assign("");
+    word->assign("");
     return common;
   }
   for (auto& binding : bindings_)
@@ -358,8 +367,16 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   } else {
     common.out = out;
   }
+  if (common.out.filename() == ".png")
+    throw UsageError("--out: " + in_quotes(common.out.string()) + " has no name before .png");
   if (common.out.extension() != ".png")
     throw UsageError("--out: " + in_quotes(common.out.string()) + " must end in .png");
+  if (common.frames < 2)  // a still: what only an animation reads would do nothing
+    for (const Binding* animation_only : {&anim, &fps})
+      if (animation_only->given)
+        throw UsageError(
+            animation_only->declaration.substr(0, animation_only->declaration.find(' ')) +
+            " is for an animation: give --frames N (N >= 2) too");
   if (!json.empty()) common.json = json;
   return common;
 }

@@ -79,8 +79,9 @@ class CommandLine {
   void option(const char* name, const char* metavar, const char* help,
               std::function<void(std::string_view)> parse);
 
-  // Parses argv: UsageError on any bad option or value; --help prints usage, exits 0.
-  // --diagnose takes no other option: it renders nothing, so none would mean anything.
+  // Parses argv: UsageError on any bad option or value. --help prints the usage whatever
+  // else is given; --about and --diagnose each stand alone: they render nothing, so no
+  // other option would mean anything.
   CommonOptions parse(int argc, const char* const* argv);
 
  private:
@@ -89,6 +90,7 @@ class CommandLine {
     std::string help;
     std::function<void(std::string_view)> assign;  // parses and stores, or throws
     std::optional<std::string> given;              // the text after the option, if given
+    int times = 0;                                 // how often it was given
   };
   void add(const char* name, const char* metavar, std::string help,
            std::function<void(std::string_view)> assign, bool is_flag = false);

@@ -8,6 +8,7 @@
 #include "output.hpp"
 #include "signals.hpp"
 
+#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -21,9 +22,11 @@ OutputPlan plan_outputs(const CommonOptions& options) {
   OutputPlan plan;
   if (options.frames >= 2) {
     const std::filesystem::path stem = options.out.parent_path() / options.out.stem();
+    const std::string implies = " that --out " + options.out.string() + " implies";
     for (const std::string& format : options.animations)
-      plan.files.push_back({"--out", stem.string() + "." + format});
-    plan.frames = OutputPath{"--out", stem};
+      plan.files.push_back({"--out", stem.string() + "." + format,
+                            std::string(format == "gif" ? "the GIF" : "the MP4") + implies});
+    plan.frames = OutputPath{"--out", stem, "the frames folder" + implies};
   } else {
     plan.files.push_back({"--out", options.out});
   }
@@ -120,7 +123,11 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
   };
   try {
     const CommonOptions options = parse(argc, argv);
-    if (options.help) return 0;
+    if (options.help) {
+      if (!std::cout.flush() || std::fflush(stdout) != 0)
+        throw OutputError("cannot write --help to stdout");
+      return 0;
+    }
     if (options.about) {
       if (options.about_json)
         std::cout << json::dump(about(info_));
@@ -146,6 +153,10 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
       outputs.write_text(*options.json, json::dump(document(info_, options, context, samples,
                                                             std::move(frames))));
     outputs.commit();
+    for (const std::filesystem::path& kept : outputs.leftovers())
+      std::cerr << info_.id << ": kept " << kept.string()
+                << ": this run did not write it, and no stamp shows it unchanged since "
+                   "homogen wrote it (yours, or from an earlier run)\n";
     return 0;
   } catch (const Error& e) {
     return fail(e.code, e.what());

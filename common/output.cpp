@@ -1,7 +1,9 @@
 #include "output.hpp"
 
 #include "error.hpp"
+#include "png_check.hpp"
 #include "signals.hpp"
+#include "stamp.hpp"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -25,15 +27,20 @@ namespace {
 
 std::string why(int error) { return std::strerror(error); }
 
-// frame_NNNN.png, the only files an animation's folder holds.
+// frame_NNNN.png, four digits, as write_frame() names a frame (--frames is at most 600).
 bool is_frame_name(const std::string& name) {
   const std::string head = "frame_", tail = ".png";
-  if (name.size() < head.size() + 4 + tail.size() || name.rfind(head, 0) != 0 ||
+  if (name.size() != head.size() + 4 + tail.size() || name.rfind(head, 0) != 0 ||
       name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
     return false;
   for (size_t i = head.size(); i < name.size() - tail.size(); ++i)
     if (name[i] < '0' || name[i] > '9') return false;
   return true;
+}
+
+// The animation files an animation's folder STEM/ owns beside it: STEM.gif, STEM.mp4.
+std::vector<fs::path> animation_files(const fs::path& folder) {
+  return {folder.string() + ".gif", folder.string() + ".mp4"};
 }
 
 fs::path directory_of(const fs::path& path) {
@@ -202,31 +209,97 @@ void check_file(const OutputPath& output, const std::optional<fs::path>& may_cre
     fail(output.path, "it is not a regular file");
 }
 
-// A frames folder is replaced only if it is new or holds nothing but frame_NNNN.png files.
-void check_frames(const OutputPath& output, const std::optional<fs::path>& may_create) {
+// The hint of every refusal of a frames folder.
+constexpr const char* not_ours = " (move it, or choose another --out)";
+
+// Whether `file` is a PNG image that decodes whole; its size in `width`, `height`.
+bool decodes_as_png(const fs::path& file, int& width, int& height) {
+  if (!png_fault(file).empty()) return false;
+  auto in = OIIO::ImageInput::open(file.string());
+  bool whole = in && std::string_view(in->format_name()) == "png";
+  if (whole) {
+    const OIIO::ImageSpec& spec = in->spec();
+    width = spec.width, height = spec.height;
+    std::vector<unsigned char> pixels(spec.image_bytes());
+    whole = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
+  }
+  OIIO::geterror();  // the reason is told by the caller
+  return whole;
+}
+
+// A frames folder from before the stamp is homogen's only if it holds frame_NNNN.png
+// files alone, each a whole PNG, all of one size: anything else is the user's.
+void check_unstamped_frames(const fs::path& folder) {
+  std::error_code error;
+  std::string first;
+  int width = 0, height = 0;
+  for (const auto& item : fs::directory_iterator(folder, error)) {
+    const std::string file = item.path().filename().string();
+    if (!item.is_regular_file(error) || item.is_symlink(error) || !is_frame_name(file))
+      fail(folder, "it holds " + file + ", which is not a frame homogen writes" + not_ours);
+    int w = 0, h = 0;
+    if (!decodes_as_png(item.path(), w, h))
+      fail(folder, file + " is not a whole PNG image, so not a frame homogen wrote" + not_ours);
+    if (first.empty()) {
+      first = file, width = w, height = h;
+    } else if (w != width || h != height) {
+      fail(folder, file + " is " + std::to_string(w) + "x" + std::to_string(h) + " but " +
+                       first + " is " + std::to_string(width) + "x" + std::to_string(height) +
+                       ": not the frames of one animation" + not_ours);
+    }
+  }
+  if (error) fail(folder, error.message());
+}
+
+// A frames folder is replaced only if it is new or homogen's own (output.hpp). Returns
+// its stamp, if it has one.
+std::optional<stamp::Stamp> check_frames(const OutputPath& output,
+                                         const std::optional<fs::path>& may_create) {
   check_place(output.path, may_create, "it names no folder for the frames");
   std::error_code error;
   const fs::file_status status = fs::symlink_status(output.path, error);
-  if (!fs::exists(status)) return;
+  if (!fs::exists(status)) return std::nullopt;
   if (fs::is_symlink(status))
     fail(output.path, "it is a symbolic link, not a folder of frames homogen wrote");
   if (!fs::is_directory(status)) fail(output.path, "a file of that name is in the way");
+  std::optional<stamp::Stamp> old;
+  try {
+    old = stamp::read(output.path);
+  } catch (const std::runtime_error& damaged) {
+    fail(output.path, std::string("its stamp ") + damaged.what() + not_ours);
+  }
+  if (!old) {
+    check_unstamped_frames(output.path);
+    return old;
+  }
   for (const auto& item : fs::directory_iterator(output.path, error)) {
     const std::string file = item.path().filename().string();
-    if (!item.is_regular_file(error) || item.is_symlink(error) || !is_frame_name(file))
-      fail(output.path, "it holds " + file +
-                            ", which is not a frame homogen wrote (move it, or choose "
-                            "another --out)");
+    if (file == stamp::file_name) continue;
+    const stamp::File* listed = is_frame_name(file) ? old->find(file, true) : nullptr;
+    if (!listed || item.is_symlink(error))
+      fail(output.path, "it holds " + file + ", which homogen did not write" + not_ours);
+    if (!stamp::matches(*listed, item.path()))
+      fail(output.path, file + " was changed after homogen wrote it" + not_ours);
   }
   if (error) fail(output.path, error.message());
+  return old;
 }
 
+// Removes an old frames folder that check_frames() found to be homogen's.
 void remove_frames(const fs::path& folder) {
   std::error_code error;
-  for (const auto& item : fs::directory_iterator(folder, error))
-    if (is_frame_name(item.path().filename().string()) && !item.is_symlink(error))
+  for (const auto& item : fs::directory_iterator(folder, error)) {
+    const std::string file = item.path().filename().string();
+    if ((is_frame_name(file) || file == stamp::file_name) && !item.is_symlink(error))
       fs::remove(item.path(), error);
+  }
   fs::remove(folder, error);  // only if nothing else came to be in it
+}
+
+// "--json x.gif", or "x.gif (the GIF that --out x.png implies)".
+std::string named(const OutputPath& output) {
+  if (output.implied.empty()) return output.option + " " + output.path.string();
+  return output.path.string() + " (" + output.implied + ")";
 }
 
 }  // namespace
@@ -237,20 +310,34 @@ Outputs::Outputs(const OutputPlan& plan) {
     check_file(file, plan.may_create);
     keys.emplace_back(&file, key_of(file.path));
   }
+  std::optional<stamp::Stamp> old_stamp;
   if (plan.frames) {
-    check_frames(*plan.frames, plan.may_create);
+    old_stamp = check_frames(*plan.frames, plan.may_create);
     keys.emplace_back(&*plan.frames, key_of(plan.frames->path));
   }
   for (size_t i = 0; i < keys.size(); ++i)
     for (size_t j = 0; j < i; ++j) {
       const auto& [a, a_key] = keys[j];
       const auto& [b, b_key] = keys[i];
-      if (a_key == b_key)
-        throw OutputError(b->option + " " + b->path.string() + " is the same file as " +
-                          a->option + " " + a->path.string());
+      if (a_key == b_key) throw OutputError(named(*b) + " is the same file as " + named(*a));
       if (is_inside(a_key, b_key) || is_inside(b_key, a_key))
-        throw OutputError(b->option + " " + b->path.string() + " and " + a->option + " " +
-                          a->path.string() + " are one inside the other");
+        throw OutputError(named(*b) + " and " + named(*a) + " are one inside the other");
+    }
+
+  // An earlier run's animation files that this run does not write.
+  if (plan.frames)
+    for (const fs::path& file : animation_files(plan.frames->path)) {
+      std::error_code error;
+      const bool written = std::any_of(keys.begin(), keys.end(), [&](const auto& key) {
+        return key.second == key_of(file);
+      });
+      if (written || !fs::exists(fs::symlink_status(file, error))) continue;
+      const stamp::File* listed =
+          old_stamp ? old_stamp->find(file.filename().string(), false) : nullptr;
+      if (listed && stamp::matches(*listed, file))
+        stale_.push_back({file, *listed});
+      else
+        leftovers_.push_back(file);
     }
 
   try {
@@ -363,11 +450,41 @@ void Outputs::Animation::close() {
   sink_->finish();
 }
 
+// STEM/.homogen.json in the folder's temporary: its frames, and the animation files
+// beside it, as they will be once in place.
+void Outputs::write_stamp(const Entry& folder) const {
+  stamp::Stamp written;
+  std::vector<fs::path> frames;
+  std::error_code error;
+  for (const auto& item : fs::directory_iterator(folder.temporary, error))
+    if (is_frame_name(item.path().filename().string())) frames.push_back(item.path());
+  if (error) fail(folder.final_path, error.message());
+  std::sort(frames.begin(), frames.end());
+  const std::vector<fs::path> beside = animation_files(folder.final_path);
+  try {
+    for (const fs::path& frame : frames)
+      written.frames.push_back(stamp::describe(frame, frame.filename().string()));
+    for (const Entry& e : entries_)
+      if (std::find(beside.begin(), beside.end(), e.final_path) != beside.end())
+        written.beside.push_back(
+            stamp::describe(e.temporary, e.final_path.filename().string()));
+  } catch (const std::runtime_error& unreadable) {
+    fail(folder.final_path, unreadable.what());
+  }
+  CheckedFile out(folder.temporary / stamp::file_name, folder.final_path / stamp::file_name,
+                  O_CREAT | O_EXCL);
+  const std::string text = stamp::to_text(written);
+  out.write(text.data(), text.size());
+  out.finish();
+}
+
 void Outputs::commit() {
   signals::Deferred interrupts_wait;  // until every output is in place, or none
   for (const Entry& e : entries_)
-    if (e.is_folder())
+    if (e.is_folder()) {
+      write_stamp(e);
       if (const int error = sync_directory(e.temporary)) fail(e.final_path, why(error));
+    }
 
   // How each output took its place, so that it can be undone.
   enum class How { fresh, exchanged, moved };
@@ -438,6 +555,8 @@ void Outputs::commit() {
     }
     signals::forget(p.entry->watch);
   }
+  for (const Stale& file : stale_)  // unless it changed since the plan was checked
+    if (stamp::matches(file.as_written, file.path)) std::remove(file.path.c_str());
   entries_.clear();
   signals::forget(made_watch_);
   made_directory_.reset();

@@ -2,20 +2,28 @@
 //
 // 1. Plan: the whole set is checked before any work: every path distinct, none inside
 //    another, its directory present and writable, no directory where a file goes, and
-//    an animation's frames folder either new or holding only frame_NNNN.png files (a
-//    folder with anything else in it is the user's: exit 3, nothing touched).
+//    an animation's frames folder either new or homogen's own (below); any other folder
+//    is the user's: exit 3, nothing touched.
 // 2. Write: each output goes to a temporary ".NAME.homogen-XXXXXX" beside it; every write
 //    and close is checked (a full disk or `ulimit -f` is an OutputError naming the
 //    output, not the temporary) and each file is fsync'ed.
-// 3. Commit: each new output takes its place (an atomic exchange with the old one where
-//    the filesystem has it); if one step fails, the steps before it are undone. Only
-//    when all are in place are the directories fsync'ed and the old versions removed.
+// 3. Commit: an animation's folder gets its stamp (stamp.hpp: every file the run wrote,
+//    with its hash); each new output takes its place (an atomic exchange with the old one
+//    where the filesystem has it); if one step fails, the steps before it are undone.
+//    Only when all are in place are the directories fsync'ed and the old versions removed.
 // Until commit, an interrupt or a crash removes the temporaries (signals.hpp); an
 // Outputs destroyed without commit removes them too.
+//
+// A frames folder STEM/ is homogen's when its stamp lists every file in it, unchanged; a
+// folder from before the stamp when it holds only frame_NNNN.png files (four digits) that
+// decode as PNGs of one size. An animation owns STEM/, STEM.gif and STEM.mp4: a run that
+// writes no STEM.gif (or .mp4) removes the one the old folder's stamp lists, if it is
+// unchanged; one the stamp does not vouch for is kept and named in leftovers().
 #pragma once
 
 #include "gif.hpp"
 #include "signals.hpp"
+#include "stamp.hpp"
 #include "video.hpp"
 
 #include <OpenImageIO/imagebuf.h>
@@ -31,10 +39,13 @@ namespace hg {
 
 namespace fs = std::filesystem;
 
-// An output and the option that named it, for the messages ("--json x.png: ...").
+// An output and the option that named it, for the messages ("--json x.png: ..."). A file
+// the option only implies says what it is in `implied`, e.g. "the GIF that --out x.png
+// implies" for x.gif.
 struct OutputPath {
   std::string option;
   fs::path path;
+  std::string implied = {};
 };
 
 struct OutputPlan {
@@ -83,6 +94,10 @@ class Outputs {
   // Puts every output in place, or none (see above).
   void commit();
 
+  // After commit: an earlier run's animation files beside the frames folder that this run
+  // did not write and whose stamp does not vouch for them, so they were kept.
+  const std::vector<fs::path>& leftovers() const { return leftovers_; }
+
  private:
   struct Entry {
     fs::path final_path, temporary;
@@ -93,7 +108,15 @@ class Outputs {
   const Entry& entry(const fs::path& final_path) const;
   void discard_temporaries();
 
+  void write_stamp(const Entry& folder) const;
+
   std::vector<Entry> entries_;
+  struct Stale {
+    fs::path path;
+    stamp::File as_written;
+  };
+  std::vector<Stale> stale_;         // an earlier run's files, vouched for: removed at commit
+  std::vector<fs::path> leftovers_;  // an earlier run's files, not vouched for: kept
   std::optional<fs::path> made_directory_;
   int made_watch_ = -1;
 };

@@ -52,23 +52,26 @@ function(homogen_json_strings var)
   set(${var} "[${items}]" PARENT_SCOPE)
 endfunction()
 
-# One render into DIR/IMAGE (a .png, or an animation's .mp4 or .gif): LESSON ARGS... --out FILE.png
-# run from the repository root, word for word as the gallery shows it. Appends IMAGE to
-# `images` and sets `render` to its manifest entry, {"file": IMAGE, "command": [...]}.
+# One render into DIR/IMAGE (a .png, or an animation's .mp4 or .gif; ALSO: the other
+# animation files it writes): LESSON ARGS... --out FILE.png run from the repository root,
+# word for word as the gallery shows it. Appends IMAGE to `images` and sets `render` to
+# its manifest entry, {"file": IMAGE, "command": [...]}.
 function(homogen_render dir image lesson)
+  cmake_parse_arguments(PARSE_ARGV 3 render "" "" ALSO)
   file(RELATIVE_PATH program ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/lessons/${lesson})
   string(REGEX REPLACE "\\.(gif|mp4)$" ".png" out ${dir}/${image})
   file(RELATIVE_PATH out ${PROJECT_SOURCE_DIR} ${out})
-  set(command ${program} ${ARGN} --out ${out})
+  set(command ${program} ${render_UNPARSED_ARGUMENTS} --out ${out})
+  list(TRANSFORM render_ALSO PREPEND ${dir}/)
   get_filename_component(folder ${dir}/${image} DIRECTORY)
-  add_custom_command(OUTPUT ${dir}/${image}
+  add_custom_command(OUTPUT ${dir}/${image} ${render_ALSO}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${folder}
     COMMAND ${command}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DEPENDS ${lesson}
     COMMENT "Rendering ${image}" VERBATIM)
   homogen_json_strings(command ${command})
-  set(images ${images} ${dir}/${image} PARENT_SCOPE)
+  set(images ${images} ${dir}/${image} ${render_ALSO} PARENT_SCOPE)
   set(render "{\"file\": \"${image}\", \"command\": ${command}}" PARENT_SCOPE)
 endfunction()
 
@@ -105,7 +108,7 @@ function(homogen_renders target dir)
     set(images "")
     # The video for the page and the projector, and the GIF beside it for slides and chat.
     homogen_render(${dir} ${lesson}.mp4 ${lesson} --frames ${renders_FRAMES} --anim mp4,gif
-                   ${renders_ARGS})
+                   ${renders_ARGS} ALSO ${lesson}.gif)
     list(APPEND animation_images ${images})
     list(JOIN shown ",\n      " shown)
     string(JOIN ",\n    " entry "{\"id\": \"${lesson}\"" "\"still\": ${still}"

@@ -6,12 +6,24 @@ file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/pages)
 file(COPY_FILE ${PICTURE} ${WORK}/pages/still.png)
 
-# A manifest of one lesson whose every picture is FILE, for pages in WORK/pages.
-function(manifest path file)
+# An animation of LESSON in WORK/pages: anim.mp4, anim.gif and its frames in anim/.
+function(animate frames anim)
+  execute_process(COMMAND ${LESSON} --size 160x90 --frames ${frames} --anim ${anim}
+    --out ${WORK}/pages/anim.png RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${LESSON} --frames ${frames} --anim ${anim}: exit ${rc}: ${err}")
+  endif()
+endfunction()
+animate(2 mp4,gif)
+
+# A manifest of one lesson whose every still is FILE and whose animation is ANIMATION,
+# for pages in WORK/pages.
+function(manifest path file animation)
   set(render "{\"file\": \"${file}\", \"command\": [\"${LESSON}\"]}")
+  set(video "{\"file\": \"${animation}\", \"command\": [\"${LESSON}\"]}")
   file(WRITE ${path} "{\"root\": \"/\", \"dir\": \"${WORK}/pages\", \"lessons\": [{\"id\": "
     "\"01_translation\", \"still\": ${render}, \"still_hu\": ${render}, "
-    "\"animation\": ${render}, \"variants\": []}]}")
+    "\"animation\": ${video}, \"variants\": []}]}")
 endfunction()
 
 # Runs the gallery with ARGN (the manifest) and checks the exit code and the one line.
@@ -44,19 +56,30 @@ endfunction()
 
 file(WRITE ${WORK}/pages/index.html "an older gallery")
 file(WRITE ${WORK}/not_json.json "{\"root\": ")
-manifest(${WORK}/missing_picture.json missing.png)
-manifest(${WORK}/good.json still.png)
+manifest(${WORK}/missing_picture.json missing.png anim.mp4)
+manifest(${WORK}/good.json still.png anim.mp4)
+set(renders anim anim.gif anim.mp4)
 
 expect(2)                                  # no manifest given
 expect(2 ${WORK}/no_such_manifest.json)
 expect(2 ${WORK}/not_json.json)
 expect(4 ${WORK}/missing_picture.json)     # a picture the page would show is not there
-expect_pages("an older gallery" index.html still.png)
+expect_pages("an older gallery" ${renders} index.html still.png)
+
+# The GIF the page links beside the MP4 is missing, then from another run: the MP4 of a
+# later run with --anim mp4 has another length than the GIF of the run before.
+file(RENAME ${WORK}/pages/anim.gif ${WORK}/anim.gif)
+expect(4 ${WORK}/good.json)
+animate(3 mp4)
+file(RENAME ${WORK}/anim.gif ${WORK}/pages/anim.gif)
+expect(4 ${WORK}/good.json)
+expect_pages("an older gallery" ${renders} index.html still.png)
+animate(2 mp4,gif)
 
 # gallery.css cannot be written (a folder has its name): neither page is written either.
 file(MAKE_DIRECTORY ${WORK}/pages/gallery.css)
 expect(3 ${WORK}/good.json)
-expect_pages("an older gallery" gallery.css index.html still.png)
+expect_pages("an older gallery" ${renders} gallery.css index.html still.png)
 
 # The same manifest, once the way is clear, writes all three.
 file(REMOVE_RECURSE ${WORK}/pages/gallery.css)
@@ -65,4 +88,4 @@ execute_process(COMMAND ${GALLERY} ${WORK}/good.json RESULT_VARIABLE rc ERROR_VA
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "homogen_gallery ${WORK}/good.json: exit ${rc}: ${err}")
 endif()
-expect_pages("" gallery.css index.html index.hu.html still.png)
+expect_pages("" ${renders} gallery.css index.html index.hu.html still.png)

@@ -119,7 +119,7 @@ TEST_CASE("common contract: bad common options exit 2 with one line and touch no
 
 TEST_CASE("common contract: --about prints the lesson's one line, exits 0, writes nothing") {
   TempDir dir;
-  const Run r = run({lesson(first_lesson()), "--about", "--size", "10x10"}, dir.path.string());
+  const Run r = run({lesson(first_lesson()), "--about"}, dir.path.string());
   CHECK(r.exit_code == 0);
   CHECK(r.err.empty());
   CHECK(r.out.rfind(first_lesson() + "  ", 0) == 0);
@@ -172,6 +172,108 @@ TEST_CASE("common contract: --about to a full stdout, or --about=xml, exits with
   CHECK(full.err_lines() ==
         std::vector<std::string>{first_lesson() + ": cannot write --about to stdout"});
   check_rejected(first_lesson(), {"--about=xml"}, 2);
+}
+
+TEST_CASE("common contract: --help answers beside anything; --about and --diagnose alone") {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"--help", "--bogus"}, {"--size", "1x1", "--help"}, {"--about=xml", "--help"}}) {
+    std::vector<std::string> command = {lesson(first_lesson())};
+    command.insert(command.end(), args.begin(), args.end());
+    const Run r = run(command);
+    INFO(args[0] << " " << args[1]);
+    CHECK(r.exit_code == 0);
+    CHECK(r.out.find("--about") != std::string::npos);
+  }
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"--about", "--diagnose"},
+                                             {"--diagnose", "--about=json"},
+                                             {"--diagnose", "--diagnose=json"},
+                                             {"--about", "--about=json"},
+                                             {"--about", "--plain"}})
+    check_rejected(first_lesson(), args, 2);
+  // A stdout that cannot take the help is exit 3, as for --about and --diagnose.
+  const Run full = run({"/bin/sh", "-c", lesson(first_lesson()) + " --help >/dev/full"});
+  CHECK(full.exit_code == 3);
+  CHECK(full.err_lines() ==
+        std::vector<std::string>{first_lesson() + ": cannot write --help to stdout"});
+}
+
+TEST_CASE("common contract: an option only an animation reads needs --frames") {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"--anim", "mp4"}, {"--fps", "7"}, {"--frames", "1", "--anim", "gif"}}) {
+    const Run r = check_rejected(first_lesson(), args, 2);
+    CHECK(r.err.find(args[args.size() - 2] + " is for an animation: give --frames") !=
+          std::string::npos);
+  }
+}
+
+TEST_CASE("common contract: the errors say what is wrong with an output's name") {
+  TempDir dir;
+  std::filesystem::create_directory(dir.path / "o");
+  CHECK(check_rejected_in(dir, first_lesson(), {"--out", "o/.png"}, 2)
+            .err.find("\"o/.png\" has no name before .png") != std::string::npos);
+  CHECK(check_rejected_in(
+            dir, first_lesson(),
+            {"--frames", "3", "--anim", "gif", "--out", "o/v.png", "--json", "o/v.gif"}, 3)
+            .err.find("--json o/v.gif is the same file as o/v.gif (the GIF that --out o/v.png "
+                      "implies)") != std::string::npos);
+}
+
+TEST_CASE("common contract: a user's file in a frames folder is kept: exit 3, one line") {
+  TempDir dir;
+  const std::filesystem::path anim = dir.path / "anim";
+  std::filesystem::create_directory(anim);
+  const std::vector<std::string> animate = {"--frames", "2",     "--anim",
+                                            "none",     "--out", "anim.png"};
+  std::ofstream(anim / "frame_00000.png") << "notes";  // five digits: not homogen's name
+  CHECK(check_rejected_in(dir, first_lesson(), animate, 3).err.find("frame_00000.png") !=
+        std::string::npos);
+  std::filesystem::rename(anim / "frame_00000.png", anim / "frame_0000.png");
+  check_rejected_in(dir, first_lesson(), animate, 3);  // homogen's name, the user's notes
+  // A PNG cut short: libpng's own complaint must not make the error two lines.
+  const Run made =
+      run({lesson(first_lesson()), "--size", "64x36", "--out", "frame.png"}, dir.path.string());
+  REQUIRE(made.exit_code == 0);
+  const std::string png = slurp(dir.path / "frame.png");
+  std::ofstream(anim / "frame_0000.png", std::ios::binary) << png.substr(0, png.size() / 2);
+  CHECK(check_rejected_in(dir, first_lesson(), animate, 3).err.find("not a whole PNG") !=
+        std::string::npos);
+}
+
+TEST_CASE("common contract: a re-run replaces its animation's files and keeps the --json") {
+  TempDir dir;
+  std::filesystem::create_directory(dir.path / "r");
+  const auto animate = [&](const char* frames, const char* anim, bool json) {
+    std::vector<std::string> command = {lesson(first_lesson()),
+                                        "--size",
+                                        "64x36",
+                                        "--frames",
+                                        frames,
+                                        "--anim",
+                                        anim,
+                                        "--out",
+                                        "r/x.png"};
+    if (json) command.insert(command.end(), {"--json", "r/x.json"});
+    return run(command, dir.path.string());
+  };
+  REQUIRE(animate("4", "gif,mp4", true).exit_code == 0);
+  const std::string json = slurp(dir.path / "r" / "x.json");
+  const Run again = animate("2", "gif", false);
+  REQUIRE(again.exit_code == 0);
+  CHECK(again.err.empty());
+  CHECK(frames_in(dir.path / "r" / "x.gif") == 2);
+  CHECK_FALSE(std::filesystem::exists(dir.path / "r" / "x.mp4"));  // the first run's, removed
+  CHECK(slurp(dir.path / "r" / "x.json") == json);                 // the user's, kept
+  // An MP4 that no stamp vouches for is kept, and named.
+  std::ofstream(dir.path / "r" / "x.mp4") << "a video of the user's";
+  const Run third = animate("2", "gif", false);
+  CHECK(third.exit_code == 0);
+  CHECK(third.err_lines() ==
+        std::vector<std::string>{first_lesson() +
+                                 ": kept r/x.mp4: this run did not write it, and no stamp "
+                                 "shows it unchanged since homogen wrote it (yours, or from "
+                                 "an earlier run)"});
+  CHECK(slurp(dir.path / "r" / "x.mp4") == "a video of the user's");
 }
 
 TEST_CASE("common contract: --samples above GL_MAX_SAMPLES exits 2, never clamped") {

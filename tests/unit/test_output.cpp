@@ -4,6 +4,7 @@
 #include "error.hpp"
 #include "frame_writer.hpp"
 #include "output.hpp"
+#include "stamp.hpp"
 
 #include <doctest/doctest.h>
 
@@ -51,11 +52,42 @@ std::string refusal(const hg::OutputPlan& plan) {
   return "";
 }
 
-OIIO::ImageBuf grey_image() {
-  OIIO::ImageBuf image(OIIO::ImageSpec(32, 16, 3, OIIO::TypeDesc::UINT8));
+OIIO::ImageBuf grey_image(int width = 32) {
+  OIIO::ImageBuf image(OIIO::ImageSpec(width, 16, 3, OIIO::TypeDesc::UINT8));
   const float grey[3] = {0.5f, 0.5f, 0.5f};
   OIIO::ImageBufAlgo::fill(image, grey);
   return image;
+}
+
+// A PNG as a frame of homogen's before the stamp: written by OpenImageIO, not Outputs.
+void put_png(const fs::path& path, int width = 32) {
+  REQUIRE(grey_image(width).write(path.string()));
+}
+
+// An animation of `frames` frames into `stem`/ and each of `files` (STEM.gif, STEM.mp4),
+// committed; the OutputError's text if it is refused.
+std::string animate(const fs::path& stem, int frames, const std::vector<std::string>& files,
+                    std::vector<fs::path>* leftovers = nullptr) {
+  hg::OutputPlan plan;
+  for (const std::string& extension : files)
+    plan.files.push_back({"--out", stem.string() + extension});
+  plan.frames = hg::OutputPath{"--out", stem};
+  try {
+    hg::Outputs outputs(plan);
+    std::vector<hg::Outputs::Animation> animations;
+    for (const hg::OutputPath& file : plan.files)
+      animations.push_back(outputs.animation(file.path, 30));
+    for (int k = 0; k < frames; ++k) {
+      outputs.write_frame(k, grey_image());
+      for (auto& animation : animations) animation.add(grey_image());
+    }
+    for (auto& animation : animations) animation.close();
+    outputs.commit();
+    if (leftovers) *leftovers = outputs.leftovers();
+  } catch (const hg::OutputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace
@@ -103,7 +135,7 @@ TEST_CASE("output: an animation replaces a frames folder of its own frames whole
   TempDir dir;
   const fs::path frames = dir.path / "anim";
   fs::create_directory(frames);
-  put(frames / "frame_0099.png", "stale");
+  put_png(frames / "frame_0099.png");
   hg::Outputs outputs(animation(dir.path / "anim.gif", frames));
   outputs.write_frame(0, grey_image());
   hg::Outputs::Animation gif = outputs.animation(dir.path / "anim.gif", 30);
@@ -120,7 +152,7 @@ TEST_CASE("output: a folder holding anything but frames is the user's and is ref
   const fs::path notes = dir.path / "notes";
   fs::create_directories(notes / "sub");
   put(notes / "thesis.txt", "years of work");
-  put(notes / "frame_0000.png", "a frame");
+  put_png(notes / "frame_0000.png");
   const auto before = hg::test::snapshot(dir.path);
   const std::string why = refusal(animation(dir.path / "notes.gif", notes));
   CHECK(why.find(notes.string()) != std::string::npos);
@@ -131,6 +163,94 @@ TEST_CASE("output: a folder holding anything but frames is the user's and is ref
         std::string::npos);
   fs::remove(notes / "thesis.txt");  // only frames: the folder may be replaced
   CHECK(refusal(animation(dir.path / "notes.gif", notes)).empty());
+  put(notes / "frame_0000.png", "a frame");  // a frame's name, but notes in it
+  CHECK(refusal(animation(dir.path / "notes.gif", notes))
+            .find("frame_0000.png is not a whole PNG") != std::string::npos);
+  CHECK(slurp(notes / "frame_0000.png") == "a frame");
+}
+
+TEST_CASE(
+    "output: a folder from before the stamp is adopted only if it is one animation's frames") {
+  TempDir dir;
+  const fs::path frames = dir.path / "anim";
+  fs::create_directory(frames);
+  put_png(frames / "frame_00000.png");  // five digits: homogen writes four
+  const auto before = hg::test::snapshot(dir.path);
+  CHECK(animate(frames, 2, {}).find("frame_00000.png, which is not a frame homogen writes") !=
+        std::string::npos);
+  fs::remove(frames / "frame_00000.png");
+  put_png(frames / "frame_0000.png");
+  put_png(frames / "frame_0001.png", 64);  // another size: not one animation
+  CHECK(animate(frames, 2, {}).find("frame_0001.png is 64x16 but frame_0000.png is 32x16") !=
+        std::string::npos);
+  put_png(frames / "frame_0001.png");
+  const std::string png = slurp(frames / "frame_0001.png");
+  put(frames / "frame_0001.png", png.substr(0, png.size() - 20));  // cut short
+  CHECK(animate(frames, 2, {}).find("frame_0001.png is not a whole PNG") != std::string::npos);
+  put_png(frames / "frame_0001.png");
+  CHECK(animate(frames, 3, {}).empty());
+  CHECK(entries(frames) == 4);  // its 3 frames and the stamp
+  CHECK(fs::exists(frames / hg::stamp::file_name));
+}
+
+TEST_CASE(
+    "output: the stamp lists every file of the run; a folder it does not vouch for is "
+    "refused") {
+  TempDir dir;
+  const fs::path frames = dir.path / "anim";
+  REQUIRE(animate(frames, 3, {".gif"}).empty());
+  const std::optional<hg::stamp::Stamp> written = hg::stamp::read(frames);
+  REQUIRE(written);
+  REQUIRE(written->frames.size() == 3);
+  CHECK(written->frames[2].name == "frame_0002.png");
+  CHECK(hg::stamp::matches(written->frames[2], frames / "frame_0002.png"));
+  REQUIRE(written->beside.size() == 1);
+  CHECK(written->beside[0].name == "anim.gif");
+  CHECK(hg::stamp::matches(written->beside[0], dir.path / "anim.gif"));
+  CHECK(animate(frames, 2, {".gif"}).empty());  // its own folder: replaced whole
+  CHECK(entries(frames) == 3);
+
+  put(frames / "notes.txt", "mine");  // something added
+  auto before = hg::test::snapshot(dir.path);
+  CHECK(animate(frames, 2, {".gif"}).find("notes.txt, which homogen did not write") !=
+        std::string::npos);
+  CHECK(hg::test::snapshot(dir.path) == before);
+  fs::remove(frames / "notes.txt");
+  put_png(frames / "frame_0001.png");  // a frame replaced by another picture
+  before = hg::test::snapshot(dir.path);
+  CHECK(
+      animate(frames, 2, {".gif"}).find("frame_0001.png was changed after homogen wrote it") !=
+      std::string::npos);
+  put_png(frames / "frame_0002.png");  // a frame the stamp does not list
+  CHECK(animate(frames, 2, {".gif"}).find("frame_0002.png, which homogen did not write") !=
+        std::string::npos);
+  CHECK(hg::test::snapshot(dir.path).size() == before.size() + 1);
+  put(frames / hg::stamp::file_name, "{\"homogen\": ");  // a damaged stamp
+  CHECK(animate(frames, 2, {".gif"}).find("its stamp .homogen.json is damaged") !=
+        std::string::npos);
+}
+
+TEST_CASE(
+    "output: a re-run removes the animation file of the run before that it does not write") {
+  TempDir dir;
+  const fs::path frames = dir.path / "x";
+  put(dir.path / "x.json", "the user's --json");
+  REQUIRE(animate(frames, 4, {".gif", ".mp4"}).empty());
+  std::vector<fs::path> kept;
+  REQUIRE(animate(frames, 2, {".gif"}, &kept).empty());
+  CHECK_FALSE(fs::exists(dir.path / "x.mp4"));  // the stamp listed it, unchanged: removed
+  CHECK(kept.empty());
+  CHECK(slurp(dir.path / "x.json") == "the user's --json");
+  CHECK(entries(dir.path) == 3);  // x/, x.gif, x.json
+
+  REQUIRE(animate(frames, 2, {".gif", ".mp4"}).empty());
+  put(dir.path / "x.mp4", "a video of the user's own");  // replaced after the run
+  REQUIRE(animate(frames, 2, {".gif"}, &kept).empty());
+  CHECK(slurp(dir.path / "x.mp4") == "a video of the user's own");
+  CHECK(kept == std::vector<fs::path>{dir.path / "x.mp4"});
+  REQUIRE(animate(frames, 2, {".mp4"}, &kept).empty());  // the GIF-only run's GIF: removed
+  CHECK_FALSE(fs::exists(dir.path / "x.gif"));
+  CHECK(kept.empty());
 }
 
 TEST_CASE("output: a frames folder that is a file or a symbolic link is refused") {
@@ -282,7 +402,7 @@ TEST_CASE("output: an animation's files are the same bytes for any number of wor
   write_animation(three.path, 12, 3);
   CHECK(slurp(one.path / "anim.gif") == slurp(three.path / "anim.gif"));
   CHECK(slurp(one.path / "anim.mp4") == slurp(three.path / "anim.mp4"));
-  CHECK(entries(one.path / "anim") == 12);
+  CHECK(entries(one.path / "anim") == 13);  // the frames and the stamp
   for (int k = 0; k < 12; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04d.png", k);

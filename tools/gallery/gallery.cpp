@@ -14,11 +14,13 @@
 //
 // The three files are one transaction (common/output.hpp): all are written, or none
 // changes. Exit: 0 done; 2 a bad command line or manifest; 3 a page cannot be written;
-// 4 a lesson's --about=json fails, or a picture is missing or cannot be read.
+// 4 a lesson's --about=json fails, a picture is missing or cannot be read, or an
+// animation's MP4 and GIF are not of one run (the stamp of its frames folder, stamp.hpp).
 #include "error.hpp"
 #include "json.hpp"
 #include "output.hpp"
 #include "signals.hpp"
+#include "stamp.hpp"
 #include "text.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -30,6 +32,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace {
@@ -175,6 +178,30 @@ Picture picture(const Value& render, const fs::path& dir) {
   return p;
 }
 
+// An animation as the page shows it: the MP4 and the GIF linked beside it, both there,
+// readable and written by one run, as the stamp in their frames folder says (a later run
+// with other --anim would otherwise leave an MP4 of another length beside the GIF).
+Picture animation(const Value& render, const fs::path& dir) {
+  Picture video = picture(render, dir);
+  Value gif_render = render;
+  gif_render["file"] = fs::path(video.file).replace_extension(".gif").string();
+  picture(gif_render, dir);
+  const fs::path folder = (dir / video.file).replace_extension();
+  std::optional<hg::stamp::Stamp> run;
+  try {
+    run = hg::stamp::read(folder);
+  } catch (const std::runtime_error& damaged) {
+    throw hg::ResourceError(folder.string() + ": " + damaged.what());
+  }
+  for (const fs::path& file : {dir / video.file, dir / gif_render["file"].get<std::string>()}) {
+    const hg::stamp::File* listed = run ? run->find(file.filename().string(), false) : nullptr;
+    if (!listed || !hg::stamp::matches(*listed, file))
+      throw hg::ResourceError(file.string() + " is not from the run whose frames are in " +
+                              folder.string() + " (render the animation again)");
+  }
+  return video;
+}
+
 std::vector<LessonEntry> read_lessons(const Value& manifest, const fs::path& root,
                                       const fs::path& dir) {
   std::vector<std::unique_ptr<About>> abouts;
@@ -187,7 +214,7 @@ std::vector<LessonEntry> read_lessons(const Value& manifest, const fs::path& roo
     lesson.id = entry.at("id").get<std::string>();
     lesson.still = picture(entry.at("still"), dir);
     lesson.still_hu = picture(entry.at("still_hu"), dir);
-    lesson.animation = picture(entry.at("animation"), dir);
+    lesson.animation = animation(entry.at("animation"), dir);
     for (const Value& variant : entry.at("variants"))
       lesson.variants.push_back({variant.at("name").get<std::string>(),
                                  shell_line(variant.at("options")),
