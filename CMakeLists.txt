@@ -30,6 +30,9 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO Imath)
 # OSMesa left Mesa in 25.1: the backend is built only where the library is found.
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+if("$ENV{CI}" STREQUAL "true" AND NOT OSMESA_FOUND)  # its goldens and tests would vanish
+  message(FATAL_ERROR "CI: OSMesa (libosmesa6-dev) is missing; setup.sh installs it")
+endif()
 option(HOMOGEN_TESTS "Build the tests (needs doctest)" ON)
 option(HOMOGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HOMOGEN_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)

@@ -157,3 +157,26 @@ add_test(NAME guide COMMAND ${CMAKE_COMMAND} -DGUIDE=${PROJECT_SOURCE_DIR}/docs/
   -DSOURCE=${PROJECT_SOURCE_DIR} "-DLESSONS=${lesson_names}"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/guide.cmake)
 set_tests_properties(guide PROPERTIES LABELS docs)
+
+# Guards on the doctest programs' entries: one whose filter selects no case fails (doctest
+# itself exits 0 then, printing "test cases: 0"); one where a case could not run here
+# exits 77 and is reported as skipped, by name, at the end of the run; in CI (CI=true) such
+# a skip fails, unless tests/expected_skips.txt lists it (support/skip.hpp). The goldens
+# read the same list.
+set(no_case "test cases: +0 \\|")
+get_directory_property(all_tests TESTS)
+foreach(test IN LISTS all_tests)
+  if(test MATCHES "^(unit|browser|lessons\\..*)$")
+    set_tests_properties(${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${no_case}"
+      SKIP_RETURN_CODE 77)
+  endif()
+  if(test MATCHES "^(unit|lessons\\..*|golden\\..*)$")
+    set_tests_properties(${test} PROPERTIES ENVIRONMENT_MODIFICATION
+      "HOMOGEN_EXPECTED_SKIPS=set:${CMAKE_CURRENT_SOURCE_DIR}/expected_skips.txt")
+  endif()
+endforeach()
+# The guard itself: a filter that matches no case must fail (WILL_FAIL turns that into a
+# pass; without the guard it would exit 0, and fail here).
+add_test(NAME tests.no_case COMMAND lesson_tests -tc=no-such-case*)
+set_tests_properties(tests.no_case PROPERTIES FAIL_REGULAR_EXPRESSION "${no_case}" WILL_FAIL TRUE
+  LABELS guard)

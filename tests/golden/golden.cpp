@@ -3,8 +3,10 @@
 // renders LESSON with --plain at 320x180 (plus LESSON_ARGS) and compares it with
 // GOLDEN_DIR/NAME.png. Every backend is checked against the same golden. With --update
 // it writes the golden and NAME.txt (the GL renderer it was made with) instead.
-// Exit: 0 pass, 1 fail (actual and diff images written to WORK_DIR), 77 backend missing.
+// Exit: 0 pass, 1 fail (actual and diff images written to WORK_DIR), 77 backend missing
+// (a failure in CI, unless tests/expected_skips.txt expects it: support/skip.hpp).
 #include "../support/run.hpp"
+#include "../support/skip.hpp"
 #include "compare.hpp"  // hg::compare, the limits golden_max and golden_mean
 #include "json.hpp"
 
@@ -36,7 +38,13 @@ int main(int argc, char** argv) {
   command.insert(command.end(), extra.begin(), extra.end());
   const hg::test::Run run = hg::test::run(command);
   if (run.exit_code == 5) {
-    std::cout << "skip: backend " << backend << " is not available here: " << run.err;
+    const std::string why = "backend " + backend + " is not available here: " + run.err;
+    if (const std::string refused = hg::test::refuse_skip("backend-" + backend, why);
+        !refused.empty()) {
+      std::cerr << "FAIL: " << refused;
+      return 1;
+    }
+    std::cout << "skip: " << why;
     return 77;
   }
   if (run.exit_code != 0) {

@@ -25,3 +25,24 @@ foreach(image sample.egl-device.png sample.egl-device.diff.png)
     message(FATAL_ERROR "a failed golden check should leave ${image}: ${said}")
   endif()
 endforeach()
+
+# A backend that cannot make a context (GALLIUM_DRIVER=bogus) is a skip, 77, outside CI;
+# in CI (CI=true) it fails, unless the list of expected skips names it.
+file(WRITE ${WORK}/expected_skips.txt "backend-egl-device  expected here\n")
+foreach(case "CI=false|none|77" "CI=true|none|1" "CI=true|${WORK}/expected_skips.txt|77")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 ci)
+  list(GET case 1 expected)
+  list(GET case 2 code)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env GALLIUM_DRIVER=bogus ${ci}
+                          HOMOGEN_EXPECTED_SKIPS=${expected}
+                          ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL code)
+    message(FATAL_ERROR "a missing backend with ${ci}, expected skips '${expected}': exit "
+                        "${code} expected, got ${rc}: ${out}${err}")
+  endif()
+  if(code EQUAL 1 AND NOT err MATCHES "in CI this must run \\(backend-egl-device\\)")
+    message(FATAL_ERROR "a refused skip should say why: ${err}")
+  endif()
+endforeach()

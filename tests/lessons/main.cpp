@@ -1,2 +1,2 @@
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
-#include <doctest/doctest.h>
+// The lesson tests' main(): doctest's, with skips exiting 77 (support/skip.hpp).
+#include "../support/doctest_main.hpp"

@@ -38,7 +38,7 @@ std::string rejected_with(const char* variable, const char* value,
 // GALLIUM_DRIVER=bogus: EGL fails cleanly, OSMesa (Mesa 22 and 23) dereferences a null
 // screen inside OSMesaCreateContextAttribs.
 TEST_CASE("drivers: an OSMesa that crashes on a bad driver is an error, not a crash") {
-  if (!hg::osmesa_available()) return;
+  if (!hg::osmesa_available()) HOMOGEN_SKIP("osmesa", "this build has no OSMesa");
   const std::string line =
       rejected_with("GALLIUM_DRIVER", "bogus", {"--backend", "osmesa"}, "osmesa");
   CHECK_MESSAGE(line.find("SIGSEGV") != std::string::npos, line);
@@ -52,7 +52,7 @@ TEST_CASE("drivers: auto reports every backend when all fail and OSMesa crashes"
 // MESA_GLSL_VERSION_OVERRIDE=120: EGL refuses a 3.3 core context, OSMesa crashes (Mesa
 // 22.3 inside OSMesaCreateContextAttribs, others in glCompileShader).
 TEST_CASE("drivers: an OSMesa that crashes compiling GLSL 3.30 is an error, not a crash") {
-  if (!hg::osmesa_available()) return;
+  if (!hg::osmesa_available()) HOMOGEN_SKIP("osmesa", "this build has no OSMesa");
   rejected_with("MESA_GLSL_VERSION_OVERRIDE", "120", {"--backend", "osmesa"}, "osmesa");
   rejected_with("MESA_GLSL_VERSION_OVERRIDE", "120", {}, "osmesa");
 }

@@ -59,10 +59,8 @@ std::string full_disk_shell() {
 
 TEST_CASE("reliability: a full filesystem fails with exit 3 and leaves the old files") {
   const std::string unshare = full_disk_shell();
-  if (unshare.empty()) {
-    MESSAGE("skipped: no private mount namespace for a tmpfs on this machine");
-    return;
-  }
+  if (unshare.empty())
+    HOMOGEN_SKIP("mount-namespace", "no private mount namespace for a tmpfs here");
   // Inside the namespace: the old files, then a filler that leaves one 4 KiB page free:
   // room for a small plain still, none for its JSON or a captioned image.
   const std::string script =

@@ -14,3 +14,5 @@ add_executable(math_tests
 target_link_libraries(math_tests PRIVATE homogen_math doctest::doctest homogen_warnings)
 add_test(NAME math COMMAND math_tests)
 set_tests_properties(math PROPERTIES LABELS math)
+# A run that selects no case fails (doctest exits 0 then): see tests/CMakeLists.txt.
+set_tests_properties(math PROPERTIES FAIL_REGULAR_EXPRESSION "test cases: +0 \\|")

@@ -4,6 +4,7 @@
 #include "close.hpp"
 #include "json.hpp"
 #include "run.hpp"
+#include "skip.hpp"
 #include "video.hpp"
 
 #include <doctest/doctest.h>
