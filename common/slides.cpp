@@ -28,12 +28,17 @@ std::string number(double x) {
   return buffer;
 }
 
-// v/‖v‖; a zero (or non-finite) vector has no direction.
+// v/‖v‖ (slides.hpp's unit, named for the function that asks); a zero (or non-finite)
+// vector has no direction.
 vec3 unit(const vec3& v, const std::string& function, const std::string& what) {
-  const double length = glm::length(v);
-  if (!(length > 0.0) || !std::isfinite(length))
-    fail(function, what + " has no direction (length = " + number(length) + ")");
-  return v / length;
+  const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!(largest > 0.0) || !std::isfinite(largest))
+    fail(function, what + " has no direction (largest |component| = " + number(largest) + ")");
+  // Scaled by 2^−k, exactly, so that the largest |component| is in [1, 2): ‖w‖² neither
+  // underflows nor overflows (a power of 2 changes no digit of v).
+  const int k = std::ilogb(largest);
+  const vec3 w(std::ldexp(v.x, -k), std::ldexp(v.y, -k), std::ldexp(v.z, -k));
+  return w / glm::length(w);
 }
 
 // Hadamard bound Π‖row_i‖ ≥ |det|, used to make the singularity test scale-free.
@@ -652,6 +657,8 @@ mat4 rotation_without_shear(const mat4& M) {
 // Forgatás tetszőleges tengely körül
 // =======================================================================================
 
+vec3 unit(const vec3& v) { return unit(v, "unit", "v"); }
+
 Basis orthonormal_basis(const vec3& r_in) {
   const vec3 r = unit(r_in, "orthonormal_basis", "axis r");
   const vec3 a = glm::abs(r);
@@ -909,6 +916,12 @@ Quat rotation_between(const vec3& s_in, const vec3& t_in) {
   return normalize(Quat{glm::cross(s, t) / root, root / 2});
 }
 
+double e_between(const vec3& s_in, const vec3& t_in) {
+  const vec3 s = unit(s_in, "e_between", "s");
+  const vec3 t = unit(t_in, "e_between", "t");
+  return std::clamp(glm::dot(s, t), -1.0, 1.0);  // slide: e = s·t = cos 2φ
+}
+
 mat4 R_between(const vec3& s_in, const vec3& t_in) {
   const vec3 s = unit(s_in, "R_between", "s");
   const vec3 t = unit(t_in, "R_between", "t");
@@ -925,7 +938,7 @@ mat4 R_between(const vec3& s_in, const vec3& t_in) {
     // clang-format on
   }
   const vec3 v = glm::cross(s, t);     // slide: v = s × t
-  const double e = glm::dot(s, t);     // slide: e = cos 2φ = s·t
+  const double e = e_between(s, t);    // slide: e = cos 2φ = s·t
   const double h = 2 / (root * root);  // slide: h = 1/(1 + e), 1 + e = ‖s + t‖²/2
   // clang-format off: the matrix as the slide prints it
   return from_rows({{

@@ -419,6 +419,13 @@ struct Basis {
   vec3 r, s, t;  // orthonormal and right-handed: t = r × s
 };
 
+// v/‖v‖, the direction of any non-zero finite v however short or long: v is first scaled
+// by a power of 2 that brings its largest |component| to [1, 2) (exact), so that ‖v‖² does
+// not underflow (v = (1e-300, 1e-300, 0)) or overflow (1e300). Every function here that
+// normalises an axis or a direction does it this way. Throws std::domain_error for v = 0
+// (or a non-finite v).
+vec3 unit(const vec3& v);
+
 // The slide's stable basis: r normalised; s̄ = r with its smallest-|.| component set to
 // 0, the other two swapped and the first of them negated:
 //   |r_x| smallest: s̄ = (0, −r_z, r_y);  |r_y|: s̄ = (−r_z, 0, r_x);  |r_z|: (−r_y, r_x, 0)
@@ -575,12 +582,18 @@ Quat squad(const Quat& q_i, const Quat& q_ip1, const Quat& a_i, const Quat& a_ip
 // orthonormal_basis(s).s. Equals glm::rotation. Throws std::domain_error if s or t is 0.
 Quat rotation_between(const vec3& s, const vec3& t);
 
+// e = s·t = cos 2φ of s and t normalised, clamped to [−1, 1]: rounding can take the dot
+// product of two unit vectors just past ±1 (s = (1, 1, 1)/√3, t = −s gives
+// −1.0000000000000002), where arccos e and √(1 − e²) have no value and 1 + e < 0.
+// Throws std::domain_error if s or t is 0.
+double e_between(const vec3& s, const vec3& t);
+
 // The same rotation as the printed matrix R(s, t) (from s to t, erratum 18):
 //   ( e + h v_x²       h v_x v_y − v_z  h v_x v_z + v_y  0 )
 //   ( h v_x v_y + v_z  e + h v_y²       h v_y v_z − v_x  0 )
 //   ( h v_x v_z − v_y  h v_y v_z + v_x  e + h v_z²       0 )
 //   ( 0                0                0                1 )
-// v = s × t, e = s·t, h = (1 − e)/(v·v) = 1/(1 + e) (1 + e computed as ‖s + t‖²/2).
+// v = s × t, e = s·t (e_between), h = (1 − e)/(v·v) = 1/(1 + e) (1 + e computed as ‖s + t‖²/2).
 // Opposite vectors: 2uuᵀ − I with u = orthonormal_basis(s).s. Throws if s or t is 0.
 mat4 R_between(const vec3& s, const vec3& t);
 

@@ -95,6 +95,20 @@ TEST_CASE("orthonormal_basis: s follows the slide's rule") {
   CHECK(close(orthonormal_basis(r3).s, glm::normalize(vec3(-r3.y, r3.x, 0)), exact));
 }
 
+TEST_CASE("unit: a vector however short or long has its direction") {
+  // ‖v‖² of these underflows to 0 or overflows to ∞ (field report, issue 23): before,
+  // "has no direction" or NaN. Expected: (1, 1, 0)/√2 and (0, 0.6, 0.8), to a rounding.
+  for (const double k : {1e-150, 1e-300, 5e-320, 1e300})
+    CHECK(close(unit(k * vec3(1, 1, 0)), vec3(1, 1, 0) / std::sqrt(2.0), exact));
+  CHECK(close(unit(1e-300 * vec3(0, 3, 4)), vec3(0, 0.6, 0.8), exact));
+  CHECK(close(orthonormal_basis(vec3(1e-300, 1e-300, 0)).r, vec3(1, 1, 0) / std::sqrt(2.0),
+              exact));
+  // Scaling by a power of 2 changes no digit: v/‖v‖ bit for bit, where that has a value.
+  for (const vec3& v : {vec3(0.3, -0.7, 0.2), vec3(96, 1, -3), vec3(-1e-5, 0, 7e3)})
+    CHECK(unit(v) == v / glm::length(v));
+  CHECK_THROWS_AS(unit(vec3(0, 0, 0)), std::domain_error);
+}
+
 TEST_CASE("orthonormal_basis: a zero or non-finite axis is rejected") {
   CHECK_THROWS_AS(orthonormal_basis(vec3(0)), std::domain_error);
   CHECK_THROWS_AS(orthonormal_basis(vec3(std::nan(""), 0, 1)), std::domain_error);

@@ -505,6 +505,21 @@ TEST_CASE("rotation_between: a zero vector is rejected") {
   CHECK_THROWS_AS(R_between(vec3(1, 0, 0), vec3(0)), std::domain_error);
 }
 
+TEST_CASE("e_between: s·t of unit vectors stays in [−1, 1] where rounding takes it past") {
+  // s = (1, 1, 1)/√3 and t = −s: the dot product rounds to −1.0000000000000002, where
+  // arccos e and √(1 − e²) are NaN (field report, issue 23). The premise first:
+  const vec3 s = glm::normalize(vec3(1, 1, 1));
+  REQUIRE(glm::dot(s, -s) < -1.0);
+  CHECK(e_between(vec3(1, 1, 1), vec3(-1, -1, -1)) == -1.0);
+  CHECK(std::isfinite(std::acos(e_between(vec3(1, 1, 1), vec3(-1, -1, -1)))));
+  // The same at +1, and e = cos 2φ elsewhere (here 90°: e = 0 exactly).
+  for (const vec3& v : {vec3(1, 1, 1), vec3(0.3, -0.7, 0.2), vec3(1e-300, 1e-300, 0)}) {
+    CHECK(std::abs(e_between(v, v)) <= 1.0);
+    CHECK(std::abs(e_between(v, -v)) <= 1.0);
+  }
+  CHECK(e_between(vec3(2, 0, 0), vec3(0, 0, 3)) == 0.0);
+}
+
 TEST_CASE("R_between: the printed R(s, t) equals the matrix of rotation_between") {
   std::mt19937 rng(633);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
