@@ -14,24 +14,6 @@ namespace hg {
 
 namespace {
 
-// A value as the user typed it, in quotes; control characters escaped ("en\\nhu"), so
-// that an error stays one line.
-std::string in_quotes(std::string_view text) {
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) {
-      quoted += c;
-    } else if (c == '\n') {
-      quoted += "\\n";
-    } else {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(c));
-      quoted += escaped;
-    }
-  }
-  return quoted + "\"";
-}
-
 // A file name given to --out or --json: not empty, and not an option swallowed as its
 // value ("--json --plain").
 std::string parse_path(std::string_view text, std::string_view option) {
@@ -50,7 +32,14 @@ std::string number_text(double x) {
 }
 
 std::string range_text(Range range) {
+  if (range.least > 0)
+    return "[" + number_text(range.lo) + ", " + number_text(-range.least) + "] ∪ [" +
+           number_text(range.least) + ", " + number_text(range.hi) + "]";
   return "[" + number_text(range.lo) + ", " + number_text(range.hi) + "]";
+}
+
+bool inside(double value, Range range) {
+  return value >= range.lo && value <= range.hi && std::abs(value) >= range.least;
 }
 
 std::vector<std::string_view> split(std::string_view text, char separator) {
@@ -65,6 +54,22 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
 
 }  // namespace
 
+std::string in_quotes(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) {
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(c));
+      out += escaped;
+    }
+  }
+  return out + "\"";
+}
+
 double parse_number(std::string_view text, std::string_view option, Range range) {
   double value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -76,7 +81,7 @@ double parse_number(std::string_view text, std::string_view option, Range range)
     throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not a number");
   if (!std::isfinite(value))
     throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not a finite number");
-  if (value < range.lo || value > range.hi)
+  if (!inside(value, range))
     throw UsageError(std::string(option) + ": " + in_quotes(text) + " is outside " +
                      range_text(range));
   return value;
@@ -89,7 +94,7 @@ int parse_int(std::string_view text, std::string_view option, Range range) {
   const bool too_long = whole && error == std::errc::result_out_of_range;  // outside any range
   if (!too_long && (!whole || error != std::errc()))
     throw UsageError(std::string(option) + ": " + in_quotes(text) + " is not a whole number");
-  if (too_long || double(value) < range.lo || double(value) > range.hi)
+  if (too_long || !inside(double(value), range))
     throw UsageError(std::string(option) + ": " + in_quotes(text) + " is outside " +
                      range_text(range));
   return int(value);
@@ -109,6 +114,22 @@ std::vector<double> parse_list(std::string_view text, std::string_view option, s
 glm::dvec3 parse_vec3(std::string_view text, std::string_view option, Range range) {
   const auto v = parse_list(text, option, 3, range);
   return {v[0], v[1], v[2]};
+}
+
+void require_direction(const glm::dvec3& v, std::string_view option, const std::string& typed) {
+  const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (largest >= shortest_direction) return;
+  throw UsageError(std::string(option) + ": " + typed +
+                   (largest == 0 ? " has no direction" : " is too short to give a direction") +
+                   " (its largest component must be at least " +
+                   number_text(shortest_direction) + " in size" +
+                   (largest == 0 ? ")" : ": smaller numbers lose digits as they are read)"));
+}
+
+glm::dvec3 parse_direction(std::string_view text, std::string_view option, Range range) {
+  const glm::dvec3 v = parse_vec3(text, option, range);
+  require_direction(v, option, in_quotes(text));
+  return v;
 }
 
 glm::ivec2 parse_size(std::string_view text, std::string_view option) {
@@ -190,6 +211,31 @@ void CommandLine::option(const char* name, const char* metavar, const char* help
       std::string(help) + " (default " + defaults + ", each in " + range_text(range) + ")",
       [&value, name, range](std::string_view text) {
         value = parse_list(text, name, value.size(), range);
+      });
+}
+
+std::string direction_rule() {
+  return "not 0,0,0: the largest |X|, |Y|, |Z| at least " + number_text(shortest_direction);
+}
+
+void CommandLine::direction(const char* name, const char* help, glm::dvec3& value,
+                            Range range) {
+  add(name, "X,Y,Z",
+      std::string(help) + " (default " + number_text(value.x) + "," + number_text(value.y) +
+          "," + number_text(value.z) + ", each in " + range_text(range) + "; " +
+          direction_rule() + ")",
+      [&value, name, range](std::string_view text) {
+        value = parse_direction(text, name, range);
+      });
+}
+
+void CommandLine::direction(const char* name, const char* help,
+                            std::optional<glm::dvec3>& value, Range range) {
+  add(name, "X,Y,Z",
+      std::string(help) + " (default none, each in " + range_text(range) + "; " +
+          direction_rule() + ")",
+      [&value, name, range](std::string_view text) {
+        value = parse_direction(text, name, range);
       });
 }
 
@@ -362,6 +408,13 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
     throw UsageError("--out: " + in_quotes(common.out.string()) + " must end in .png");
   if (!json.empty()) common.json = json;
   return common;
+}
+
+std::optional<std::string> CommandLine::given(std::string_view name) const {
+  for (const auto& binding : bindings_)
+    if (binding->declaration.substr(0, binding->declaration.find(' ')) == name)
+      return binding->given;
+  return std::nullopt;
 }
 
 }  // namespace hg

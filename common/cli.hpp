@@ -18,15 +18,35 @@
 
 namespace hg {
 
-// The closed interval a number must lie in.
+// The closed interval a number must lie in, less the numbers nearer 0 than `least` when
+// that is above 0: {-3, 3, 0.05} is [-3, -0.05] ∪ [0.05, 3] (a scale factor that must not
+// flatten). --help prints the same rule that the parser checks.
 struct Range {
   double lo, hi;
+  double least = 0;  // |x| ≥ least as well; 0: no gap
 };
+
+// The shortest vector that has a direction here: its largest |component| must be at least
+// the smallest normal double (2.2e-308), below which a number loses digits as it is read,
+// so the direction would not be the one typed. 0,0,0 has none.
+inline constexpr double shortest_direction = 2.2250738585072014e-308;  // DBL_MIN
+
+// A value as the user typed it, in quotes, control characters escaped ("en\nhu"), so
+// that an error quoting it stays one line.
+std::string in_quotes(std::string_view text);
 
 // Strict parsers (exposed for the tests). `option` names the value in the error.
 double parse_number(std::string_view text, std::string_view option, Range range);
 int parse_int(std::string_view text, std::string_view option, Range range);
 glm::dvec3 parse_vec3(std::string_view text, std::string_view option, Range range);
+// A direction X,Y,Z: parse_vec3, then require_direction.
+glm::dvec3 parse_direction(std::string_view text, std::string_view option, Range range);
+// Throws a UsageError "OPTION: TYPED has no direction (...)" unless v has a direction (see
+// shortest_direction); `typed` says what was typed, quoted: "\"0,0,0\"", or "the axis of
+// \"0,0,0,30\"" for a vector inside a longer value.
+void require_direction(const glm::dvec3& v, std::string_view option, const std::string& typed);
+// The rule require_direction checks, for --help: "not 0,0,0: the largest |X|, |Y|, |Z| ...".
+std::string direction_rule();
 std::vector<double> parse_list(std::string_view text, std::string_view option, size_t count,
                                Range range);
 glm::ivec2 parse_size(std::string_view text, std::string_view option);  // "WxH"
@@ -71,6 +91,11 @@ class CommandLine {
               Range range);
   void option(const char* name, const char* metavar, const char* help,
               std::vector<double>& value, Range range);  // fixed count = value.size()
+  // A direction X,Y,Z (parse_direction): any length but too short (shortest_direction),
+  // which --help states; the lesson normalises it (slide::unit).
+  void direction(const char* name, const char* help, glm::dvec3& value, Range range);
+  void direction(const char* name, const char* help, std::optional<glm::dvec3>& value,
+                 Range range);  // default none
   void option(const char* name, const char* help, std::string& value,
               std::vector<std::string> choices);
   void flag(const char* name, const char* help, bool& value);
@@ -82,6 +107,10 @@ class CommandLine {
   // Parses argv: UsageError on any bad option or value; --help prints usage, exits 0.
   // --diagnose takes no other option: it renders nothing, so none would mean anything.
   CommonOptions parse(int argc, const char* const* argv);
+
+  // After parse: the text given after option `name` as typed, or nullopt if it was not
+  // given (for a check() that quotes it).
+  std::optional<std::string> given(std::string_view name) const;
 
  private:
   struct Binding {

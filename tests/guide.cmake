@@ -7,8 +7,9 @@
 #   name as a whole word (the convention stated at the top of the guide);
 # - a link `[erratum N](...)` names an erratum that SLIDE_ERRATA.md does not have;
 # - a command `build/default/lessons/NN_name ...` names a lesson not in the list or an
-#   option that lesson does not declare (lesson.option in its main.cpp, or a common
-#   option of common/cli.cpp), read from the sources so that no lesson has to run.
+#   option that lesson does not declare (lesson.option, .flag or .direction in its
+#   main.cpp, or a common option of common/cli.cpp), read from the sources so that no
+#   lesson has to run.
 cmake_minimum_required(VERSION 3.25)  # IN_LIST; list(GET) keeps empty lines
 file(READ ${GUIDE} guide)
 get_filename_component(docs ${GUIDE} DIRECTORY)
@@ -114,8 +115,10 @@ foreach(command IN LISTS commands)
     continue()
   endif()
   file(READ ${SOURCE}/lessons/${lesson}/main.cpp main)
-  string(REGEX MATCHALL "lesson\\.(option|flag)\\(\"--[a-z-]+\"" options "${main}")
-  string(REGEX REPLACE "lesson\\.(option|flag)\\(\"(--[a-z-]+)\"" "\\2" options "${options}")
+  string(REGEX MATCHALL "lesson\\.(option|flag|direction)\\([ \n]*\"--[a-z-]+\"" options
+         "${main}")
+  string(REGEX REPLACE "lesson\\.(option|flag|direction)\\([ \n]*\"(--[a-z-]+)\"" "\\2"
+         options "${options}")
   string(REGEX MATCHALL "(^| )--[a-z][a-z-]*" used "${words}")
   foreach(option IN LISTS used)
     string(STRIP "${option}" option)

@@ -88,14 +88,11 @@ int main(int argc, char** argv) {
                 "scale factors s_x, s_y, s_z, each non-zero; an odd number of negatives "
                 "mirrors",
                 s, {-5, 5});
-  lesson.option("--frame", "X,Y,Z",
-                "scale along a frame, X = F S(s) Fᵀ: f^x is this direction, normalised; f^y, "
-                "f^z complete it by the slide's orthonormal basis (default off: X = S(s))",
-                [&](std::string_view text) {
-                  u = hg::parse_vec3(text, "--frame", {-10, 10});
-                  if (glm::length(*u) < 1e-9)
-                    throw hg::UsageError("--frame: the direction 0,0,0 has no direction");
-                });
+  lesson.direction(
+      "--frame",
+      "scale along a frame, X = F S(s) Fᵀ: f^x is this direction, normalised; "
+      "f^y, f^z complete it by the slide's orthonormal basis (without it X = S(s))",
+      u, {-10, 10});
   lesson.check([&] {
     if (s.x == 0 || s.y == 0 || s.z == 0)
       throw hg::UsageError(

@@ -29,7 +29,6 @@
 // by slerp from the identity); "M, at once" stays; a still shows the steps done.
 // Left out on purpose: the polar decomposition and singular value decomposition (an
 // exact split for any shear), and projections (their last row is not 0 0 0 1).
-#include "error.hpp"   // hg::UsageError: a zero scale factor names its option
 #include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "slides.hpp"  // slide::translation_of, scale_of, rotation_without_shear, is_reflection
 
@@ -74,18 +73,15 @@ int main(int argc, char** argv) {
                                  "S H = Rᵀ M̄"},
                      .summary = "a composed matrix T R S H taken apart into its factors"});
   lesson.option("--t", "X,Y,Z", "translation t", t, {-4, 4});
-  lesson.option("--axis", "X,Y,Z", "rotation axis r (non-zero; normalised)", axis, {-10, 10});
+  lesson.direction("--axis", "rotation axis r (normalised)", axis, {-10, 10});
   lesson.option("--phi", "DEG", "rotation angle φ about r", phi, {-360, 360});
-  lesson.option("--s", "X,Y,Z", "scale factors (non-zero; negative: a mirror)", s, {-3, 3});
+  lesson.option("--s", "X,Y,Z",
+                "scale factors (negative: a mirror; none near 0, which would flatten M and "
+                "leave no R to find)",
+                s, {-3, 3, 0.05});
   lesson.option("--shear", "shear H_ij(h) applied first, or none", shear,
                 {"none", "xy", "xz", "yx", "yz", "zx", "zy"});
   lesson.option("--h", "S", "shear factor h of --shear", h, {-2, 2});
-  lesson.check([&] {
-    if (glm::length(axis) < 1e-9) throw hg::UsageError("--axis: 0,0,0 has no direction");
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(s[i]) < 0.05)
-        throw hg::UsageError("--s: a factor near 0 flattens M, which then has no R to find");
-  });
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
     // Composed: M = T(t) R(r, φ) S(s) H_ij(h).

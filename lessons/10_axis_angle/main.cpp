@@ -23,7 +23,6 @@
 // The animation runs α from 0 to --phi; stages 0 and 1 do not depend on α.
 // Left out on purpose: the quaternion of the same rotation (lesson 11) and turning one
 // vector onto another (lesson 13).
-#include "error.hpp"   // hg::UsageError: a zero axis names its option
 #include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "slides.hpp"  // slide::orthonormal_basis, Rx, R_goldman
 
@@ -55,11 +54,8 @@ int main(int argc, char** argv) {
        .title = {"Rotation about an arbitrary axis", "Forgatás tetszőleges tengely körül"},
        .formula = {"X = Mᵀ Rx(α) M,   M = (rᵀ; sᵀ; tᵀ)   =   R(r, φ) (Goldman), α = φ"},
        .summary = "the basis method Mᵀ Rx(α) M in its three stages, beside Goldman's matrix"});
-  lesson.option("--axis", "X,Y,Z", "rotation axis r (non-zero; normalised)", axis, {-10, 10});
+  lesson.direction("--axis", "rotation axis r (normalised)", axis, {-10, 10});
   lesson.option("--phi", "DEG", "rotation angle φ (the slide's α)", phi, {-360, 360});
-  lesson.check([&] {
-    if (glm::length(axis) < 1e-9) throw hg::UsageError("--axis: 0,0,0 has no direction");
-  });
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
     const double alpha = glm::radians(f.progress * phi);    // the animation runs α from 0

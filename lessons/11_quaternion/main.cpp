@@ -21,7 +21,6 @@
 // applies both, and equals slide::to_matrix (any length) for this unit q.
 // Left out on purpose: products of two rotations (c = r q, shown by lesson 12's keys),
 // matrix → quaternion (slides.hpp has both methods), exp, log and powers.
-#include "error.hpp"   // hg::UsageError: a zero axis names its option
 #include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "slides.hpp"  // slide::Quat, quat_from_axis_angle, inverse, to_matrix_unit
 
@@ -52,16 +51,13 @@ int main(int argc, char** argv) {
                      .formula = {"p′ = q p q⁻¹,   q = (sin(φ/2) u, cos(φ/2)),   n(q) = 1"},
                      .summary = "a vector turned by a unit quaternion, q p q^-1, beside the "
                                 "matrix M^q turning an airplane"});
-  lesson.option("--axis", "X,Y,Z", "rotation axis u (non-zero; normalised)", axis, {-10, 10});
+  lesson.direction("--axis", "rotation axis u (normalised)", axis, {-10, 10});
   lesson.option("--phi", "DEG", "rotation angle φ; q = (sin(φ/2) u, cos(φ/2))", phi,
                 {-720, 720});
   lesson.option("--p", "X,Y,Z", "the vector p turned by q p q^-1", p, {-3, 3});
-  lesson.check([&] {
-    if (glm::length(axis) < 1e-9) throw hg::UsageError("--axis: 0,0,0 has no direction");
-  });
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
-    const glm::dvec3 u = glm::normalize(axis);
+    const glm::dvec3 u = slide::unit(axis);
     const double phi_now = f.progress * glm::radians(phi);  // the animation turns φ from 0
     // POI slide: q = (sin(φ/2) u, cos(φ/2)), the slide's (sin φ u_q, cos φ) with half of φ
     const Quat q = slide::quat_from_axis_angle(u, phi_now);

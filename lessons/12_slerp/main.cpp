@@ -35,10 +35,13 @@ constexpr double R = 1.2;          // radius of the sphere the nose path is draw
 constexpr double airplane = 0.5;   // the airplane's scale, small enough to show the path
 constexpr double key_size = 0.25;  // the keys' scale, at their noses on the sphere
 
-Quat key_quat(const Key& k, const std::string& option) {
-  if (glm::length(glm::dvec3(k[0], k[1], k[2])) < 1e-9)
-    throw hg::UsageError(option + ": the axis 0,0,0 has no direction");
+Quat key_quat(const Key& k) {
   return slide::quat_from_axis_angle({k[0], k[1], k[2]}, glm::radians(k[3]));
+}
+
+// A key as typed (`typed`, given to `option`): its axis must have a direction.
+void check_key(const Key& k, const std::string& option, std::string_view typed) {
+  hg::require_direction({k[0], k[1], k[2]}, option, "the axis of " + hg::in_quotes(typed));
 }
 
 // --keys "x,y,z,DEG/x,y,z,DEG/x,y,z,DEG[/...]".
@@ -46,10 +49,13 @@ std::vector<Quat> parse_keys(const std::string& text) {
   std::vector<Quat> keys;
   for (size_t start = 0, end = 0; start <= text.size(); start = end + 1) {
     end = std::min(text.find('/', start), text.size());
-    const Key k = hg::parse_list(text.substr(start, end - start), "--keys", 4, {-720, 720});
-    keys.push_back(key_quat(k, "--keys"));
+    const std::string typed = text.substr(start, end - start);
+    const Key k = hg::parse_list(typed, "--keys", 4, {-720, 720});
+    check_key(k, "--keys", typed);
+    keys.push_back(key_quat(k));
   }
-  if (keys.size() < 3) throw hg::UsageError("--keys: \"" + text + "\" needs 3 or more keys");
+  if (keys.size() < 3)
+    throw hg::UsageError("--keys: " + hg::in_quotes(text) + " needs 3 or more keys");
   return keys;
 }
 
@@ -88,9 +94,12 @@ int main(int argc, char** argv) {
        .formula = {"slerp(q, r, t) = sin(φ(1−t))/sin φ · q + sin(φt)/sin φ · r,   cos φ = q·r"},
        .summary = "an airplane turned by slerp beside a naive interpolation, "
                   "or by squad through three or more keys"});
-  lesson.option("--from", "X,Y,Z,DEG", "key q0: rotation by DEG about the axis X,Y,Z", from,
+  const std::string axis_rule = "; its axis X,Y,Z " + hg::direction_rule();
+  lesson.option("--from", "X,Y,Z,DEG",
+                ("key q0: rotation by DEG about the axis X,Y,Z" + axis_rule).c_str(), from,
                 {-720, 720});
-  lesson.option("--to", "X,Y,Z,DEG", "key q1 (DEG + 360 gives -q1, the same orientation)", to,
+  lesson.option("--to", "X,Y,Z,DEG",
+                ("key q1 (DEG + 360 gives -q1, the same orientation)" + axis_rule).c_str(), to,
                 {-720, 720});
   lesson.option("--t", "T", "slerp parameter t of a still (--keys: how far along all keys)", t,
                 {0, 1});
@@ -99,16 +108,21 @@ int main(int argc, char** argv) {
                 "E(h, p, r) of the mixed angles",
                 naive, {"matrix", "euler"});
   lesson.option("--keys", "X,Y,Z,DEG/X,Y,Z,DEG/X,Y,Z,DEG/...",
-                "three or more keys instead of --from/--to: squad beside slerp on every "
-                "segment; T runs over the segments in equal shares (default off)",
+                ("three or more keys instead of --from/--to: squad beside slerp on every "
+                 "segment; T runs over the segments in equal shares; each in [-720, 720], each "
+                 "axis X,Y,Z " +
+                 hg::direction_rule() + " (default off)")
+                    .c_str(),
                 [&](std::string_view text) { keys = parse_keys(std::string(text)); });
-  lesson.check([&] { key_quat(from, "--from"), key_quat(to, "--to"); });  // no zero axis
+  lesson.check([&] {
+    if (const auto typed = lesson.given("--from")) check_key(from, "--from", *typed);
+    if (const auto typed = lesson.given("--to")) check_key(to, "--to", *typed);
+  });
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
     // The keys q_i. slerp takes the short path by itself; squad needs q_i·q_i+1 ≥ 0 first.
     const std::vector<Quat> q =
-        keys ? slide::align_signs(*keys)
-             : std::vector{key_quat(from, "--from"), key_quat(to, "--to")};
+        keys ? slide::align_signs(*keys) : std::vector{key_quat(from), key_quat(to)};
     const size_t n = q.size();
     std::vector<Quat> a;  // squad's control points, with q_−1 = q_0 and q_n = q_n−1
     for (size_t i = 0; keys && i < n; ++i)  // POI slide: a_i

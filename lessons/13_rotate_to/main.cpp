@@ -24,7 +24,6 @@
 //     q = (u, 0), a half turn, and R = 2uuᵀ − I.
 // Left out on purpose: which of the many rotations taking s to t this one is (the one
 // about s × t, the shortest arc); an up vector kept fixed (a camera's look-at).
-#include "error.hpp"   // hg::UsageError: a zero vector names its option
 #include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "slides.hpp"  // slide::rotation_between, R_between, to_matrix_unit, pow_q
 
@@ -47,22 +46,18 @@ int main(int argc, char** argv) {
        .formula = {"q = ((s × t)/√(2(1+e)), √(2(1+e))/2),   e = s·t = cos 2φ"},
        .summary = "the quaternion q and matrix R(s, t) that turn direction s "
                   "onto direction t, near-opposite and opposite included"});
-  lesson.option("--s", "X,Y,Z", "direction s (non-zero; normalised)", s_given, {-10, 10});
-  lesson.option("--t", "X,Y,Z", "direction t (non-zero; normalised)", t_given, {-10, 10});
-  lesson.check([&] {
-    if (glm::length(s_given) < 1e-9) throw hg::UsageError("--s: 0,0,0 has no direction");
-    if (glm::length(t_given) < 1e-9) throw hg::UsageError("--t: 0,0,0 has no direction");
-  });
+  lesson.direction("--s", "direction s (normalised)", s_given, {-10, 10});
+  lesson.direction("--t", "direction t (normalised)", t_given, {-10, 10});
 
   return lesson.run(argc, argv, [&](hg::Frame& f) {
-    const glm::dvec3 s = glm::normalize(s_given), t_end = glm::normalize(t_given);
+    const glm::dvec3 s = slide::unit(s_given), t_end = slide::unit(t_given);
     // The animation runs t along the arc: t = q^k s (q^k)* for k = 0 → 1; the last frame
     // (and a still) is --t itself.
     const Quat q_end = slide::rotation_between(s, t_end);
     const glm::dvec3 t =
         f.progress < 1 ? slide::rotate(slide::pow_q(q_end, f.progress), s) : t_end;
     const glm::dvec3 v = glm::cross(s, t);         // slide: v = s × t
-    const double e = glm::dot(s, t);               // POI slide: e = s·t = cos 2φ (erratum 18)
+    const double e = slide::e_between(s, t);       // POI slide: e = s·t = cos 2φ (erratum 18)
     const Quat q = slide::rotation_between(s, t);  // POI slide: q = (v/√(2(1+e)), √(2(1+e))/2)
     const slide::mat4 R = slide::R_between(s, t);     // POI slide: R(s, t)
     const bool opposite = glm::length(s + t) < 1e-8;  // slides.hpp's test: the fallback axis

@@ -77,5 +77,13 @@ TEST_CASE("03_scaling: --frame u: F is orthonormal with f^x = u/|u|, F S Fᵀ st
 
 TEST_CASE("03_scaling: a zero factor or a zero --frame exits 2 and touches no file") {
   check_rejected("03_scaling", {"--s", "1,0,1"}, 2);
-  check_rejected("03_scaling", {"--frame", "0,0,0"}, 2);
+  CHECK(check_rejected("03_scaling", {"--frame", "0,0,0"}, 2)
+            .err.find("--frame: \"0,0,0\" has no direction (") != std::string::npos);
+}
+
+TEST_CASE("03_scaling: a --frame however short has its direction: 1e-300,0,0 is f^x = x") {
+  // Field report (issue 23): this was "the direction 0,0,0 has no direction".
+  const glm::dmat3 F =
+      slide::upper3x3(value(still("03_scaling", {"--frame", "1e-300,0,0"}), "F"));
+  CHECK(F[0] == glm::dvec3(1, 0, 0));
 }

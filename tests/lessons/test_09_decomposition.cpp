@@ -116,3 +116,25 @@ TEST_CASE("09_decomposition: a zero scale factor or a bad shear name exits 2") {
   check_rejected("09_decomposition", {"--s", "1,0,1"}, 2);
   check_rejected("09_decomposition", {"--shear", "xx"}, 2);
 }
+
+TEST_CASE("09_decomposition: --help states the bound on --s that the check enforces") {
+  // Field report (issue 23): 0.01 was refused while --help said only "non-zero".
+  const std::string rule = "[-3, -0.05] ∪ [0.05, 3]";
+  const Run r = check_rejected("09_decomposition", {"--s", "0.01,3,3"}, 2);
+  CHECK(r.err.find("--s: \"0.01\" is outside " + rule) != std::string::npos);
+  const std::string help = run({lesson("09_decomposition"), "--help"}).out;
+  CHECK(help.find("--s X,Y,Z") != std::string::npos);
+  CHECK(help.find("each in " + rule) != std::string::npos);
+  check_rejected("09_decomposition", {"--s", "-0.049,1,1"}, 2);
+  CHECK(still("09_decomposition", {"--s", "0.05,-3,1"}).at("values").at("det").get<double>() ==
+        doctest::Approx(-0.15));  // the bounds themselves are in; det = s_x s_y s_z
+}
+
+TEST_CASE("09_decomposition: an axis however short has its direction (issue 23)") {
+  // R(r, φ) about 1e-300,1e-300,0 is the rotation about (1, 1, 0)/√2: Goldman's matrix.
+  const hg::json::Value& frame = still("09_decomposition", {"--axis", "1e-300,1e-300,0"});
+  CHECK(slide::test::close(value(frame, "R"),
+                           slide::R_goldman(glm::dvec3(1, 1, 0), glm::radians(40.0)), 1e-15));
+  CHECK(check_rejected("09_decomposition", {"--axis", "0,0,0"}, 2)
+            .err.find("--axis: \"0,0,0\" has no direction (") != std::string::npos);
+}

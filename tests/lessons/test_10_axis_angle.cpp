@@ -71,3 +71,22 @@ TEST_CASE("10_axis_angle: a zero axis or an angle out of range exits 2") {
   check_rejected("10_axis_angle", {"--axis", "0,0,0"}, 2);
   check_rejected("10_axis_angle", {"--phi", "400"}, 2);
 }
+
+TEST_CASE("10_axis_angle: an axis however short has its direction: 1e-300,1e-300,0 is x + y") {
+  // Field report (issue 23): these were "0,0,0 has no direction". Expected: r = (1, 1, 0)/√2,
+  // exactly as for --axis 1,1,0.
+  for (const char* axis : {"1e-150,1e-150,0", "1e-300,1e-300,0"}) {
+    INFO(std::string(axis));
+    const glm::dvec3 r = vec3(still("10_axis_angle", {"--axis", axis}).at("values").at("r"));
+    CHECK(slide::test::close(r, glm::dvec3(1, 1, 0) / std::sqrt(2.0), 2e-16));  // 1 rounding
+  }
+}
+
+TEST_CASE("10_axis_angle: the zero axis's error quotes it as typed and states the limit") {
+  const Run r = check_rejected("10_axis_angle", {"--axis", "0,0e3,-0"}, 2);
+  CHECK(r.err.find("--axis: \"0,0e3,-0\" has no direction (") != std::string::npos);
+  CHECK(r.err.find("at least 2.22507e-308") != std::string::npos);
+  // --help states the same rule.
+  CHECK(run({lesson("10_axis_angle"), "--help"}).out.find("at least 2.22507e-308") !=
+        std::string::npos);
+}

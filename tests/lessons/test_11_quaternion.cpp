@@ -68,7 +68,8 @@ TEST_CASE("11_quaternion: other axes, angles and vectors") {
     glm::dvec3 p;
   };
   for (const Case& c :
-       {Case{{-1, 2, -3}, -250, {0.5, -2, 1}}, Case{{1, 0, 0}, 700, {0, 0, 3}}}) {
+       {Case{{-1, 2, -3}, -250, {0.5, -2, 1}}, Case{{1, 0, 0}, 700, {0, 0, 3}},
+        Case{{0, 1e-30, 0}, 90, {1, 0, 0}}}) {  // a short axis is one (issue 23)
     TempDir dir;
     const auto text = [](glm::dvec3 v) {
       return slide::test::number(v.x) + "," + slide::test::number(v.y) + "," +
@@ -111,6 +112,7 @@ TEST_CASE("11_quaternion: a full turn is q = -1, the same rotation as 1: M^q = I
 }
 
 TEST_CASE("11_quaternion: a zero axis and an angle out of range exit 2") {
-  check_rejected("11_quaternion", {"--axis", "0,0,0"}, 2);
+  CHECK(check_rejected("11_quaternion", {"--axis", "0,0,0"}, 2)
+            .err.find("--axis: \"0,0,0\" has no direction (") != std::string::npos);
   check_rejected("11_quaternion", {"--phi", "800"}, 2);
 }

@@ -27,6 +27,10 @@ TEST_CASE("12_slerp: q0 and q1 in the JSON are the keys of --from and --to") {
       {{}, key(0, 1, 0, 150), key(0.46, -0.61, -0.65, 130)},  // the defaults
       {{"--from", "1,0,0,30", "--to", "0,0,2,-100"}, key(1, 0, 0, 30), key(0, 0, 1, -100)},
       {{"--from", "0,1,0,150", "--to", "0,1,0,510"}, key(0, 1, 0, 150), key(0, 1, 0, 510)},
+      // An axis however short is one (issue 23).
+      {{"--from", "1e-300,0,0,30", "--to", "0,0,1e-300,-100"},
+       key(1, 0, 0, 30),
+       key(0, 0, 1, -100)},
   };
   for (const Case& c : cases) {
     TempDir dir;
@@ -261,4 +265,13 @@ TEST_CASE("12_slerp: bad keys and t exit 2 and touch no file") {
   for (const char* bad : {"0,1,0,0/0,1,0,90", "0,1,0,0/0,0,0,90/1,0,0,30", "0,1,0,0//1,0,0,30"})
     check_rejected("12_slerp", {"--keys", bad}, 2);
   check_rejected("12_slerp", {"--keys"}, 2);  // no value
+}
+
+TEST_CASE("12_slerp: a key with a zero axis: the error quotes the key as typed") {
+  CHECK(check_rejected("12_slerp", {"--to", "0,0,0,30"}, 2)
+            .err.find("--to: the axis of \"0,0,0,30\" has no direction (") !=
+        std::string::npos);
+  CHECK(check_rejected("12_slerp", {"--keys", "0,1,0,0/0,0,0,90/1,0,0,30"}, 2)
+            .err.find("--keys: the axis of \"0,0,0,90\" has no direction (") !=
+        std::string::npos);
 }

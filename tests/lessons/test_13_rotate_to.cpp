@@ -126,6 +126,29 @@ TEST_CASE("13_rotate_to: t along s is no rotation: q = 1, R = I") {
 }
 
 TEST_CASE("13_rotate_to: a zero or too long vector exits 2") {
-  check_rejected("13_rotate_to", {"--s", "0,0,0"}, 2);
+  CHECK(check_rejected("13_rotate_to", {"--s", "0,0,0"}, 2)
+            .err.find("--s: \"0,0,0\" has no direction (") != std::string::npos);
   check_rejected("13_rotate_to", {"--t", "0,20,0"}, 2);
+}
+
+TEST_CASE("13_rotate_to: vectors however short have their directions (issue 23)") {
+  const hg::json::Value& values =
+      still("13_rotate_to", {"--s", "1e-300,0,0", "--t", "0,1e-300,0"}).at("values");
+  CHECK(vec3(values.at("s")) == glm::dvec3(1, 0, 0));
+  CHECK(vec3(values.at("t")) == glm::dvec3(0, 1, 0));
+  check_rotation(values, 1e-15);
+}
+
+TEST_CASE("13_rotate_to: e = s·t stays in [-1, 1] where rounding takes it past -1") {
+  // Field report (issue 23): s = (1, 1, 1)/√3, t = −s gave e = −1.0000000000000002, where
+  // arccos e and √(1 − e²) have no value. The premise, that the dot product rounds past −1:
+  const glm::dvec3 s = glm::normalize(glm::dvec3(1, 1, 1));
+  REQUIRE(glm::dot(s, -s) < -1.0);
+  const hg::json::Value& values =
+      still("13_rotate_to", {"--s", "1,1,1", "--t", "-1,-1,-1"}).at("values");
+  const double e = values.at("e").get<double>();
+  CHECK(e == -1.0);
+  CHECK(std::isfinite(std::acos(e)));
+  CHECK(values.at("angle").get<double>() == doctest::Approx(180.0));
+  CHECK(values.at("opposite").get<bool>());
 }

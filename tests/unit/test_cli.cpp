@@ -62,6 +62,54 @@ TEST_CASE("cli: a vector needs exactly three strict numbers") {
   CHECK_THROWS_AS(hg::parse_vec3("1,nan,3", "--t", any), hg::UsageError);
 }
 
+TEST_CASE("cli: a range with a gap at 0 refuses the numbers nearer 0 than its least") {
+  const Range factor{-3, 3, 0.05};  // 09_decomposition's --s
+  CHECK(hg::parse_number("0.05", "--s", factor) == 0.05);
+  CHECK(hg::parse_number("-3", "--s", factor) == -3);
+  for (const char* text : {"0.01", "-0.049", "0", "-0"})
+    CHECK_THROWS_AS(hg::parse_number(text, "--s", factor), hg::UsageError);
+  try {
+    hg::parse_vec3("0.01,3,3", "--s", factor);
+    FAIL("no error");
+  } catch (const hg::UsageError& e) {  // the rule as --help prints it
+    CHECK(std::string(e.what()) == "--s: \"0.01\" is outside [-3, -0.05] ∪ [0.05, 3]");
+  }
+}
+
+TEST_CASE("cli: a direction as short as the smallest normal double is one, and kept exact") {
+  // 1e-300 squared underflows to 0, so glm::length called these 0 (field report, issue 23).
+  CHECK(hg::parse_direction("1e-150,1e-150,0", "--axis", any) == glm::dvec3(1e-150, 1e-150, 0));
+  CHECK(hg::parse_direction("1e-300,1e-300,0", "--axis", any) == glm::dvec3(1e-300, 1e-300, 0));
+  CHECK(hg::parse_direction("0,2.2250738585072014e-308,0", "--axis", any).y ==
+        hg::shortest_direction);
+  CHECK(hg::parse_direction("1,1e-320,0", "--axis", any).x == 1);  // a subnormal beside 1
+}
+
+TEST_CASE("cli: 0,0,0 has no direction; the error quotes what was typed") {
+  for (const char* text : {"0,0,0", "-0,0e5,0.0"}) {
+    try {
+      hg::parse_direction(text, "--axis", any);
+      FAIL("no error");
+    } catch (const hg::UsageError& e) {
+      CHECK(std::string(e.what()).rfind(
+                "--axis: \"" + std::string(text) + "\" has no direction (", 0) == 0);
+      CHECK(std::string(e.what()).find("at least 2.22507e-308") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("cli: a direction shorter than the smallest normal double is refused, naming it") {
+  // Its components lose digits as they are read: 1.4e-323 is read as 3 × 4.9e-324.
+  try {
+    hg::parse_direction("1e-323,1.4e-323,0", "--t", any);
+    FAIL("no error");
+  } catch (const hg::UsageError& e) {
+    CHECK(std::string(e.what()).rfind(
+              "--t: \"1e-323,1.4e-323,0\" is too short to give a direction (", 0) == 0);
+    CHECK(std::string(e.what()).find("at least 2.22507e-308") != std::string::npos);
+  }
+}
+
 TEST_CASE("cli: sizes are WIDTHxHEIGHT within [16, 16384]") {
   CHECK(hg::parse_size("320x180", "--size") == glm::ivec2(320, 180));
   CHECK_THROWS_AS(hg::parse_size("320", "--size"), hg::UsageError);
