@@ -2,16 +2,97 @@
 
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <unistd.h>  // dup, dup2: libpng's own error line kept off stderr
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace hg {
 
 namespace IBA = OIIO::ImageBufAlgo;
 
+namespace {
+
+// What a file's first bytes say it is: "PNG" for PNG's signature, else the name of another
+// image format, else empty.
+std::string format_of(std::string_view head) {
+  const struct {
+    std::string_view magic, name;
+  } formats[] = {{"\x89PNG\r\n\x1a\n", "PNG"},
+                 {"\xff\xd8\xff", "a JPEG"},
+                 {"BM", "a BMP"},
+                 {"GIF8", "a GIF"},
+                 {std::string_view("II*\0", 4), "a TIFF"},
+                 {std::string_view("MM\0*", 4), "a TIFF"}};
+  for (const auto& [magic, name] : formats)
+    if (head.substr(0, magic.size()) == magic) return std::string(name);
+  return "";
+}
+
+// stderr sent to a temporary file while it lives: libpng (through OpenImageIO's PNG
+// reader) prints its own "libpng error: ..." line before OpenImageIO reports the same
+// error, and a program's failure is one line. text() is what was held back.
+class HeldStderr {
+ public:
+  HeldStderr() : file_(std::tmpfile()) {
+    std::fflush(stderr);
+    saved_ = file_ ? dup(STDERR_FILENO) : -1;
+    if (saved_ >= 0) dup2(fileno(file_), STDERR_FILENO);
+  }
+  ~HeldStderr() {
+    release();
+    if (file_) std::fclose(file_);
+  }
+  HeldStderr(const HeldStderr&) = delete;
+  HeldStderr& operator=(const HeldStderr&) = delete;
+
+  // stderr back where it was; what was written meanwhile, newlines as spaces.
+  std::string text() {
+    release();
+    std::string held;
+    if (!file_) return held;
+    std::rewind(file_);
+    for (int c; (c = std::fgetc(file_)) != EOF;) held += c == '\n' ? ' ' : char(c);
+    while (!held.empty() && held.back() == ' ') held.pop_back();
+    return held;
+  }
+
+ private:
+  void release() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    dup2(saved_, STDERR_FILENO);
+    close(saved_);
+    saved_ = -1;
+  }
+  std::FILE* file_;
+  int saved_ = -1;
+};
+
+}  // namespace
+
 OIIO::ImageBuf read_image(const std::filesystem::path& path) {
-  OIIO::ImageBuf image(path.string());
-  if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-    throw std::runtime_error("cannot read " + path.string() + ": " + image.geterror());
+  const std::string name = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + name + ": " + std::strerror(errno));
+  char head[8] = {};
+  in.read(head, sizeof head);
+  const std::string format = format_of({head, size_t(in.gcount())});
+  if (format != "PNG")
+    throw std::runtime_error(name + ": " + (format.empty() ? "not" : format + " file, not") +
+                             " a PNG (only PNG images are compared)");
+  HeldStderr held;  // from the start: OpenImageIO may read the header when the buffer is made
+  OIIO::ImageBuf image(name);
+  const bool read = image.read(0, 0, true, OIIO::TypeDesc::FLOAT);
+  const std::string libpng = held.text();
+  if (!read) {
+    const std::string why = image.geterror();
+    throw std::runtime_error("cannot read " + name + ": " + (why.empty() ? libpng : why));
+  }
   return image;
 }
 

@@ -27,7 +27,9 @@ struct Difference {
   long long over = 0;                         // pixels with a channel over the max limit
 };
 
-// The image in `path`, read whole; std::runtime_error naming the path and the reason.
+// The PNG image in `path`, read whole; std::runtime_error naming the path and the reason,
+// in one line: a missing file, another format (named from its first bytes: "a JPEG file,
+// not a PNG"), a truncated or damaged PNG (libpng's own error line is kept off stderr).
 OIIO::ImageBuf read_image(const std::filesystem::path& path);
 
 // True if a and b have the same width, height and channel count (else nothing compares).

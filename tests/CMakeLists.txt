@@ -140,8 +140,12 @@ add_test(NAME format COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
   -DCLANG_FORMAT=${CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/format.cmake)
 set_tests_properties(format PROPERTIES LABELS docs)
 
-# homogen-compare's verdicts and exit codes, on two goldens.
+# homogen-compare's verdicts and exit codes, on two goldens, a truncated copy of one and
+# copies in other formats (made by convert_image).
+add_executable(convert_image support/convert_image.cpp)
+target_link_libraries(convert_image PRIVATE PkgConfig::OIIO homogen_warnings)
 add_test(NAME compare COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:homogen-compare>
+  -DCONVERT=$<TARGET_FILE:convert_image>
   -DSAME=${HOMOGEN_GOLDEN_DIR}/01_translation.png -DOTHER=${HOMOGEN_GOLDEN_DIR}/04_shear.png
   -DWORK=${PROJECT_BINARY_DIR}/compare_test -P ${CMAKE_CURRENT_SOURCE_DIR}/compare.cmake)
 set_tests_properties(compare PROPERTIES LABELS compare)

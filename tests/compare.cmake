@@ -1,5 +1,6 @@
-# homogen-compare's verdicts and exit codes. Run by CTest with COMPARE (the tool), SAME and
-# OTHER (goldens of two lessons) and WORK (a scratch folder of its own).
+# homogen-compare's verdicts and exit codes. Run by CTest with COMPARE (the tool), CONVERT
+# (convert_image, which rewrites an image in another format), SAME and OTHER (goldens of
+# two lessons) and WORK (a scratch folder of its own).
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
@@ -46,6 +47,32 @@ endif()
 # A diff into a missing directory: exit 3 before any work.
 compare(3 ${SAME} ${OTHER} --diff ${WORK}/no/such/dir.png)
 
+# A truncated PNG: exit 3 and one line, homogen-compare's (libpng says the same on its own
+# line first unless it is kept off stderr).
+foreach(length 3000 20)
+  execute_process(COMMAND head -c ${length} ${SAME} OUTPUT_FILE ${WORK}/truncated.png)
+  compare(3 ${SAME} ${WORK}/truncated.png)
+  if(NOT err MATCHES "^homogen-compare: cannot read [^\n]*truncated.png: [^\n]+\n$")
+    message(FATAL_ERROR "a PNG cut at ${length} bytes should be one line: ${err}")
+  endif()
+endforeach()
+
+# Another format, though OpenImageIO reads it: exit 3, one line naming the rule.
+foreach(format jpg bmp)
+  execute_process(COMMAND ${CONVERT} ${SAME} ${WORK}/same.${format} RESULT_VARIABLE code)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "convert_image could not write ${WORK}/same.${format}")
+  endif()
+  compare(3 ${SAME} ${WORK}/same.${format})
+  if(NOT err MATCHES "^homogen-compare: [^\n]*same.${format}: a (JPEG|BMP) file, not a PNG \\(only PNG images are compared\\)\n$")
+    message(FATAL_ERROR "a .${format} input should be refused in one line: ${err}")
+  endif()
+endforeach()
+compare(0 --help)
+if(NOT out MATCHES "PNG only")
+  message(FATAL_ERROR "--help should say that only PNG images are read: ${out}")
+endif()
+
 # Bad usage: exit 2, one line naming the fault, nothing written.
 compare(2 ${SAME} ${OTHER} --fuzz 3)
 if(NOT err MATCHES "^homogen-compare: unknown option --fuzz")
@@ -53,4 +80,3 @@ if(NOT err MATCHES "^homogen-compare: unknown option --fuzz")
 endif()
 compare(2 ${SAME})
 compare(2 ${SAME} ${OTHER} --diff ${OTHER})  # would overwrite an input
-compare(0 --help)

@@ -2,7 +2,7 @@
 // a course or another project can check a lesson's picture in its own CI.
 //   homogen-compare [--max N] [--mean X] [--diff OUT.png] A.png B.png
 // Exit: 0 within both limits, 1 the images differ, 2 bad usage, 3 a file cannot be read
-// or written (README, "Checking a picture in another CI").
+// (missing, not a PNG, truncated) or written (README, "Checking a picture in another CI").
 #include "cli.hpp"      // hg::parse_number
 #include "compare.hpp"  // hg::compare, hg::golden_max, hg::golden_mean
 #include "error.hpp"    // hg::UsageError, hg::OutputError
@@ -22,9 +22,10 @@ constexpr const char* program = "homogen-compare";
 void print_help() {
   std::cout
       << "usage: homogen-compare [--max N] [--mean X] [--diff OUT.png] A.png B.png\n"
-      << "Compares two images channel by channel, values in [0, 1], as homogen's\n"
+      << "Compares two PNG images channel by channel, values in [0, 1], as homogen's\n"
       << "golden tests do; prints the largest difference, where it is, how many\n"
-      << "pixels are over --max, and the mean.\n"
+      << "pixels are over --max, and the mean. It reads PNG only: another format\n"
+      << "(JPEG, BMP, ...) is refused, exit 3.\n"
       << "  --max N         largest |A - B| in any channel of any pixel, in [0, 1]"
       << " (default " << hg::golden_max << ")\n"
       << "  --mean X        largest mean |A - B|, in [0, 1] (default " << hg::golden_mean
@@ -32,7 +33,7 @@ void print_help() {
       << "  --diff OUT.png  when they differ, write |A - B| x 4 there (whole or not at all)\n"
       << "  --help          print this help\n"
       << "Exit: 0 within both limits, 1 they differ (in size, channels or pixels),\n"
-      << "2 bad usage, 3 a file cannot be read or written.\n";
+      << "2 bad usage, 3 a file cannot be read (missing, not a PNG, truncated) or written.\n";
 }
 
 struct Options {
