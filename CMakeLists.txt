@@ -54,6 +54,14 @@ endif()
 set(HOMOGEN_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(HOMOGEN_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/golden")
 set(HOMOGEN_OUT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/out")
+# `programs`: every program `cmake --install` installs, each added by homogen_install, so
+# that a build of it (the render preset's, which setup.sh runs) leaves nothing for
+# `cmake --install` to miss.
+add_custom_target(programs)
+function(homogen_install target)
+  install(TARGETS ${target})  # into bin/
+  add_dependencies(programs ${target})
+endfunction()
 
 add_subdirectory(common)
 add_subdirectory(lessons)

@@ -23,7 +23,7 @@ function(homogen_add_lesson name)
   add_executable(${name} ${name}/main.cpp)
   target_link_libraries(${name} PRIVATE homogen_common homogen_warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lessons)
-  install(TARGETS ${name})  # into bin/: shaders and fonts need no files beside it
+  homogen_install(${name})  # into bin/: shaders and fonts need no files beside it
 endfunction()
 
 # The variants (variants.cmake), kept for the renders below and the goldens (tests/).

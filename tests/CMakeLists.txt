@@ -153,7 +153,8 @@ set_tests_properties(compare PROPERTIES LABELS compare)
 # cmake --install, then installed lessons run from / and from a fresh directory.
 add_test(NAME install COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
   -DPREFIX=${PROJECT_BINARY_DIR}/install_test -DGOLDEN=${HOMOGEN_GOLDEN_DIR}
-  "-DLESSONS=${lesson_names}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+  "-DLESSONS=${lesson_names}" -DPRESETS=${PROJECT_SOURCE_DIR}/CMakePresets.json
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
 set_tests_properties(install PROPERTIES LABELS "install;gl")
 
 # docs/lessons.md: a section per lesson, every line link, erratum and option still true.

@@ -1,6 +1,33 @@
 # An installed lesson runs from any directory: the shaders are built in and the font is a
 # system one. Run by CTest with BUILD (the build tree), PREFIX (an install folder of its
-# own), GOLDEN (tests/golden) and LESSONS (the list, comma-separated).
+# own), GOLDEN (tests/golden), LESSONS (the list, comma-separated) and PRESETS
+# (CMakePresets.json).
+
+# The Quick start's build (setup.sh: the render build preset) builds `programs`, every
+# program installed below (homogen_install), so that a checkout built that way installs
+# (README, "Install"); the render targets alone leave homogen-compare unbuilt.
+file(READ ${PRESETS} presets)
+string(JSON count LENGTH "${presets}" buildPresets)
+math(EXPR last "${count} - 1")
+set(render_targets "")
+foreach(i RANGE ${last})
+  string(JSON name GET "${presets}" buildPresets ${i} name)
+  if(name STREQUAL "render")
+    string(JSON targets GET "${presets}" buildPresets ${i} targets)
+    string(JSON n LENGTH "${targets}")
+    math(EXPR n_last "${n} - 1")
+    foreach(j RANGE ${n_last})
+      string(JSON target GET "${targets}" ${j})
+      list(APPEND render_targets ${target})
+    endforeach()
+  endif()
+endforeach()
+list(FIND render_targets programs at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the render build preset (setup.sh's build) should build `programs`, "
+                      "everything cmake --install installs; it builds: ${render_targets}")
+endif()
+
 file(REMOVE_RECURSE ${PREFIX})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${PREFIX}
                 RESULT_VARIABLE code OUTPUT_QUIET ERROR_VARIABLE err)

@@ -2,4 +2,4 @@
 # another project's CI; installed beside the lessons.
 add_executable(homogen-compare main.cpp)
 target_link_libraries(homogen-compare PRIVATE homogen_common homogen_warnings)
-install(TARGETS homogen-compare)
+homogen_install(homogen-compare)
