@@ -135,7 +135,7 @@ Timed run(const std::vector<std::string>& command) {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw hg::Error(hg::Exit::resource, command[0] + " failed (exit status " +
                                             std::to_string(WEXITSTATUS(status)) + ")");
-  return {seconds, usage.ru_maxrss / 1024.0};
+  return {seconds, double(usage.ru_maxrss) / 1024.0};
 }
 
 struct Case {

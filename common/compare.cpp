@@ -1,8 +1,8 @@
 #include "compare.hpp"
 
-#include <OpenImageIO/imagebufalgo.h>
+#include "png_check.hpp"
 
-#include <unistd.h>  // dup, dup2: libpng's own error line kept off stderr
+#include <OpenImageIO/imagebufalgo.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -33,46 +33,6 @@ std::string format_of(std::string_view head) {
   return "";
 }
 
-// stderr sent to a temporary file while it lives: libpng (through OpenImageIO's PNG
-// reader) prints its own "libpng error: ..." line before OpenImageIO reports the same
-// error, and a program's failure is one line. text() is what was held back.
-class HeldStderr {
- public:
-  HeldStderr() : file_(std::tmpfile()) {
-    std::fflush(stderr);
-    saved_ = file_ ? dup(STDERR_FILENO) : -1;
-    if (saved_ >= 0) dup2(fileno(file_), STDERR_FILENO);
-  }
-  ~HeldStderr() {
-    release();
-    if (file_) std::fclose(file_);
-  }
-  HeldStderr(const HeldStderr&) = delete;
-  HeldStderr& operator=(const HeldStderr&) = delete;
-
-  // stderr back where it was; what was written meanwhile, newlines as spaces.
-  std::string text() {
-    release();
-    std::string held;
-    if (!file_) return held;
-    std::rewind(file_);
-    for (int c; (c = std::fgetc(file_)) != EOF;) held += c == '\n' ? ' ' : char(c);
-    while (!held.empty() && held.back() == ' ') held.pop_back();
-    return held;
-  }
-
- private:
-  void release() {
-    if (saved_ < 0) return;
-    std::fflush(stderr);
-    dup2(saved_, STDERR_FILENO);
-    close(saved_);
-    saved_ = -1;
-  }
-  std::FILE* file_;
-  int saved_ = -1;
-};
-
 }  // namespace
 
 OIIO::ImageBuf read_image(const std::filesystem::path& path) {
@@ -85,14 +45,12 @@ OIIO::ImageBuf read_image(const std::filesystem::path& path) {
   if (format != "PNG")
     throw std::runtime_error(name + ": " + (format.empty() ? "not" : format + " file, not") +
                              " a PNG (only PNG images are compared)");
-  HeldStderr held;  // from the start: OpenImageIO may read the header when the buffer is made
+  // A damaged PNG is told here: libpng, under OpenImageIO, would add a line of its own.
+  if (const std::string fault = png_fault(path); !fault.empty())
+    throw std::runtime_error("cannot read " + name + ": " + fault);
   OIIO::ImageBuf image(name);
-  const bool read = image.read(0, 0, true, OIIO::TypeDesc::FLOAT);
-  const std::string libpng = held.text();
-  if (!read) {
-    const std::string why = image.geterror();
-    throw std::runtime_error("cannot read " + name + ": " + (why.empty() ? libpng : why));
-  }
+  if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+    throw std::runtime_error("cannot read " + name + ": " + image.geterror());
   return image;
 }
 

@@ -18,8 +18,10 @@ namespace hg {
 
 namespace {
 
-// x264's threads: fixed, because its output depends on their number.
-constexpr int encoder_threads = 2;
+// x264 on one thread: its bytes then depend on nothing but the frames. With frame threads
+// two encodes of the same frames differed now and then on a loaded machine; the MP4 is
+// encoded on a thread of its own beside the PNGs and the GIF anyway (frame_writer.hpp).
+constexpr int encoder_threads = 1;
 
 [[noreturn]] void video_failed(const char* step, int error) {
   char what[AV_ERROR_MAX_STRING_SIZE] = {};

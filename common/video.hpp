@@ -8,9 +8,8 @@
 // than 24 levels off; at 4:4:4 crf 14, 0.03% (docs/performance.md). Chromium and
 // FFmpeg-based players play it; a hardware or system decoder may take only 4:2:0.
 //
-// The bytes are the same run to run and machine to machine: x264 runs on a fixed number
-// of threads, and both libraries are asked for bit-exact output (no version or time
-// stamps).
+// The bytes are the same run to run, under any load: x264 runs on one thread, and both
+// libraries are asked for bit-exact output (no version or time stamps).
 #pragma once
 
 #include <OpenImageIO/filesystem.h>

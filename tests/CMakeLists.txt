@@ -60,7 +60,7 @@ set_tests_properties(lessons.reliability PROPERTIES LABELS "lessons;gl;reliabili
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)
-target_link_libraries(golden PRIVATE homogen_common homogen_warnings)
+target_link_libraries(golden PRIVATE homogen_common Freetype::Freetype homogen_warnings)
 set(golden_backends egl-device egl-surfaceless)
 if(OSMESA_FOUND)
   list(APPEND golden_backends osmesa)
@@ -77,8 +77,9 @@ function(homogen_golden name lesson)
     set_tests_properties(golden.${name}.${backend} PROPERTIES
       LABELS "golden;gl" SKIP_RETURN_CODE 77)
   endforeach()
+  list(JOIN golden_backends "," every_backend)
   set(golden_updates ${golden_updates}
-    COMMAND golden ${name} $<TARGET_FILE:${lesson}> egl-device ${HOMOGEN_GOLDEN_DIR}
+    COMMAND golden ${name} $<TARGET_FILE:${lesson}> ${every_backend} ${HOMOGEN_GOLDEN_DIR}
             ${golden_work} --update -- ${ARGN}
     PARENT_SCOPE)
 endfunction()
@@ -96,12 +97,14 @@ endforeach()
 
 # The check itself fails on a wrong or missing golden, and leaves its evidence.
 add_test(NAME golden.self_test COMMAND ${CMAKE_COMMAND} -DGOLDEN=$<TARGET_FILE:golden>
+  -DCONVERT=$<TARGET_FILE:convert_image> -DRIGHT=${HOMOGEN_GOLDEN_DIR}/01_translation.png
   -DLESSON=$<TARGET_FILE:01_translation> -DWRONG=${HOMOGEN_GOLDEN_DIR}/04_shear.png
   -DWORK=${golden_work}/self_test -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/self_test.cmake)
 set_tests_properties(golden.self_test PROPERTIES LABELS "golden;gl")
 
-# Regenerates every golden from the egl-device backend. Look at each one before
-# committing it.
+# Regenerates every golden from the backends, refusing one where they disagree; says
+# which goldens change and by how much, with build/debug/golden/NAME.update.png (old |
+# new | difference) for each. Look at each one before committing it.
 add_custom_target(update-goldens ${golden_updates} DEPENDS golden ${HOMOGEN_LESSONS}
   COMMENT "Rewriting tests/golden/*.png: open and check each before committing")
 

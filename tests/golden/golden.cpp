@@ -1,18 +1,162 @@
 // Golden-image check of one lesson on one backend:
-//   golden NAME LESSON BACKEND GOLDEN_DIR WORK_DIR [--update] [-- LESSON_ARGS...]
+//   golden NAME LESSON BACKEND GOLDEN_DIR WORK_DIR [-- LESSON_ARGS...]
 // renders LESSON with --plain at 320x180 (plus LESSON_ARGS) and compares it with
-// GOLDEN_DIR/NAME.png. Every backend is checked against the same golden. With --update
-// it writes the golden and NAME.txt (the GL renderer it was made with) instead.
+// GOLDEN_DIR/NAME.png. Every backend is checked against the same golden, within the
+// tests' limits: identical pixels (one Mesa renders the same on every backend,
+// docs/HEADLESS.md), unless GOLDEN_DIR/NAME.txt states a looser limit with its reason on a
+// line "limit MAX MEAN REASON". homogen-compare's defaults stay loose: other courses use
+// them across Mesa versions.
 // Exit: 0 pass, 1 fail (actual and diff images written to WORK_DIR), 77 backend missing
 // (a failure in CI, unless tests/expected_skips.txt expects it: support/skip.hpp).
+//
+//   golden NAME LESSON BACKEND,BACKEND,... GOLDEN_DIR WORK_DIR --update [-- LESSON_ARGS...]
+// renders on each backend, refuses (exit 1, the golden untouched) when they disagree
+// beyond the limits, else says whether and how much the golden changes, writes
+// WORK_DIR/NAME.update.png (old | new | difference × 4) where it does, and writes the
+// golden and NAME.txt (the renderer, the font and FreeType it was made with).
 #include "../support/run.hpp"
 #include "../support/skip.hpp"
-#include "compare.hpp"  // hg::compare, the limits golden_max and golden_mean
+#include "compare.hpp"
 #include "json.hpp"
 
+#include <OpenImageIO/imagebufalgo.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
 #include <iostream>
+#include <sstream>
 
 namespace fs = std::filesystem;
+
+namespace {
+
+struct Limits {
+  double max = 0, mean = 0;
+  std::string reason = "one Mesa renders the same pixels on every backend";
+};
+
+// The limits NAME.txt states, or identical pixels.
+Limits limits_of(const fs::path& info) {
+  std::ifstream in(info);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string key;
+    Limits l;
+    if (words >> key && key == "limit" && words >> l.max >> l.mean) {
+      std::getline(words >> std::ws, l.reason);
+      return l;
+    }
+  }
+  return {};
+}
+
+struct Render {
+  fs::path image;
+  std::string made_with;  // "llvmpipe (...) | 4.5 (Core Profile) Mesa 22.3.6"
+  int exit_code = 0;
+  std::string err;
+};
+
+Render render(const std::string& name, const std::string& lesson, const std::string& backend,
+              const fs::path& work_dir, const std::vector<std::string>& extra) {
+  Render r{work_dir / (name + "." + backend + ".png"), "", 0, ""};
+  const fs::path json_file = work_dir / (name + "." + backend + ".json");
+  std::vector<std::string> command = {lesson,   "--backend",       backend, "--plain",
+                                      "--size", "320x180",         "--out", r.image.string(),
+                                      "--json", json_file.string()};
+  command.insert(command.end(), extra.begin(), extra.end());
+  const hg::test::Run run = hg::test::run(command);
+  r.exit_code = run.exit_code, r.err = run.err;
+  if (run.exit_code == 0) {
+    const hg::json::Value renderer = hg::json::parse(hg::test::slurp(json_file)).at("renderer");
+    r.made_with = renderer.at("gl_renderer").get<std::string>() + " | " +
+                  renderer.at("gl_version").get<std::string>();
+  }
+  return r;
+}
+
+std::string describe(const hg::Difference& d) {
+  std::ostringstream text;
+  text << "max " << d.max << " at pixel (" << d.max_x << ", " << d.max_y << ") channel "
+       << d.max_channel << ", " << d.over << " pixel(s) over the limit, mean " << d.mean;
+  return text.str();
+}
+
+// Debian's fonts-dejavu-core and FreeType: what a captioned golden's text is drawn with.
+std::string font_and_freetype() {
+  FT_Library library = nullptr;
+  FT_Int major = 0, minor = 0, patch = 0;
+  if (FT_Init_FreeType(&library) == 0) {
+    FT_Library_Version(library, &major, &minor, &patch);
+    FT_Done_FreeType(library);
+  }
+  std::ostringstream text;
+  text << "DejaVu Sans ("
+       << hg::test::slurp("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf").size()
+       << " bytes), FreeType " << major << "." << minor << "." << patch;
+  return text.str();
+}
+
+int update(const std::string& name, const std::string& lesson, const std::string& backends,
+           const fs::path& golden_dir, const fs::path& work_dir,
+           const std::vector<std::string>& extra) {
+  const fs::path golden = golden_dir / (name + ".png"), info = golden_dir / (name + ".txt");
+  const Limits limits = limits_of(info);
+  std::vector<Render> renders;
+  for (size_t start = 0; start <= backends.size();) {
+    const size_t comma = std::min(backends.find(',', start), backends.size());
+    const std::string backend = backends.substr(start, comma - start);
+    start = comma + 1;
+    Render r = render(name, lesson, backend, work_dir, extra);
+    if (r.exit_code != 0) {
+      std::cerr << "refused: " << name << ": " << lesson << " on " << backend << " exited with "
+                << r.exit_code << ": " << r.err;
+      return 1;
+    }
+    renders.push_back(std::move(r));
+  }
+  const OIIO::ImageBuf fresh = hg::read_image(renders[0].image);
+  for (size_t i = 1; i < renders.size(); ++i) {
+    const hg::Difference d = hg::compare(hg::read_image(renders[i].image), fresh, limits.max);
+    if (!hg::within(d, limits.max, limits.mean)) {
+      std::cerr << "refused: " << name << ": " << renders[i].image << " and "
+                << renders[0].image << " disagree beyond the limits: " << describe(d) << "\n";
+      return 1;
+    }
+  }
+  if (fs::exists(golden)) {
+    const OIIO::ImageBuf old = hg::read_image(golden);
+    if (!hg::same_shape(old, fresh)) {
+      std::cout << name << ": changed size or channels\n";
+    } else if (const hg::Difference d = hg::compare(fresh, old, 0); d.max == 0) {
+      std::cout << name << ": unchanged\n";
+    } else {
+      const int w = fresh.spec().width, h = fresh.spec().height;
+      OIIO::ImageBuf side(OIIO::ImageSpec(3 * w, h, 3, OIIO::TypeDesc::UINT8));
+      OIIO::ImageBufAlgo::paste(side, 0, 0, 0, 0, old);
+      OIIO::ImageBufAlgo::paste(side, w, 0, 0, 0, fresh);
+      OIIO::ImageBufAlgo::paste(side, 2 * w, 0, 0, 0, hg::difference_image(fresh, old));
+      const fs::path shown = work_dir / (name + ".update.png");
+      side.write(shown.string());
+      std::cout << name << ": changed: " << describe(d) << "; old | new | diff: " << shown
+                << "\n";
+    }
+  } else {
+    std::cout << name << ": new\n";
+  }
+  fs::copy_file(renders[0].image, golden, fs::copy_options::overwrite_existing);
+  std::string args;
+  for (const std::string& a : extra) args += " " + a;
+  std::ofstream out(info);
+  out << "lesson " << fs::path(lesson).filename().string() << "\nargs --plain --size 320x180"
+      << args << "\nmade with " << renders[0].made_with << " (backends " << backends
+      << ")\ntext " << font_and_freetype() << "\n";
+  if (limits.max != 0 || limits.mean != 0)
+    out << "limit " << limits.max << " " << limits.mean << " " << limits.reason << "\n";
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 6) {
@@ -21,22 +165,23 @@ int main(int argc, char** argv) {
   }
   const std::string name = argv[1], lesson = argv[2], backend = argv[3];
   const fs::path golden_dir = argv[4], work_dir = argv[5];
-  bool update = false;
+  bool updating = false;
   std::vector<std::string> extra;
   for (int i = 6; i < argc; ++i) {
     if (std::string(argv[i]) == "--update")
-      update = true;
+      updating = true;
     else if (std::string(argv[i]) == "--")
       extra.assign(argv + i + 1, argv + argc), i = argc;
   }
   fs::create_directories(work_dir);
-  const fs::path actual = work_dir / (name + "." + backend + ".png");
-  const fs::path json_file = work_dir / (name + "." + backend + ".json");
-  std::vector<std::string> command = {lesson,   "--backend",       backend, "--plain",
-                                      "--size", "320x180",         "--out", actual.string(),
-                                      "--json", json_file.string()};
-  command.insert(command.end(), extra.begin(), extra.end());
-  const hg::test::Run run = hg::test::run(command);
+  try {
+    if (updating) return update(name, lesson, backend, golden_dir, work_dir, extra);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "refused: " << name << ": " << e.what() << "\n";
+    return 1;
+  }
+
+  const Render run = render(name, lesson, backend, work_dir, extra);
   if (run.exit_code == 5) {
     const std::string why = "backend " + backend + " is not available here: " + run.err;
     if (const std::string refused = hg::test::refuse_skip("backend-" + backend, why);
@@ -51,21 +196,8 @@ int main(int argc, char** argv) {
     std::cerr << "FAIL: " << lesson << " exited with " << run.exit_code << ": " << run.err;
     return 1;
   }
-  const hg::json::Value renderer = hg::json::parse(hg::test::slurp(json_file)).at("renderer");
-  const std::string made_with = renderer.at("gl_renderer").get<std::string>() + " | " +
-                                renderer.at("gl_version").get<std::string>();
   const fs::path golden = golden_dir / (name + ".png");
   const fs::path info = golden_dir / (name + ".txt");
-  if (update) {
-    fs::copy_file(actual, golden, fs::copy_options::overwrite_existing);
-    std::string args;
-    for (const std::string& a : extra) args += " " + a;
-    std::ofstream(info) << "lesson " << fs::path(lesson).filename().string()
-                        << "\nargs --plain --size 320x180" << args << "\nmade with "
-                        << made_with << " (backend " << backend << ")\n";
-    std::cout << "updated " << golden << "\n";
-    return 0;
-  }
   if (!fs::exists(golden)) {
     std::cerr << "FAIL: no golden " << golden
               << " (make one with: cmake --build --preset debug --target update-goldens)\n";
@@ -73,26 +205,25 @@ int main(int argc, char** argv) {
   }
   OIIO::ImageBuf expected, got;
   try {
-    expected = hg::read_image(golden), got = hg::read_image(actual);
+    expected = hg::read_image(golden), got = hg::read_image(run.image);
   } catch (const std::runtime_error& e) {
     std::cerr << "FAIL: " << e.what() << "\n";
     return 1;
   }
   if (!hg::same_shape(got, expected)) {
-    std::cerr << "FAIL: " << actual << " and " << golden << " differ in size or channels\n";
+    std::cerr << "FAIL: " << run.image << " and " << golden << " differ in size or channels\n";
     return 1;
   }
-  const hg::Difference d = hg::compare(got, expected, hg::golden_max);
+  const Limits limits = limits_of(info);
+  const hg::Difference d = hg::compare(got, expected, limits.max);
   // As Magnum's CompareImage: where the worst pixel is, and how many are over the limit.
-  std::cout << name << " on " << backend << ": max " << d.max << " (limit " << hg::golden_max
-            << ") at pixel (" << d.max_x << ", " << d.max_y << ") channel " << d.max_channel
-            << ", " << d.over << " pixel(s) over it, mean " << d.mean << " (limit "
-            << hg::golden_mean << ")\n";
-  if (hg::within(d, hg::golden_max, hg::golden_mean)) return 0;
+  std::cout << name << " on " << backend << ": " << describe(d) << " (limits max " << limits.max
+            << ", mean " << limits.mean << ": " << limits.reason << ")\n";
+  if (hg::within(d, limits.max, limits.mean)) return 0;
   const fs::path diff = work_dir / (name + "." + backend + ".diff.png");
   hg::difference_image(got, expected).write(diff.string());
   std::cerr << "FAIL: " << name << " differs from " << golden << "\n  golden " << info << ":\n"
-            << hg::test::slurp(info) << "  this run: made with " << made_with
-            << "\n  actual: " << actual << "\n  diff:   " << diff << "\n";
+            << hg::test::slurp(info) << "  this run: made with " << run.made_with
+            << "\n  actual: " << run.image << "\n  diff:   " << diff << "\n";
   return 1;
 }

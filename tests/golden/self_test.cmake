@@ -46,3 +46,22 @@ foreach(case "CI=false|none|77" "CI=true|none|1" "CI=true|${WORK}/expected_skips
     message(FATAL_ERROR "a refused skip should say why: ${err}")
   endif()
 endforeach()
+
+# The tests' limit is identical pixels: one level in 255 on 1% of the golden's pixels fails.
+file(COPY_FILE ${RIGHT} ${WORK}/goldens/right.png)
+execute_process(COMMAND ${GOLDEN} right ${LESSON} egl-device ${WORK}/goldens ${WORK}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the right golden should pass: exit ${rc}: ${out}${err}")
+endif()
+execute_process(COMMAND ${CONVERT} ${RIGHT} ${WORK}/goldens/right.png --nudge 1
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "convert_image --nudge: ${err}")
+endif()
+execute_process(COMMAND ${GOLDEN} right ${LESSON} egl-device ${WORK}/goldens ${WORK}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT out MATCHES " 576 pixel\\(s\\) over the limit")
+  message(FATAL_ERROR "one level on 1% of the pixels should fail, 576 pixels over: exit "
+                      "${rc}: ${out}${err}")
+endif()
