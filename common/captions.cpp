@@ -145,12 +145,18 @@ struct Painter {
 
 }  // namespace
 
-std::string format_entry(double value) {
-  // Two decimals, fewer for large entries, so that every entry fits its panel column.
+std::string format_entry(double value, double noise) {
+  // Two decimals, fewer for large entries, so that every entry fits its panel column; an
+  // entry that would read 0.00 or need more than five digits is written 1.0e-09, 1.2e+05.
   const double size = std::abs(value);
-  const int decimals = size >= 99.5 ? 0 : size >= 9.995 ? 1 : 2;
   char text[32];
-  std::snprintf(text, sizeof text, "%.*f", decimals, size < 0.005 ? 0.0 : value);
+  if (size < noise) value = 0;
+  if (value != 0 && (size < 0.005 || size >= 99999.5)) {
+    std::snprintf(text, sizeof text, "%.1e", value);
+    return text;
+  }
+  const int decimals = size >= 99.5 ? 0 : size >= 9.995 ? 1 : 2;
+  std::snprintf(text, sizeof text, "%.*f", decimals, value == 0 ? 0.0 : value);
   return text;
 }
 

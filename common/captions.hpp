@@ -56,9 +56,12 @@ struct Caption {
 // letters).
 std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption);
 
-// A matrix entry as the panel prints it: two decimals (one from 10, none from 100), so it
-// fits its column; no "-0.00".
-std::string format_entry(double value);
+// A matrix entry as the panel prints it, so it fits its column: two decimals (one from
+// 10, none from 100, "-160"); a value that is not 0 but would read 0.00 (|x| < 0.005), or
+// one of six digits or more (|x| >= 99999.5), in exponent form: "1.0e-09", "-1.2e+05". A
+// value smaller than `noise` is taken for rounding error (cos 90° = 6e-17) and prints 0.00;
+// pass 0 for a number that is never rounding error (a product of the options). No "-0.00".
+std::string format_entry(double value, double noise = 1e-12);
 // A point as the panel prints it: "(2.50, 1.50, -1.00)".
 std::string format_point(const glm::dvec3& p);
 // A homogeneous vector, w included: "(0.00, 1.00, 0.00, 0.00)".

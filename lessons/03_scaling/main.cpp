@@ -150,7 +150,8 @@ int main(int argc, char** argv) {
     f.value("mirror", mirror);
     f.value("s", hg::json::Value::array({s_now.x, s_now.y, s_now.z}));
     f.note("s = " + hg::format_point(s_now));
-    f.note("|S| = s_x s_y s_z = " + hg::format_entry(det));
+    // det is a product of the options, never rounding error: 1e-27 prints as itself.
+    f.note("|S| = s_x s_y s_z = " + hg::format_entry(det, 0));
     if (mirror) {
       f.note({"det < 0: a mirror (1 or 3 negatives)", "det < 0: tükrözés (1 vagy 3 negatív)"},
              hg::color::x);

@@ -6,11 +6,34 @@
 
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <cmath>
+
 TEST_CASE("captions: matrix entries keep to their column width, without -0.00") {
   CHECK(hg::format_entry(0.5) == "0.50");
-  CHECK(hg::format_entry(-0.001) == "0.00");
   CHECK(hg::format_entry(-11.0) == "-11.0");
   CHECK(hg::format_entry(-160.0) == "-160");
+  CHECK(hg::format_entry(99999.0) == "99999");
+  CHECK(hg::format_entry(-0.004) == "-4.0e-03");  // not "-0.00"
+  CHECK(hg::format_entry(-0.0) == "0.00");
+}
+
+TEST_CASE("captions: an entry that is not 0 never reads 0.00, a huge one stays short") {
+  // Issue 23: --s 1e-9,1e-9,1e-9 printed S as all 0.00, and 1e9 as "1000000000".
+  CHECK(hg::format_entry(1e-9) == "1.0e-09");
+  CHECK(hg::format_entry(-0.001) == "-1.0e-03");
+  CHECK(hg::format_entry(0.00499) == "5.0e-03");
+  CHECK(hg::format_entry(0.005) == "0.01");  // the smallest that two decimals show
+  CHECK(hg::format_entry(1e9) == "1.0e+09");
+  CHECK(hg::format_entry(99999.5) == "1.0e+05");  // "100000" would be six digits
+  CHECK(hg::format_entry(-123456.0) == "-1.2e+05");
+}
+
+TEST_CASE("captions: rounding error prints 0.00, unless the caller says it cannot be one") {
+  CHECK(hg::format_entry(std::cos(1.5707963267948966)) == "0.00");  // cos 90° = 6.1e-17
+  CHECK(hg::format_entry(-1e-13) == "0.00");
+  CHECK(hg::format_entry(1e-12) == "1.0e-12");     // the default noise bound is 1e-12
+  CHECK(hg::format_entry(1e-27, 0) == "1.0e-27");  // a product of tiny factors is real
+  CHECK(hg::format_entry(0.0, 0) == "0.00");
 }
 
 namespace {
