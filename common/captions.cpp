@@ -74,7 +74,7 @@ Fonts& fonts() {
 
 struct Painter {
   OIIO::ImageBuf& image;
-  double scale;  // 1 at 720 pixels high
+  double scale;  // of the 1280x720 design (Layout::scale), 1 there
 
   int px(double size) const { return int(std::lround(size * scale)); }
 
@@ -192,11 +192,12 @@ std::string format_degrees(double radians, int decimals) {
 namespace {
 
 // Moves each label to the first free place near its point: where it is, a line below or
-// above, or ending at the point; then two lines away. "Free": inside the view, clear of the
-// caption band and of every box placed before it. A label with no free place stays put.
-void place_labels(std::vector<TextBox>& placed, std::vector<TextBox> labels, int view_right,
-                  int band, int height, int line, int gap) {
-  const TextBox band_box{"band", "", 0, 0, view_right, band};
+// above, or ending at the point; then two lines away. "Free": inside the views' area, clear
+// of the caption band and of every box placed before it. A label with no free place stays
+// put.
+void place_labels(std::vector<TextBox>& placed, std::vector<TextBox> labels, Area views,
+                  int band, int line, int gap) {
+  const TextBox band_box{"band", "", 0, 0, views.right(), band};
   for (TextBox& label : labels) {
     const int left = -(label.width + gap);
     const std::pair<int, int> moves[] = {
@@ -205,8 +206,8 @@ void place_labels(std::vector<TextBox>& placed, std::vector<TextBox> labels, int
     for (const auto& [dx, dy] : moves) {
       TextBox moved = label;
       moved.x += dx, moved.y += dy;
-      const bool inside = moved.x >= 0 && moved.x + moved.width <= view_right &&
-                          moved.y + moved.height <= height;
+      const bool inside = moved.x >= views.x && moved.x + moved.width <= views.right() &&
+                          moved.y + moved.height <= views.bottom();
       const bool free = inside && !moved.overlaps(band_box) &&
                         std::none_of(placed.begin(), placed.end(), [&](const TextBox& other) {
                           return moved.overlaps(other);
@@ -220,20 +221,105 @@ void place_labels(std::vector<TextBox>& placed, std::vector<TextBox> labels, int
   }
 }
 
+// The largest size from `size` down to `smallest` (in steps of 0.5 at 720p) at which `s`
+// is at most `room` pixels wide.
+double fitted(Painter& paint, const std::string& s, const std::string& font, double size,
+              double smallest, int room) {
+  while (size > smallest && paint.width(s, font, size) > room) size -= 0.5;
+  return size;
+}
+
+// A piece of panel text as it is drawn: its box (x the left end), baseline, font and size.
+struct PanelText {
+  TextBox box;
+  int baseline;
+  const std::string* font;
+  double size;
+  glm::vec3 colour;
+};
+
+// One panel item laid out: its line, a matrix's entries (row by row) and brackets.
+struct PanelPiece {
+  std::vector<PanelText> text;
+  bool brackets = false;
+  int left = 0, right = 0, top = 0, bottom = 0;  // of the brackets
+};
+
+struct PanelDrawing {
+  std::vector<PanelPiece> pieces;
+  bool fits = true;  // every piece lies inside the panel
+};
+
+// The panel's items top to bottom in `columns` equal columns of `panel` (the next column
+// when one is full), at the painter's scale.
+PanelDrawing lay_out_panel(Painter& paint, const std::vector<PanelItem>& items, Area panel,
+                           int columns) {
+  PanelDrawing drawing;
+  const int column_width = panel.width / columns;
+  const int line = paint.px(30);  // panel line height
+  int column = 0, y = panel.y + paint.px(48);
+  for (const PanelItem& item : items) {
+    // How far this item reaches below its first baseline: a line's descenders, or a
+    // matrix's four rows and brackets.
+    const int reach = item.is_matrix ? 5 * line - paint.px(20) : paint.px(6);
+    if (y + reach > panel.bottom() && y > panel.y + paint.px(48) && column + 1 < columns)
+      ++column, y = panel.y + paint.px(48);
+    const int left = panel.x + column * column_width + paint.px(22);
+    const int room = panel.x + (column + 1) * column_width - left - paint.px(10);
+    PanelPiece piece;
+    // A line too wide for its column is drawn smaller, down to 15.
+    const double size = fitted(paint, item.label, sans, 21, 15, room);
+    piece.text.push_back(
+        {paint.box_of("panel", item.label, left, y, sans, size), y, &sans, size, item.colour});
+    y += line;
+    if (item.is_matrix) {
+      const int top = y - paint.px(22), column_step = paint.px(84), gap = paint.px(8);
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+          // Right-aligned numbers: m_ij is row i, column j (GLM stores it at [j][i]); one
+          // wider than its column is drawn smaller.
+          const std::string entry = format_entry(item.matrix[j][i]);
+          const int right = left + paint.px(4) + (j + 1) * column_step;
+          const double entry_size = fitted(paint, entry, mono, 21, 8, column_step - gap);
+          TextBox box = paint.box_of("entry", entry, right, y, mono, entry_size);
+          box.x -= box.width;
+          piece.text.push_back({box, y, &mono, entry_size, color::text});
+        }
+        y += line;
+      }
+      piece.brackets = true;
+      piece.left = left, piece.right = left + paint.px(18) + 4 * column_step;
+      piece.top = top, piece.bottom = y - paint.px(20);
+      y += paint.px(22);
+    }
+    for (const PanelText& t : piece.text)
+      if (t.box.x + t.box.width > panel.right() || t.box.y + t.box.height > panel.bottom())
+        drawing.fits = false;
+    drawing.pieces.push_back(std::move(piece));
+  }
+  return drawing;
+}
+
 }  // namespace
 
 std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption) {
   const int width = image.spec().width, height = image.spec().height;
   const Layout layout(width, height, false);
-  Painter paint{image, height / 720.0};
-  const int panel_x = width - layout.panel();
-  const int view_right = panel_x - paint.px(8);  // labels stay in the 3D view
+  Painter paint{image, layout.scale()};
+  const Area panel = layout.panel();
+  // Labels, title and formula stay in the 3D views: left of the panel, or above it.
+  const Area views = layout.tall() ? Area{0, 0, width, panel.y - paint.px(8)}
+                                   : Area{0, 0, panel.x - paint.px(8), height};
 
-  // Fixed text first: title, formula, headings; then the labels around them.
-  std::vector<TextBox> placed = {
-      paint.box_of("title", caption.title, layout.margin(), layout.title_baseline(), bold, 34),
-      paint.box_of("formula", caption.formula, layout.margin(), layout.formula_baseline(), sans,
-                   22)};
+  // Fixed text first: title, formula (each drawn smaller where it is too wide for the
+  // views), headings; then the labels around them.
+  const int room = views.right() - layout.margin();
+  const double title_size = fitted(paint, caption.title, bold, 34, 24, room);
+  const double formula_size = fitted(paint, caption.formula, sans, 22, 15, room);
+  std::vector<TextBox> placed = {paint.box_of("title", caption.title, layout.margin(),
+                                              layout.title_baseline(), bold, title_size),
+                                 paint.box_of("formula", caption.formula, layout.margin(),
+                                              layout.formula_baseline(), sans, formula_size)};
   std::vector<TextBox> labels;
   std::vector<glm::vec3> colours;  // of placed[2...], in order
   for (const Label& label : caption.labels)
@@ -246,40 +332,38 @@ std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption)
     if (!label.heading) {
       TextBox box =
           paint.box_of("label", label.text, int(label.pixel.x), int(label.pixel.y), bold, 20);
-      box.x = std::max(0, std::min(box.x, view_right - box.width));  // off the panel
+      box.x = std::max(0, std::min(box.x, views.right() - box.width));  // off the panel
       labels.push_back(box);
       colours.push_back(label.colour);
     }
-  place_labels(placed, labels, view_right, layout.band(), height, paint.px(24), paint.px(6));
+  place_labels(placed, labels, views, layout.band(), paint.px(24), paint.px(6));
 
-  paint.text(layout.margin(), layout.title_baseline(), caption.title, bold, 34, color::text);
-  paint.text(layout.margin(), layout.formula_baseline(), caption.formula, sans, 22,
+  paint.text(layout.margin(), layout.title_baseline(), caption.title, bold, title_size,
+             color::text);
+  paint.text(layout.margin(), layout.formula_baseline(), caption.formula, sans, formula_size,
              color::muted);
   const int ascender = paint.ascender(bold, 20);
   for (size_t i = 2; i < placed.size(); ++i)
     paint.text(placed[i].x, placed[i].y + ascender, placed[i].text, bold, 20, colours[i - 2]);
 
-  paint.box(panel_x, 0, width, height, color::panel);
-  const int left = panel_x + paint.px(22), room = width - left - paint.px(10);
-  const double line = 30;  // panel line height at 720p
-  int y = paint.px(48);
-  for (const PanelItem& item : caption.panel) {
-    double size = 21;  // a line too wide for the panel is drawn smaller, down to 15
-    while (size > 15 && paint.width(item.label, sans, size) > room) size -= 0.5;
-    paint.text(left, y, item.label, sans, size, item.colour);
-    y += paint.px(line);
-    if (!item.is_matrix) continue;
-    const int top = y - paint.px(22), column = paint.px(84);
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 4; ++j) {
-        // Right-aligned numbers: m_ij is row i, column j (GLM stores it at [j][i]).
-        const int right = left + paint.px(4) + (j + 1) * column;
-        paint.text(right, y, format_entry(item.matrix[j][i]), mono, 21, color::text, true);
-      }
-      y += paint.px(line);
+  // The panel: one column on a wide image; on a tall one as many as the design's width
+  // fits across. A panel too long for its room is drawn smaller (5% at a time, down to
+  // half size) rather than past its edge.
+  const int columns = layout.tall() ? std::max(1, panel.width / layout.px(420)) : 1;
+  Painter panel_paint{image, layout.scale()};
+  PanelDrawing drawing = lay_out_panel(panel_paint, caption.panel, panel, columns);
+  while (!drawing.fits && panel_paint.scale > layout.scale() / 2) {
+    panel_paint.scale *= 0.95;
+    drawing = lay_out_panel(panel_paint, caption.panel, panel, columns);
+  }
+  paint.box(panel.x, panel.y, panel.right(), panel.bottom(), color::panel);
+  for (const PanelPiece& piece : drawing.pieces) {
+    for (const PanelText& t : piece.text) {
+      panel_paint.text(t.box.x, t.baseline, t.box.text, *t.font, t.size, t.colour);
+      placed.push_back(t.box);
     }
-    paint.brackets(left, left + paint.px(18) + 4 * column, top, y - paint.px(20), color::text);
-    y += paint.px(22);
+    if (piece.brackets)
+      panel_paint.brackets(piece.left, piece.right, piece.top, piece.bottom, color::text);
   }
   return placed;
 }

@@ -34,7 +34,7 @@ struct Label {
 // Where a piece of text ended up, in pixels (top-left origin): the box from the top of
 // its tallest letters to the bottom of its descenders.
 struct TextBox {
-  std::string kind;  // "title", "formula", "heading", "label"
+  std::string kind;  // "title", "formula", "heading", "label", "panel" (a line), "entry"
   std::string text;
   int x, y, width, height;
   bool overlaps(const TextBox& other) const {
@@ -50,8 +50,11 @@ struct Caption {
   std::vector<Label> labels;
 };
 
-// Draws title, formula, headings, labels and panel, and returns the boxes of the text
-// outside the panel. A panel line too wide for the panel is drawn smaller to fit.
+// Draws title, formula, headings, labels and panel where the Layout puts them, and returns
+// the box of every text drawn: title, formula, headings, labels, then the panel's, item by
+// item ("panel": a matrix's label or a note; "entry": a matrix's 16 entries after its
+// label, row by row). A title, formula or panel line too wide for its room, and a panel
+// too long for its room, are drawn smaller to fit.
 // ResourceError if the DejaVu fonts are missing. Text is UTF-8 (DejaVu has the Hungarian
 // letters).
 std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption);

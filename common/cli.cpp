@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include "error.hpp"
+#include "layout.hpp"  // hg::captions_refused: the sizes captions can be laid out at
 
 #include <OpenImageIO/argparse.h>
 
@@ -227,7 +228,10 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
           ".png; out/ is made if missing, any other "
           "directory must exist)",
       [&out](std::string_view text) { out = parse_path(text, "--out"); });
-  add("--size", "WxH", "image size in pixels (default 1280x720, each in [16, 16384])",
+  add("--size", "WxH",
+      "image size in pixels (default 1280x720, each in [16, 16384]); captions need at "
+      "least 640x360, or 420x640 when taller than wide (the panel then goes below the "
+      "picture): smaller sizes only with --plain",
       [&size](std::string_view text) { size = text; });
   add("--samples", "N",
       "MSAA samples, 0 = off (default 4, or GL_MAX_SAMPLES if lower; an "
@@ -346,6 +350,9 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   const glm::ivec2 pixels = parse_size(size, "--size");
   common.width = pixels.x;
   common.height = pixels.y;
+  if (!common.plain)  // before any GL work: no layout serves these sizes legibly
+    if (const std::optional<std::string> why = captions_refused(pixels.x, pixels.y))
+      throw UsageError(*why);
   common.backend = *parse_backend(backend);
   if (device >= 0) {
     if (backend == "egl-surfaceless" || backend == "osmesa")

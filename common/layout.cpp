@@ -5,18 +5,47 @@
 
 namespace hg {
 
-int Layout::px(double size_at_720p) const {
-  return int(std::lround(size_at_720p * height_ / 720.0));
+namespace {
+
+constexpr double smallest_scale = 0.5;  // the labels' 20 px at 720p are 10 px: still legible
+
+// The design's size: 1280x720 with the panel on the right (420 px); a tall image fits two
+// panel columns (2 x 420) across and 1280 rows down.
+double scale_of(int width, int height) {
+  return height > width ? std::min(width / 840.0, height / 1280.0)
+                        : std::min(height / 720.0, width / 1280.0);
 }
 
-int Layout::band() const { return plain_ ? 0 : px(110); }
+}  // namespace
 
-int Layout::panel() const { return plain_ ? 0 : std::min(width_ / 3, px(420)); }
+double Layout::scale() const { return scale_of(width_, height_); }
+
+int Layout::px(double size_at_720p) const { return int(std::lround(size_at_720p * scale())); }
+
+int Layout::band() const { return plain_ ? 0 : px(110); }
 
 int Layout::heading() const { return plain_ ? 0 : px(40); }
 
 int Layout::margin() const { return px(26); }
 
-Viewport Layout::scene() const { return {0, 0, width_ - panel(), height_}; }
+Area Layout::panel() const {
+  if (plain_) return {width_, height_, 0, 0};
+  // Tall: two columns of the design's matrices hold what the wide panel's one holds.
+  if (tall()) return {0, height_ - px(400), width_, px(400)};
+  return {width_ - px(420), 0, px(420), height_};
+}
+
+Viewport Layout::scene() const {
+  const Area p = panel();
+  if (tall()) return {0, p.height, width_, height_ - p.height};
+  return {0, 0, width_ - p.width, height_};
+}
+
+std::optional<std::string> captions_refused(int width, int height) {
+  if (scale_of(width, height) >= smallest_scale) return std::nullopt;
+  return "--size " + std::to_string(width) + "x" + std::to_string(height) +
+         ": captions need at least 640x360 (wide) or 420x640 (tall, height > width), "
+         "so that their smallest text is 10 px; use --plain for smaller images";
+}
 
 }  // namespace hg

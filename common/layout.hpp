@@ -1,16 +1,32 @@
 // Where things go on the image: the caption band (title and formula) across the top, the
-// matrix panel down the right, and the views a lesson splits the rest into, each with room
-// for its heading. Every size is here, once, scaled with the image height (1 at 720 px)
-// so that 1280x720 reads on a projector; --plain has no band, panel or headings.
+// matrix panel, and the views a lesson splits the rest into, each with room for its
+// heading. Every size is here, once, as a size of the 1280x720 design times scale(), so
+// that 1280x720 reads on a projector and other sizes keep its proportions:
+//   - a wide image (width >= height) keeps the panel down the right, scale
+//     min(height/720, width/1280);
+//   - a tall one (height > width) puts the panel across the bottom, below the picture, in
+//     two or more columns of the design's width, scale min(width/840, height/1280).
+// Captions need scale >= 0.5 (the smallest text 10 px high): 640x360 wide, 420x640 tall
+// (captions_refused says so); --plain has no band, panel or headings, and serves any size.
 #pragma once
 
 #include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
 
 namespace hg {
 
 // Where a view is drawn: GL viewport, origin bottom-left, as glViewport takes it.
 struct Viewport {
   int x = 0, y = 0, width = 0, height = 0;
+};
+
+// A part of the image in image rows and columns (origin top-left), as the captions draw.
+struct Area {
+  int x = 0, y = 0, width = 0, height = 0;
+  int right() const { return x + width; }
+  int bottom() const { return y + height; }
 };
 
 class Layout {
@@ -20,15 +36,19 @@ class Layout {
   int width() const { return width_; }
   int height() const { return height_; }
   bool plain() const { return plain_; }
-  int px(double size_at_720p) const;  // a size of the 720p design at this image height
+  bool tall() const { return height_ > width_; }  // the panel goes below the picture
+  double scale() const;                           // of the 1280x720 design (1 there)
+  int px(double size_at_720p) const;              // a size of the design at this scale
 
   int band() const;     // the caption band's height: title and formula; 0 with --plain
-  int panel() const;    // the panel column's width (at most a third of the image)
   int heading() const;  // the room above a split view for its heading; 0 with --plain
   int margin() const;   // left margin of the title, formula and headings
 
-  // What the views share: the image left of the panel, its full height (the caption band
-  // lies over its top; cameras keep their subject below it).
+  // The panel: the right column of a wide image, the bottom strip of a tall one; empty
+  // with --plain.
+  Area panel() const;
+  // What the views share: the image less the panel (the caption band lies over its top;
+  // cameras keep their subject below it).
   Viewport scene() const;
 
   // Baselines, in image rows (top-left origin).
@@ -42,5 +62,9 @@ class Layout {
   int width_, height_;
   bool plain_;
 };
+
+// Why captions cannot be laid out legibly at width x height ("--size 64x64: captions need
+// ..."), or nothing where they can. --plain needs no layout and takes any size.
+std::optional<std::string> captions_refused(int width, int height);
 
 }  // namespace hg

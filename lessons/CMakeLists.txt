@@ -148,9 +148,9 @@ add_custom_target(list ${about_commands} DEPENDS ${HOMOGEN_LESSONS} USES_TERMINA
 # `render` and `render-animations`: every lesson into out/ (the gallery's pictures).
 homogen_renders(render ${HOMOGEN_OUT_DIR} FRAMES 60 LESSONS ${HOMOGEN_LESSONS})
 # The browser test's small gallery, in the build tree: the first three lessons (one with
-# no variant), small, each animation two frames.
+# no variant), at the smallest size captions take, each animation two frames.
 if(HOMOGEN_TESTS)
   list(SUBLIST HOMOGEN_LESSONS 0 3 gallery_test_lessons)
   homogen_renders(render-gallery-test ${PROJECT_BINARY_DIR}/gallery_test FRAMES 2
-    LESSONS ${gallery_test_lessons} ARGS --size 320x180)
+    LESSONS ${gallery_test_lessons} ARGS --size 640x360)
 endif()

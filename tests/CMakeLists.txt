@@ -53,6 +53,9 @@ set_tests_properties(lessons.diagnose PROPERTIES LABELS "lessons;gl")
 # Text on text: headings, labels and the caption band, over option sets that once collided.
 add_test(NAME lessons.labels COMMAND lesson_tests -tc=labels*)
 set_tests_properties(lessons.labels PROPERTIES LABELS "lessons;gl")
+# The same at every shape of image: tall (the panel below), the smallest captioned, 4K.
+add_test(NAME lessons.sizes COMMAND lesson_tests -tc=sizes*)
+set_tests_properties(lessons.sizes PROPERTIES LABELS "lessons;gl")
 
 # Outputs under hostile conditions (full disk, signals, collisions), through one lesson.
 add_test(NAME lessons.reliability COMMAND lesson_tests -tc=reliability*)

@@ -59,7 +59,7 @@ TEST_CASE(
   for (const std::string& name : lessons()) {
     TempDir dir;
     for (const char* stem : {"a", "b"}) {
-      const Run r = run({lesson(name), "--size", "160x90", "--frames", "3", "--out",
+      const Run r = run({lesson(name), "--size", "640x360", "--frames", "3", "--out",
                          (dir.path / (std::string(stem) + ".png")).string(), "--json",
                          (dir.path / (std::string(stem) + ".json")).string()});
       REQUIRE_MESSAGE(r.exit_code == 0, r.err);
@@ -79,7 +79,7 @@ TEST_CASE(
     CHECK(doc.at("lesson").get<std::string>() == name);
     const std::string backend = doc.at("renderer").at("backend").get<std::string>();
     CHECK((backend == "egl-device" || backend == "egl-surfaceless" || backend == "osmesa"));
-    CHECK(doc.at("size").at(0).get<double>() == 160);
+    CHECK(doc.at("size").at(0).get<double>() == 640);
     REQUIRE(doc.at("frames").size() == 3);
     for (size_t k = 0; k < 3; ++k) {
       CHECK(doc.at("frames").at(k).at("index").get<double>() == double(k));
@@ -117,6 +117,28 @@ TEST_CASE("common contract: bad common options exit 2 with one line and touch no
     check_rejected(first_lesson(), args, 2);
 }
 
+TEST_CASE(
+    "common contract: a size too small for captions exits 2 with one line; --plain takes it") {
+  // Captions need 640x360, or 420x640 taller than wide (common/layout.hpp): 64x64 and
+  // 16x4096 have no legible layout. Checked before any GL work, so no file is touched.
+  for (const char* size : {"64x64", "16x4096", "639x360", "419x640"}) {
+    TempDir dir;
+    const Run r =
+        run({lesson(first_lesson()), "--size", size, "--out", "x.png"}, dir.path.string());
+    INFO("--size " << size << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    REQUIRE(r.err_lines().size() == 1);
+    CHECK(r.err_lines()[0].rfind(first_lesson() + ": --size " + size + ": captions need", 0) ==
+          0);
+    CHECK(r.err_lines()[0].find("--plain") != std::string::npos);
+    CHECK(std::filesystem::is_empty(dir.path));
+    const Run plain = run({lesson(first_lesson()), "--size", size, "--plain", "--out", "x.png"},
+                          dir.path.string());
+    CHECK_MESSAGE(plain.exit_code == 0, plain.err);
+    CHECK(std::filesystem::exists(dir.path / "x.png"));
+  }
+}
+
 TEST_CASE("common contract: --about prints the lesson's one line, exits 0, writes nothing") {
   TempDir dir;
   const Run r = run({lesson(first_lesson()), "--about", "--size", "10x10"}, dir.path.string());
@@ -131,7 +153,7 @@ TEST_CASE(
     "common contract: --anim chooses the animation's files; the frames are always there") {
   TempDir dir;
   const auto animate = [&](const std::string& stem, const char* anim) {
-    const Run r = run({lesson(first_lesson()), "--size", "160x90", "--frames", "3", "--anim",
+    const Run r = run({lesson(first_lesson()), "--size", "640x360", "--frames", "3", "--anim",
                        anim, "--out", (dir.path / (stem + ".png")).string()});
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   };

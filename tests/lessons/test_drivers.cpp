@@ -67,8 +67,8 @@ TEST_CASE("drivers: a failing EGL says one line, without Mesa's warnings") {
 TEST_CASE("drivers: a user's own EGL_LOG_LEVEL still shows Mesa's messages") {
   TempDir dir;
   const ScopedEnv driver("GALLIUM_DRIVER", "bogus"), log_level("EGL_LOG_LEVEL", "warning");
-  const Run r = run({lesson("01_translation"), "--backend", "egl", "--size", "64x36", "--out",
-                     (dir.path / "x.png").string()});
+  const Run r = run({lesson("01_translation"), "--backend", "egl", "--size", "64x36", "--plain",
+                     "--out", (dir.path / "x.png").string()});
   CHECK(r.exit_code == 5);
   CHECK_MESSAGE(r.err_lines().size() > 1, r.err);
 }

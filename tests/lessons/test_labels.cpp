@@ -1,10 +1,12 @@
 // Labels never collide: for option sets that once put text on text, every piece of text a
-// frame draws (title, formula, headings, labels: the JSON's "text" boxes) is clear of every
-// other, and no label reaches into the caption band.
+// frame draws (title, formula, headings, labels, the panel's lines and entries: the JSON's
+// "text" boxes) is clear of every other, and no label reaches into the caption band. The
+// same at every shape of image ("sizes: ..."), and the panel's entries are the matrices'.
 #include "../support/lesson.hpp"
-#include "captions.hpp"  // hg::TextBox
+#include "captions.hpp"  // hg::TextBox, hg::format_entry
 
 #include <cmath>
+#include <memory>
 
 using namespace hg::test;
 
@@ -19,6 +21,55 @@ std::vector<hg::TextBox> boxes(const hg::json::Value& frame) {
                    b.at(3).get<int>()});
   }
   return out;
+}
+
+// What is wrong with a frame's text on a width x height image: a box outside the image, or
+// two boxes that overlap; empty when nothing is.
+std::vector<std::string> text_faults(const hg::json::Value& frame, int width, int height) {
+  std::vector<std::string> faults;
+  const std::vector<hg::TextBox> text = boxes(frame);
+  for (size_t i = 0; i < text.size(); ++i) {
+    const hg::TextBox& a = text[i];
+    if (a.x < 0 || a.y < 0 || a.x + a.width > width || a.y + a.height > height)
+      faults.push_back(a.kind + " \"" + a.text + "\" leaves the image");
+    for (size_t j = i + 1; j < text.size(); ++j)
+      if (a.overlaps(text[j]))
+        faults.push_back(a.kind + " \"" + a.text + "\" overlaps " + text[j].kind + " \"" +
+                         text[j].text + "\"");
+  }
+  return faults;
+}
+
+// The 16 entries that follow the panel line `label`, row by row; FAILs when there are none.
+std::vector<std::string> entries_after(const hg::json::Value& frame, const std::string& label) {
+  const std::vector<hg::TextBox> text = boxes(frame);
+  for (size_t i = 0; i < text.size(); ++i)
+    if (text[i].kind == "panel" && text[i].text == label) {
+      std::vector<std::string> entries;
+      for (size_t k = i + 1; k < text.size() && text[k].kind == "entry"; ++k)
+        entries.push_back(text[k].text);
+      REQUIRE(entries.size() == 16);
+      return entries;
+    }
+  FAIL("no panel line " << label);
+  throw;  // not reached: FAIL throws
+}
+
+// Runs `lesson` captioned at `size` with `args`; returns its JSON.
+hg::json::Value captioned(const std::string& lesson, const std::string& size,
+                          const std::vector<std::string>& args = {}) {
+  TempDir dir;
+  std::vector<std::string> command = {hg::test::lesson(lesson),
+                                      "--size",
+                                      size,
+                                      "--out",
+                                      (dir.path / "x.png").string(),
+                                      "--json",
+                                      (dir.path / "x.json").string()};
+  command.insert(command.end(), args.begin(), args.end());
+  const Run r = run(command);
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  return hg::json::parse(slurp(dir.path / "x.json"));
 }
 
 }  // namespace
@@ -92,5 +143,89 @@ TEST_CASE("labels: no two pieces of text overlap, and no label enters the captio
                                  << "\" overlaps \"" << text[j].text << "\"");
       }
     }
+  }
+}
+
+TEST_CASE("labels: the panel lists each matrix entry as printed, in its row and column") {
+  // 01_translation's panel: "T(t) =" and its matrix, as lessons/01_translation/main.cpp
+  // fills it; entry k is m_ij with i = k / 4, j = k % 4.
+  const hg::json::Value frame = captioned("01_translation", "1280x720").at("frames").at(0);
+  const std::vector<std::string> entries = entries_after(frame, "T(t) =");
+  const glm::dmat4 T = value(frame, "T");
+  for (int k = 0; k < 16; ++k) CHECK(entries[k] == hg::format_entry(T[k % 4][k / 4]));
+  CHECK(text_faults(frame, 1280, 720).empty());
+}
+
+TEST_CASE("labels: tiny and huge panel entries are printed as themselves, side by side") {
+  // --s 1e-9 (uniform): S = diag(1e-9, 1e-9, 1e-9, 1), diag(1, 1, 1, 1/s) has 1e9.
+  const hg::json::Value frame =
+      captioned("03_scaling", "1280x720", {"--s", "1e-9,1e-9,1e-9"}).at("frames").at(0);
+  const std::vector<std::string> S = entries_after(frame, "S(s) =");
+  for (int i = 0; i < 3; ++i) CHECK(S[5 * i] == "1.0e-09");
+  CHECK(S[15] == "1.00");
+  CHECK(S[1] == "0.00");
+  CHECK(entries_after(frame, "diag(1, 1, 1, 1/s) =")[15] == "1.0e+09");
+  bool det_shown = false;  // |S| = 1e-27, not "0.00" beside "det > 0"
+  for (const hg::TextBox& box : boxes(frame))
+    det_shown = det_shown || box.text == "|S| = s_x s_y s_z = 1.0e-27";
+  CHECK(det_shown);
+  const std::vector<std::string> faults = text_faults(frame, 1280, 720);
+  CHECK_MESSAGE(faults.empty(), faults.front());
+}
+
+namespace {
+
+// HOMOGEN_LESSON_NAMES: "00_pipeline,01_translation,..." from the lesson list in CMake.
+std::vector<std::string> every_lesson() {
+  std::vector<std::string> names;
+  const std::string list = HOMOGEN_LESSON_NAMES;
+  for (size_t start = 0; start < list.size();) {
+    const size_t end = std::min(list.find(',', start), list.size());
+    names.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "sizes: every lesson, tall, small and 4K, keeps its text in the image, unoverlapped") {
+  // A tall image puts the panel below the picture; 640x360 is the smallest size captions
+  // take (common/layout.hpp); 3840x2160 is 4K. --samples 0: the text is what is checked.
+  struct Render {
+    std::string lesson;
+    int width, height;
+    std::unique_ptr<TempDir> dir;
+    std::unique_ptr<Started> started;
+  };
+  std::vector<Render> renders;
+  const std::pair<int, int> sizes[] = {{720, 1280}, {640, 360}, {3840, 2160}};
+  for (const std::string& lesson : every_lesson())
+    for (const auto& [width, height] : sizes)
+      renders.push_back({lesson, width, height, std::make_unique<TempDir>(), nullptr});
+  // Two at a time: each lesson spends most of a second loading, most of the rest on one core.
+  const auto start = [](Render& r) {
+    r.started = std::make_unique<Started>(std::vector<std::string>{
+        hg::test::lesson(r.lesson), "--size",
+        std::to_string(r.width) + "x" + std::to_string(r.height), "--samples", "0", "--out",
+        (r.dir->path / "x.png").string(), "--json", (r.dir->path / "x.json").string()});
+  };
+  for (size_t i = 0; i < renders.size(); ++i) {
+    if (i == 0) start(renders[0]);
+    if (i + 1 < renders.size()) start(renders[i + 1]);
+    Render& r = renders[i];
+    const Run done = r.started->wait();
+    INFO(r.lesson << " --size " << r.width << "x" << r.height);
+    CHECK_MESSAGE(done.exit_code == 0, done.err);
+    if (done.exit_code != 0) continue;  // the next renders still say what they get wrong
+    const hg::json::Value doc = hg::json::parse(slurp(r.dir->path / "x.json"));
+    const hg::json::Value& frame = doc.at("frames").at(0);
+    bool has_panel = false;
+    for (const hg::TextBox& box : boxes(frame)) has_panel = has_panel || box.kind == "panel";
+    CHECK(has_panel);
+    for (const std::string& fault : text_faults(frame, r.width, r.height))
+      CHECK_MESSAGE(false, fault);
+    r.dir.reset();
   }
 }

@@ -72,8 +72,8 @@ TEST_CASE("reliability: a full filesystem fails with exit 3 and leaves the old f
       "L=" +
       lesson(lesson_name) +
       " && "
-      "$L --size 320x180 --out a.png; echo \"still $?\"; "
-      "$L --size 320x180 --frames 3 --out a.png; echo \"animation $?\"; "
+      "$L --size 640x360 --out a.png; echo \"still $?\"; "
+      "$L --size 640x360 --frames 3 --out a.png; echo \"animation $?\"; "
       "$L --size 64x36 --out b.png --json a.json --plain; echo \"json $?\"; "
       "cat a.png a.gif a.json; echo; ls -A";
   const Run r = run({"/bin/sh", "-c", unshare + " /bin/sh -c '" + script + "'"});
@@ -96,7 +96,7 @@ TEST_CASE("reliability: a write over ulimit -f fails with exit 3 naming the outp
   put(dir.path / "a.png", "old");
   const auto before = snapshot(dir.path);
   const Run r = run({"/bin/sh", "-c", "ulimit -f 2 && exec \"$@\"", "sh", lesson(lesson_name),
-                     "--size", "320x180", "--out", (dir.path / "a.png").string()});
+                     "--size", "640x360", "--out", (dir.path / "a.png").string()});
   CHECK(r.exit_code == 3);
   REQUIRE(r.err_lines().size() == 1);
   CHECK(r.err_lines()[0] ==
@@ -116,7 +116,7 @@ TEST_CASE("reliability: an animation never replaces a folder it did not write") 
 TEST_CASE("reliability: an animation replaces its own earlier frames") {
   TempDir dir;
   for (int frames : {4, 2}) {
-    const Run r = run({lesson(lesson_name), "--size", "64x36", "--frames",
+    const Run r = run({lesson(lesson_name), "--size", "64x36", "--plain", "--frames",
                        std::to_string(frames), "--out", "a.png"},
                       dir.path.string());
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);
@@ -166,7 +166,8 @@ TEST_CASE("reliability: errors name the value exactly, on one line") {
 TEST_CASE("reliability: a file name of 254 bytes is written") {
   TempDir dir;
   const std::string name = std::string(250, 'n') + ".png";
-  const Run r = run({lesson(lesson_name), "--size", "64x36", "--out", name}, dir.path.string());
+  const Run r = run({lesson(lesson_name), "--size", "64x36", "--plain", "--out", name},
+                    dir.path.string());
   CHECK_MESSAGE(r.exit_code == 0, r.err);
   CHECK(fs::exists(dir.path / name));
 }
@@ -177,7 +178,7 @@ TEST_CASE("reliability: a signal halfway through an animation leaves no temporar
     put(dir.path / "a.png", "old");
     put(dir.path / "a.gif", "old");
     const auto before = snapshot(dir.path);
-    Started started({lesson(lesson_name), "--size", "320x180", "--frames", "600", "--out",
+    Started started({lesson(lesson_name), "--size", "640x360", "--frames", "600", "--out",
                      "a.png", "--json", "a.json"},
                     dir.path.string());
     REQUIRE(appears([&] { return frames_started(dir.path); }));
@@ -195,7 +196,7 @@ TEST_CASE("reliability: a signal halfway through an animation leaves no temporar
 TEST_CASE("reliability: what a SIGKILL leaves is named .NAME.homogen-XXXXXX, as documented") {
   TempDir dir;
   Started started(
-      {lesson(lesson_name), "--size", "320x180", "--frames", "600", "--out", "a.png"},
+      {lesson(lesson_name), "--size", "640x360", "--frames", "600", "--out", "a.png"},
       dir.path.string());
   REQUIRE(appears([&] { return frames_started(dir.path); }));
   kill(started.pid(), SIGKILL);
@@ -212,12 +213,14 @@ TEST_CASE("reliability: what a SIGKILL leaves is named .NAME.homogen-XXXXXX, as 
 
 TEST_CASE("reliability: 400 frames keep resident memory flat") {
   // Peak memory of a long animation against a short one: what a frame leaves behind
-  // (a mesh, a caption, an image, GL objects) adds up over hundreds of frames.
+  // (a mesh, an image, GL objects) adds up over hundreds of frames.
   TempDir dir;
   long peak[2] = {0, 0};
   const int frames[2] = {40, 400};
   for (int i = 0; i < 2; ++i) {
-    const Run r = run({lesson(lesson_name), "--size", "64x36", "--frames",
+    // --plain: captions need 640x360, where 400 frames take 12 s and their GIF alone
+    // grows the peak by about the 16 MB allowed below.
+    const Run r = run({lesson(lesson_name), "--size", "64x36", "--plain", "--frames",
                        std::to_string(frames[i]), "--out", "a.png"},
                       dir.path.string());
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);

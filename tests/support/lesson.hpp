@@ -48,14 +48,15 @@ inline const json::Value& still(const std::string& name, const std::vector<std::
   return found->second;
 }
 
-// Runs lesson `name` small (64x36) in `dir` with `args`, and checks that it exits with
+// Runs lesson `name` small (64x36, --plain: captions need 640x360) in `dir` with `args`,
+// and checks that it exits with
 // `code`, says exactly one line on stderr starting with the program name (none when
 // `code` is 0), and leaves every file below `dir` as it was. Returns the run, for checks
 // on what the line says.
 inline Run check_rejected_in(const TempDir& dir, const std::string& name,
                              std::vector<std::string> args, int code) {
   const auto before = snapshot(dir.path);
-  std::vector<std::string> command = {lesson(name), "--size", "64x36"};
+  std::vector<std::string> command = {lesson(name), "--size", "64x36", "--plain"};
   command.insert(command.end(), args.begin(), args.end());
   const Run r = run(command, dir.path.string());
   std::string shown;

@@ -89,12 +89,27 @@ TEST_CASE("cli: a lesson option keeps its default unless given") {
   glm::dvec3 t{1, 2, 3};
   hg::CommandLine cli("00_test", "test");
   cli.option("--t", "X,Y,Z", "vector", t, {-5, 5});
-  const char* argv[] = {"00_test", "--size", "64x32"};
-  const hg::CommonOptions common = cli.parse(3, argv);
+  const char* argv[] = {"00_test", "--size", "64x32", "--plain"};
+  const hg::CommonOptions common = cli.parse(4, argv);
   CHECK(t == glm::dvec3(1, 2, 3));
   CHECK(common.width == 64);
   CHECK(common.height == 32);
   CHECK(common.out == "out/00_test.png");
+}
+
+TEST_CASE("cli: a size too small for captions is a usage error, except with --plain") {
+  // Captions need 640x360 (common/layout.hpp); --plain may come before or after --size.
+  const auto parses = [](std::vector<const char*> argv) {
+    hg::CommandLine cli("00_test", "test");
+    argv.insert(argv.begin(), "00_test");
+    cli.parse(int(argv.size()), argv.data());
+  };
+  CHECK_THROWS_AS(parses({"--size", "64x64"}), hg::UsageError);
+  CHECK_THROWS_AS(parses({"--size", "320x180"}), hg::UsageError);
+  CHECK_NOTHROW(parses({"--size", "640x360"}));
+  CHECK_NOTHROW(parses({"--size", "720x1280"}));
+  CHECK_NOTHROW(parses({"--plain", "--size", "16x4096"}));
+  CHECK_NOTHROW(parses({"--size", "16x16", "--plain"}));
 }
 
 TEST_CASE("cli: negative vector components are values, not options") {

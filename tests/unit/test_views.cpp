@@ -102,3 +102,30 @@ TEST_CASE("views: through() letterboxes a camera's own screen, aspect kept, cent
   CHECK(v.x == 430);
   CHECK(v.y + v.height <= 720 - 110 - 40);  // below band and heading
 }
+
+TEST_CASE("views: a tall image puts the panel below the scene, across the whole width") {
+  const hg::Layout tall(720, 1280, false);  // scale min(720/840, 1280/1280) = 6/7
+  CHECK(tall.tall());
+  CHECK(tall.scale() == doctest::Approx(720.0 / 840));
+  const hg::Area panel = tall.panel();  // 400 px of the design, 343 here
+  CHECK(panel.x == 0);
+  CHECK(panel.width == 720);
+  CHECK(panel.bottom() == 1280);
+  CHECK(tall.scene() == hg::Viewport{0, panel.height, 720, 1280 - panel.height});
+  // 1280x720 is the design itself; 3840x2160 is it three times over.
+  CHECK(hg::Layout(1280, 720, false).scale() == 1);
+  CHECK(hg::Layout(3840, 2160, false).panel().width == 3 * 420);
+}
+
+TEST_CASE("views: captions are refused below 640x360 (420x640 tall), never with --plain") {
+  CHECK_FALSE(hg::captions_refused(640, 360));
+  CHECK_FALSE(hg::captions_refused(420, 640));
+  CHECK_FALSE(hg::captions_refused(16384, 16384));
+  CHECK(hg::captions_refused(639, 360));
+  CHECK(hg::captions_refused(640, 359));
+  CHECK(hg::captions_refused(419, 640));
+  CHECK(hg::captions_refused(64, 64));
+  CHECK(hg::captions_refused(16, 4096)->rfind("--size 16x4096: captions need", 0) == 0);
+  // --plain: the option checks ask only without it (tests/unit/test_cli.cpp).
+  CHECK(hg::Layout(16, 4096, true).scene() == hg::Viewport{0, 0, 16, 4096});
+}
