@@ -34,7 +34,7 @@ struct Label {
 // Where a piece of text ended up, in pixels (top-left origin): the box from the top of
 // its tallest letters to the bottom of its descenders.
 struct TextBox {
-  std::string kind;  // "title", "formula", "heading", "label"
+  std::string kind;  // "title", "formula", "heading", "label", "panel" (a line), "entry"
   std::string text;
   int x, y, width, height;
   bool overlaps(const TextBox& other) const {
@@ -50,15 +50,21 @@ struct Caption {
   std::vector<Label> labels;
 };
 
-// Draws title, formula, headings, labels and panel, and returns the boxes of the text
-// outside the panel. A panel line too wide for the panel is drawn smaller to fit.
+// Draws title, formula, headings, labels and panel where the Layout puts them, and returns
+// the box of every text drawn: title, formula, headings, labels, then the panel's, item by
+// item ("panel": a matrix's label or a note; "entry": a matrix's 16 entries after its
+// label, row by row). A title, formula or panel line too wide for its room, and a panel
+// too long for its room, are drawn smaller to fit.
 // ResourceError if the DejaVu fonts are missing. Text is UTF-8 (DejaVu has the Hungarian
 // letters).
 std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption);
 
-// A matrix entry as the panel prints it: two decimals (one from 10, none from 100), so it
-// fits its column; no "-0.00".
-std::string format_entry(double value);
+// A matrix entry as the panel prints it, so it fits its column: two decimals (one from
+// 10, none from 100, "-160"); a value that is not 0 but would read 0.00 (|x| < 0.005), or
+// one of six digits or more (|x| >= 99999.5), in exponent form: "1.0e-09", "-1.2e+05". A
+// value smaller than `noise` is taken for rounding error (cos 90° = 6e-17) and prints 0.00;
+// pass 0 for a number that is never rounding error (a product of the options). No "-0.00".
+std::string format_entry(double value, double noise = 1e-12);
 // A point as the panel prints it: "(2.50, 1.50, -1.00)".
 std::string format_point(const glm::dvec3& p);
 // A homogeneous vector, w included: "(0.00, 1.00, 0.00, 0.00)".
