@@ -129,7 +129,8 @@ int update(const std::string& name, const std::string& lesson, const std::string
     if (!hg::same_shape(old, fresh)) {
       std::cout << name << ": changed size or channels\n";
     } else if (const hg::Difference d = hg::compare(fresh, old, 0); d.max == 0) {
-      std::cout << name << ": unchanged\n";
+      std::cout << name << ": unchanged\n";  // its file and record stay as they are
+      return 0;
     } else {
       const int w = fresh.spec().width, h = fresh.spec().height;
       OIIO::ImageBuf side(OIIO::ImageSpec(3 * w, h, 3, OIIO::TypeDesc::UINT8));
@@ -149,8 +150,7 @@ int update(const std::string& name, const std::string& lesson, const std::string
   for (const std::string& a : extra) args += " " + a;
   std::ofstream out(info);
   out << "lesson " << fs::path(lesson).filename().string() << "\nargs --plain --size 320x180"
-      << args << "\nmade with " << renders[0].made_with << " (backends " << backends
-      << ")\ntext " << font_and_freetype() << "\n";
+      << args << "\nmade with " << renders[0].made_with << " (backends " << backends << ")\n";
   if (limits.max != 0 || limits.mean != 0)
     out << "limit " << limits.max << " " << limits.mean << " " << limits.reason << "\n";
   return 0;

@@ -52,7 +52,8 @@ TEST_CASE("12_slerp: q in the JSON is slide::slerp(q0, q1, t) for --t") {
         lesson_json("12_slerp", dir, {"--to", to, "--frames", "5", "--anim", "none"})
             .at("frames");
     std::vector<std::pair<double, hg::json::Value>> cases = {{0.9, still.at("values")}};
-    for (size_t k = 0; k < 5; ++k) cases.push_back({double(k) / 4.0, frames.at(k).at("values")});
+    for (size_t k = 0; k < 5; ++k)
+      cases.push_back({double(k) / 4.0, frames.at(k).at("values")});
     for (const auto& [t, values] : cases) {
       const Quat expected = slide::slerp(quat(values.at("q0")), quat(values.at("q1")), t);
       INFO("--to " << to << " t " << t);
