@@ -98,6 +98,24 @@ foreach(variant IN LISTS variants)
   homogen_golden(${variant} ${lesson} ${args})
 endforeach()
 
+# One captioned golden per lesson, and one in Hungarian: the whole still at 1280x720 (title,
+# formula, labels, panel) on one backend; its .txt records the font and FreeType.
+function(homogen_captioned_golden name lesson)
+  add_test(NAME golden.${name}.egl-device
+    COMMAND golden ${name} $<TARGET_FILE:${lesson}> egl-device ${HOMOGEN_GOLDEN_DIR}
+            ${golden_work} --captioned -- ${ARGN})
+  set_tests_properties(golden.${name}.egl-device PROPERTIES LABELS "golden;gl" SKIP_RETURN_CODE 77)
+  list(JOIN golden_backends "," every_backend)
+  set(golden_updates ${golden_updates}
+    COMMAND golden ${name} $<TARGET_FILE:${lesson}> ${every_backend} ${HOMOGEN_GOLDEN_DIR}
+            ${golden_work} --update --captioned -- ${ARGN}
+    PARENT_SCOPE)
+endfunction()
+foreach(lesson IN LISTS HOMOGEN_LESSONS)
+  homogen_captioned_golden(${lesson}.captioned ${lesson})
+endforeach()
+homogen_captioned_golden(00_pipeline.captioned.hu 00_pipeline --lang hu)
+
 # The check itself fails on a wrong or missing golden, and leaves its evidence.
 add_test(NAME golden.self_test COMMAND ${CMAKE_COMMAND} -DGOLDEN=$<TARGET_FILE:golden>
   -DCONVERT=$<TARGET_FILE:convert_image> -DRIGHT=${HOMOGEN_GOLDEN_DIR}/01_translation.png

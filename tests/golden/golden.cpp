@@ -1,7 +1,8 @@
 // Golden-image check of one lesson on one backend:
-//   golden NAME LESSON BACKEND GOLDEN_DIR WORK_DIR [-- LESSON_ARGS...]
+//   golden NAME LESSON BACKEND GOLDEN_DIR WORK_DIR [--captioned] [-- LESSON_ARGS...]
 // renders LESSON with --plain at 320x180 (plus LESSON_ARGS) and compares it with
-// GOLDEN_DIR/NAME.png. Every backend is checked against the same golden, within the
+// GOLDEN_DIR/NAME.png; --captioned renders the whole still at 1280x720 instead, title,
+// formula, labels and panel included. Every backend is checked against the same golden, within the
 // tests' limits: identical pixels (one Mesa renders the same on every backend,
 // docs/HEADLESS.md), unless GOLDEN_DIR/NAME.txt states a looser limit with its reason on a
 // line "limit MAX MEAN REASON". homogen-compare's defaults stay loose: other courses use
@@ -22,6 +23,8 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
+#include FT_SFNT_NAMES_H
+#include FT_TRUETYPE_IDS_H
 
 #include <iostream>
 #include <sstream>
@@ -57,13 +60,19 @@ struct Render {
   std::string err;
 };
 
+// What every render of a golden is given before its own arguments.
+std::vector<std::string> fixed_args(bool captioned) {
+  if (captioned) return {"--size", "1280x720"};
+  return {"--plain", "--size", "320x180"};
+}
+
 Render render(const std::string& name, const std::string& lesson, const std::string& backend,
-              const fs::path& work_dir, const std::vector<std::string>& extra) {
+              const fs::path& work_dir, bool captioned, const std::vector<std::string>& extra) {
   Render r{work_dir / (name + "." + backend + ".png"), "", 0, ""};
   const fs::path json_file = work_dir / (name + "." + backend + ".json");
-  std::vector<std::string> command = {lesson,   "--backend",       backend, "--plain",
-                                      "--size", "320x180",         "--out", r.image.string(),
-                                      "--json", json_file.string()};
+  std::vector<std::string> command = {lesson,           "--backend", backend,           "--out",
+                                      r.image.string(), "--json",    json_file.string()};
+  for (const std::string& a : fixed_args(captioned)) command.push_back(a);
   command.insert(command.end(), extra.begin(), extra.end());
   const hg::test::Run run = hg::test::run(command);
   r.exit_code = run.exit_code, r.err = run.err;
@@ -82,23 +91,34 @@ std::string describe(const hg::Difference& d) {
   return text.str();
 }
 
-// Debian's fonts-dejavu-core and FreeType: what a captioned golden's text is drawn with.
+// Debian's fonts-dejavu-core and FreeType: what a captioned golden's text is drawn with,
+// e.g. "DejaVu Sans Version 2.37, FreeType 2.12.1".
 std::string font_and_freetype() {
   FT_Library library = nullptr;
+  if (FT_Init_FreeType(&library) != 0) return "FreeType cannot start";
   FT_Int major = 0, minor = 0, patch = 0;
-  if (FT_Init_FreeType(&library) == 0) {
-    FT_Library_Version(library, &major, &minor, &patch);
-    FT_Done_FreeType(library);
+  FT_Library_Version(library, &major, &minor, &patch);
+  std::string font = "no DejaVu Sans";
+  FT_Face face = nullptr;
+  if (FT_New_Face(library, "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", 0, &face) == 0) {
+    font = std::string(face->family_name);
+    for (FT_UInt i = 0, count = FT_Get_Sfnt_Name_Count(face); i < count; ++i) {
+      FT_SfntName name;
+      if (FT_Get_Sfnt_Name(face, i, &name) == 0 && name.name_id == TT_NAME_ID_VERSION_STRING &&
+          name.platform_id == TT_PLATFORM_MACINTOSH) {
+        font += " " + std::string(reinterpret_cast<const char*>(name.string), name.string_len);
+        break;
+      }
+    }
+    FT_Done_Face(face);
   }
-  std::ostringstream text;
-  text << "DejaVu Sans ("
-       << hg::test::slurp("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf").size()
-       << " bytes), FreeType " << major << "." << minor << "." << patch;
-  return text.str();
+  FT_Done_FreeType(library);
+  return font + ", FreeType " + std::to_string(major) + "." + std::to_string(minor) + "." +
+         std::to_string(patch);
 }
 
 int update(const std::string& name, const std::string& lesson, const std::string& backends,
-           const fs::path& golden_dir, const fs::path& work_dir,
+           const fs::path& golden_dir, const fs::path& work_dir, bool captioned,
            const std::vector<std::string>& extra) {
   const fs::path golden = golden_dir / (name + ".png"), info = golden_dir / (name + ".txt");
   const Limits limits = limits_of(info);
@@ -107,7 +127,7 @@ int update(const std::string& name, const std::string& lesson, const std::string
     const size_t comma = std::min(backends.find(',', start), backends.size());
     const std::string backend = backends.substr(start, comma - start);
     start = comma + 1;
-    Render r = render(name, lesson, backend, work_dir, extra);
+    Render r = render(name, lesson, backend, work_dir, captioned, extra);
     if (r.exit_code != 0) {
       std::cerr << "refused: " << name << ": " << lesson << " on " << backend << " exited with "
                 << r.exit_code << ": " << r.err;
@@ -147,10 +167,12 @@ int update(const std::string& name, const std::string& lesson, const std::string
   }
   fs::copy_file(renders[0].image, golden, fs::copy_options::overwrite_existing);
   std::string args;
+  for (const std::string& a : fixed_args(captioned)) args += " " + a;
   for (const std::string& a : extra) args += " " + a;
   std::ofstream out(info);
-  out << "lesson " << fs::path(lesson).filename().string() << "\nargs --plain --size 320x180"
-      << args << "\nmade with " << renders[0].made_with << " (backends " << backends << ")\n";
+  out << "lesson " << fs::path(lesson).filename().string() << "\nargs" << args << "\nmade with "
+      << renders[0].made_with << " (backends " << backends << ")\n";
+  if (captioned) out << "text " << font_and_freetype() << "\n";
   if (limits.max != 0 || limits.mean != 0)
     out << "limit " << limits.max << " " << limits.mean << " " << limits.reason << "\n";
   return 0;
@@ -160,28 +182,31 @@ int update(const std::string& name, const std::string& lesson, const std::string
 
 int main(int argc, char** argv) {
   if (argc < 6) {
-    std::cerr << "usage: golden NAME LESSON BACKEND GOLDEN_DIR WORK_DIR [--update] [-- ARGS]\n";
+    std::cerr << "usage: golden NAME LESSON BACKEND GOLDEN_DIR WORK_DIR [--update] "
+                 "[--captioned] [-- ARGS]\n";
     return 2;
   }
   const std::string name = argv[1], lesson = argv[2], backend = argv[3];
   const fs::path golden_dir = argv[4], work_dir = argv[5];
-  bool updating = false;
+  bool updating = false, captioned = false;
   std::vector<std::string> extra;
   for (int i = 6; i < argc; ++i) {
     if (std::string(argv[i]) == "--update")
       updating = true;
+    else if (std::string(argv[i]) == "--captioned")
+      captioned = true;
     else if (std::string(argv[i]) == "--")
       extra.assign(argv + i + 1, argv + argc), i = argc;
   }
   fs::create_directories(work_dir);
   try {
-    if (updating) return update(name, lesson, backend, golden_dir, work_dir, extra);
+    if (updating) return update(name, lesson, backend, golden_dir, work_dir, captioned, extra);
   } catch (const std::runtime_error& e) {
     std::cerr << "refused: " << name << ": " << e.what() << "\n";
     return 1;
   }
 
-  const Render run = render(name, lesson, backend, work_dir, extra);
+  const Render run = render(name, lesson, backend, work_dir, captioned, extra);
   if (run.exit_code == 5) {
     const std::string why = "backend " + backend + " is not available here: " + run.err;
     if (const std::string refused = hg::test::refuse_skip("backend-" + backend, why);
