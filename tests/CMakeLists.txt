@@ -15,7 +15,7 @@ set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 # lesson's own numbers against the slide math.
 list(JOIN HOMOGEN_LESSONS "," lesson_names)  # a define cannot hold ";"
 set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp lessons/test_diagnose.cpp
-  lessons/test_drivers.cpp lessons/test_labels.cpp lessons/test_reliability.cpp)
+  lessons/test_drivers.cpp lessons/test_captions.cpp lessons/test_labels.cpp lessons/test_reliability.cpp)
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
 endforeach()
@@ -42,6 +42,15 @@ endforeach()
 # The contract's checks of common/ alone, once, through the first lesson.
 add_test(NAME lessons.contract.common COMMAND lesson_tests "-tc=common contract*")
 set_tests_properties(lessons.contract.common PROPERTIES LABELS "lessons;gl")
+# Under the sanitizers: every lesson captioned, still and animation, English and
+# Hungarian (the other lesson runs are --plain or small; lessons.sizes is left out there).
+if(HOMOGEN_SANITIZE)
+  foreach(lesson IN LISTS HOMOGEN_LESSONS)
+    add_test(NAME lessons.captions.${lesson} COMMAND lesson_tests -tc=captions*)
+    set_tests_properties(lessons.captions.${lesson} PROPERTIES
+      LABELS "lessons;gl" ENVIRONMENT HOMOGEN_LESSON=${lesson})
+  endforeach()
+endif()
 # Broken and unusual drivers, faked through Mesa's environment variables.
 add_test(NAME lessons.drivers COMMAND lesson_tests -tc=drivers*)
 set_tests_properties(lessons.drivers PROPERTIES LABELS "lessons;gl")
