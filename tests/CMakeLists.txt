@@ -162,9 +162,11 @@ add_test(NAME gallery.errors COMMAND ${CMAKE_COMMAND} -DGALLERY=$<TARGET_FILE:ho
   -DWORK=${PROJECT_BINARY_DIR}/gallery_errors -P ${CMAKE_CURRENT_SOURCE_DIR}/gallery/errors.cmake)
 set_tests_properties(gallery.errors PROPERTIES LABELS gallery)
 
-# The README's lesson table names every lesson of the list.
+# The README's lesson table names every lesson of the list, and its count of tests is
+# CTest's.
 add_test(NAME readme COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
-  "-DLESSONS=${lesson_names}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake)
+  "-DLESSONS=${lesson_names}" -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake)
 set_tests_properties(readme PROPERTIES LABELS docs)
 
 # The house style, checked: clang-format-14 (Debian's clang-format) on every C++ file.

@@ -7,3 +7,18 @@ foreach(lesson IN LISTS LESSONS)
     message(FATAL_ERROR "README.md has no table row for lesson ${lesson}")
   endif()
 endforeach()
+
+# The number of tests the README states is the number CTest has (ctest -N in BUILD), so a
+# test that vanishes (a backend not found at configure time, a lesson left out) is seen.
+execute_process(COMMAND ${CTEST} -N --test-dir ${BUILD} OUTPUT_VARIABLE listed
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT listed MATCHES "Total Tests: ([0-9]+)")
+  message(FATAL_ERROR "ctest -N --test-dir ${BUILD} gave no count: ${listed}")
+endif()
+set(count ${CMAKE_MATCH_1})
+if(NOT text MATCHES "The whole run \\(([0-9]+) tests")
+  message(FATAL_ERROR "README.md states no count: \"The whole run (N tests\" is missing")
+endif()
+if(NOT CMAKE_MATCH_1 EQUAL count)
+  message(FATAL_ERROR "README.md says ${CMAKE_MATCH_1} tests; CTest has ${count}")
+endif()
