@@ -3,7 +3,8 @@
 // "text" boxes) is clear of every other, and no label reaches into the caption band. The
 // same at every shape of image ("sizes: ..."), and the panel's entries are the matrices'.
 #include "../support/lesson.hpp"
-#include "captions.hpp"  // hg::TextBox, hg::format_entry
+#include "../support/panel.hpp"  // boxes, entries_after, captioned
+#include "captions.hpp"          // hg::TextBox, hg::format_entry
 
 #include <cmath>
 #include <memory>
@@ -11,17 +12,6 @@
 using namespace hg::test;
 
 namespace {
-
-std::vector<hg::TextBox> boxes(const hg::json::Value& frame) {
-  std::vector<hg::TextBox> out;
-  for (const hg::json::Value& t : frame.at("text")) {
-    const hg::json::Value& b = t.at("box");
-    out.push_back({t.at("kind").get<std::string>(), t.at("text").get<std::string>(),
-                   b.at(0).get<int>(), b.at(1).get<int>(), b.at(2).get<int>(),
-                   b.at(3).get<int>()});
-  }
-  return out;
-}
 
 // What is wrong with a frame's text on a width x height image: a box outside the image, or
 // two boxes that overlap; empty when nothing is.
@@ -38,38 +28,6 @@ std::vector<std::string> text_faults(const hg::json::Value& frame, int width, in
                          text[j].text + "\"");
   }
   return faults;
-}
-
-// The 16 entries that follow the panel line `label`, row by row; FAILs when there are none.
-std::vector<std::string> entries_after(const hg::json::Value& frame, const std::string& label) {
-  const std::vector<hg::TextBox> text = boxes(frame);
-  for (size_t i = 0; i < text.size(); ++i)
-    if (text[i].kind == "panel" && text[i].text == label) {
-      std::vector<std::string> entries;
-      for (size_t k = i + 1; k < text.size() && text[k].kind == "entry"; ++k)
-        entries.push_back(text[k].text);
-      REQUIRE(entries.size() == 16);
-      return entries;
-    }
-  FAIL("no panel line " << label);
-  throw;  // not reached: FAIL throws
-}
-
-// Runs `lesson` captioned at `size` with `args`; returns its JSON.
-hg::json::Value captioned(const std::string& lesson, const std::string& size,
-                          const std::vector<std::string>& args = {}) {
-  TempDir dir;
-  std::vector<std::string> command = {hg::test::lesson(lesson),
-                                      "--size",
-                                      size,
-                                      "--out",
-                                      (dir.path / "x.png").string(),
-                                      "--json",
-                                      (dir.path / "x.json").string()};
-  command.insert(command.end(), args.begin(), args.end());
-  const Run r = run(command);
-  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-  return hg::json::parse(slurp(dir.path / "x.json"));
 }
 
 }  // namespace

@@ -1,0 +1,59 @@
+// Readers of the text a captioned lesson drew, from its JSON "text" (docs/LESSON_CONTRACT.md):
+// every box, and the 16 entries printed after a matrix's label.
+#pragma once
+
+#include "captions.hpp"  // hg::TextBox
+#include "lesson.hpp"
+
+#include <string>
+#include <vector>
+
+namespace hg::test {
+
+// Every piece of text in a frame, in the order drawn: title, formula, headings, labels,
+// then the panel's lines and entries.
+inline std::vector<hg::TextBox> boxes(const hg::json::Value& frame) {
+  std::vector<hg::TextBox> out;
+  for (const hg::json::Value& t : frame.at("text")) {
+    const hg::json::Value& b = t.at("box");
+    out.push_back({t.at("kind").get<std::string>(), t.at("text").get<std::string>(),
+                   b.at(0).get<int>(), b.at(1).get<int>(), b.at(2).get<int>(),
+                   b.at(3).get<int>()});
+  }
+  return out;
+}
+
+// The 16 entries that follow the panel line `label`, row by row; FAILs when there are none.
+inline std::vector<std::string> entries_after(const hg::json::Value& frame,
+                                              const std::string& label) {
+  const std::vector<hg::TextBox> text = boxes(frame);
+  for (size_t i = 0; i < text.size(); ++i)
+    if (text[i].kind == "panel" && text[i].text == label) {
+      std::vector<std::string> entries;
+      for (size_t k = i + 1; k < text.size() && text[k].kind == "entry"; ++k)
+        entries.push_back(text[k].text);
+      REQUIRE(entries.size() == 16);
+      return entries;
+    }
+  FAIL("no panel line " << label);
+  throw;  // not reached: FAIL throws
+}
+
+// Runs `lesson` captioned at `size` with `args`; returns its JSON.
+inline hg::json::Value captioned(const std::string& lesson, const std::string& size,
+                                 const std::vector<std::string>& args = {}) {
+  TempDir dir;
+  std::vector<std::string> command = {hg::test::lesson(lesson),
+                                      "--size",
+                                      size,
+                                      "--out",
+                                      (dir.path / "x.png").string(),
+                                      "--json",
+                                      (dir.path / "x.json").string()};
+  command.insert(command.end(), args.begin(), args.end());
+  const Run r = run(command);
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  return hg::json::parse(slurp(dir.path / "x.json"));
+}
+
+}  // namespace hg::test
