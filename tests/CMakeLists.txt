@@ -15,7 +15,8 @@ set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 # lesson's own numbers against the slide math.
 list(JOIN HOMOGEN_LESSONS "," lesson_names)  # a define cannot hold ";"
 set(lesson_test_sources lessons/main.cpp lessons/test_contract.cpp lessons/test_diagnose.cpp
-  lessons/test_drivers.cpp lessons/test_labels.cpp lessons/test_reliability.cpp)
+  lessons/test_drivers.cpp lessons/test_labels.cpp lessons/test_panel.cpp
+  lessons/test_reliability.cpp)
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
 endforeach()
@@ -53,6 +54,12 @@ set_tests_properties(lessons.diagnose PROPERTIES LABELS "lessons;gl")
 # Text on text: headings, labels and the caption band, over option sets that once collided.
 add_test(NAME lessons.labels COMMAND lesson_tests -tc=labels*)
 set_tests_properties(lessons.labels PROPERTIES LABELS "lessons;gl")
+# The panel against the JSON: each matrix under its label as its value, the number lines
+# as the lesson formats them; one entry per lesson ("panel: NN_name ..." cases).
+foreach(lesson IN LISTS HOMOGEN_LESSONS)
+  add_test(NAME lessons.panel.${lesson} COMMAND lesson_tests "-tc=panel: ${lesson}*")
+  set_tests_properties(lessons.panel.${lesson} PROPERTIES LABELS "lessons;gl")
+endforeach()
 # The same at every shape of image: tall (the panel below), the smallest captioned, 4K.
 add_test(NAME lessons.sizes COMMAND lesson_tests -tc=sizes*)
 set_tests_properties(lessons.sizes PROPERTIES LABELS "lessons;gl")

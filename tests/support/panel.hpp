@@ -1,5 +1,5 @@
 // Readers of the text a captioned lesson drew, from its JSON "text" (docs/LESSON_CONTRACT.md):
-// every box, and the 16 entries printed after a matrix's label.
+// every box, the panel's lines, and the 16 entries printed after a matrix's label.
 #pragma once
 
 #include "captions.hpp"  // hg::TextBox
@@ -37,6 +37,23 @@ inline std::vector<std::string> entries_after(const hg::json::Value& frame,
     }
   FAIL("no panel line " << label);
   throw;  // not reached: FAIL throws
+}
+
+// The panel's lines that label a matrix: those its entries follow.
+inline std::vector<std::string> matrix_labels(const hg::json::Value& frame) {
+  const std::vector<hg::TextBox> text = boxes(frame);
+  std::vector<std::string> labels;
+  for (size_t i = 0; i + 1 < text.size(); ++i)
+    if (text[i].kind == "panel" && text[i + 1].kind == "entry") labels.push_back(text[i].text);
+  return labels;
+}
+
+// The first panel line that starts with `start`, whole; "" when there is none, so that a
+// CHECK against the expected line shows what the panel has instead.
+inline std::string line_starting(const hg::json::Value& frame, const std::string& start) {
+  for (const hg::TextBox& box : boxes(frame))
+    if (box.kind == "panel" && box.text.rfind(start, 0) == 0) return box.text;
+  return "";
 }
 
 // Runs `lesson` captioned at `size` with `args`; returns its JSON.
