@@ -12,14 +12,7 @@ namespace {
 // environment variable HOMOGEN_LESSON, where set, narrows it to that one lesson.
 std::vector<std::string> lessons() {
   if (const char* one = std::getenv("HOMOGEN_LESSON")) return {one};
-  std::vector<std::string> names;
-  std::string list = HOMOGEN_LESSON_NAMES;
-  for (size_t start = 0; start < list.size();) {
-    const size_t end = std::min(list.find(',', start), list.size());
-    names.push_back(list.substr(start, end - start));
-    start = end + 1;
-  }
-  return names;
+  return lesson_names();
 }
 
 // The lesson that stands for all in the checks of common/ alone.

@@ -287,14 +287,7 @@ TEST_CASE("diagnose: a closed or full stdout is one line on stderr and exit 3") 
 
 // Lesson::run answers --diagnose for every lesson; one more than 01_translation is run.
 TEST_CASE("diagnose: every lesson lists --diagnose in --help and answers it") {
-  std::vector<std::string> names;
-  const std::string list = HOMOGEN_LESSON_NAMES;
-  for (size_t start = 0; start < list.size();) {
-    const size_t end = std::min(list.find(',', start), list.size());
-    names.push_back(list.substr(start, end - start));
-    start = end + 1;
-  }
-  for (const std::string& name : names) {
+  for (const std::string& name : hg::test::lesson_names()) {
     const Run help = run({lesson(name), "--help"});
     CHECK_MESSAGE(help.out.find("--diagnose") != std::string::npos, name);
   }

@@ -131,22 +131,6 @@ TEST_CASE("labels: tiny and huge panel entries are printed as themselves, side b
   CHECK_MESSAGE(faults.empty(), faults.front());
 }
 
-namespace {
-
-// HOMOGEN_LESSON_NAMES: "00_pipeline,01_translation,..." from the lesson list in CMake.
-std::vector<std::string> every_lesson() {
-  std::vector<std::string> names;
-  const std::string list = HOMOGEN_LESSON_NAMES;
-  for (size_t start = 0; start < list.size();) {
-    const size_t end = std::min(list.find(',', start), list.size());
-    names.push_back(list.substr(start, end - start));
-    start = end + 1;
-  }
-  return names;
-}
-
-}  // namespace
-
 TEST_CASE(
     "sizes: every lesson, tall, small and 4K, keeps its text in the image, unoverlapped") {
   // A tall image puts the panel below the picture; 640x360 is the smallest size captions
@@ -159,7 +143,7 @@ TEST_CASE(
   };
   std::vector<Render> renders;
   const std::pair<int, int> sizes[] = {{720, 1280}, {640, 360}, {3840, 2160}};
-  for (const std::string& lesson : every_lesson())
+  for (const std::string& lesson : lesson_names())
     for (const auto& [width, height] : sizes)
       renders.push_back({lesson, width, height, std::make_unique<TempDir>(), nullptr});
   // Two at a time: each lesson spends most of a second loading, most of the rest on one core.

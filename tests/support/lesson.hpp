@@ -21,6 +21,19 @@ inline std::string lesson(const std::string& name) {
   return std::string(HOMOGEN_LESSON_DIR) + "/" + name;
 }
 
+// Every lesson of the list, in the slides' order: HOMOGEN_LESSON_NAMES,
+// "00_pipeline,01_translation,...", comes from the lesson list in CMake.
+inline std::vector<std::string> lesson_names() {
+  std::vector<std::string> names;
+  const std::string list = HOMOGEN_LESSON_NAMES;
+  for (size_t start = 0; start < list.size();) {
+    const size_t end = std::min(list.find(',', start), list.size());
+    names.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+  return names;
+}
+
 // Runs a lesson small and plain with `args`, writing into `dir`; returns its JSON.
 inline json::Value lesson_json(const std::string& name, const TempDir& dir,
                                std::vector<std::string> args) {
