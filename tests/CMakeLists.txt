@@ -172,8 +172,7 @@ set_tests_properties(gallery.errors PROPERTIES LABELS gallery)
 # The README's lesson table names every lesson of the list, and its count of tests is
 # CTest's.
 add_test(NAME readme COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
-  "-DLESSONS=${lesson_names}" -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake)
+  "-DLESSONS=${lesson_names}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readme.cmake)
 set_tests_properties(readme PROPERTIES LABELS docs)
 
 # The house style, checked: clang-format-14 (Debian's clang-format) on every C++ file.
@@ -222,6 +221,14 @@ foreach(test IN LISTS all_tests)
       "HOMOGEN_EXPECTED_SKIPS=set:${CMAKE_CURRENT_SOURCE_DIR}/expected_skips.txt")
   endif()
 endforeach()
+# The readme test compares this count, every test CTest has, with the one the README states
+# (ctest -N in a test would overwrite the running suite's Testing/Temporary/LastTest.log).
+get_directory_property(all_tests TESTS)
+get_property(math_tests DIRECTORY math PROPERTY TESTS)
+list(LENGTH all_tests count)
+list(LENGTH math_tests math_count)
+math(EXPR count "${count} + ${math_count} + 1")  # + tests.no_case, below
+set_tests_properties(readme PROPERTIES ENVIRONMENT HOMOGEN_TEST_COUNT=${count})
 # The guard itself: a filter that matches no case must fail (WILL_FAIL turns that into a
 # pass; without the guard it would exit 0, and fail here).
 add_test(NAME tests.no_case COMMAND lesson_tests -tc=no-such-case*)

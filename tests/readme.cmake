@@ -8,14 +8,10 @@ foreach(lesson IN LISTS LESSONS)
   endif()
 endforeach()
 
-# The number of tests the README states is the number CTest has (ctest -N in BUILD), so a
-# test that vanishes (a backend not found at configure time, a lesson left out) is seen.
-execute_process(COMMAND ${CTEST} -N --test-dir ${BUILD} OUTPUT_VARIABLE listed
-                RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0 OR NOT listed MATCHES "Total Tests: ([0-9]+)")
-  message(FATAL_ERROR "ctest -N --test-dir ${BUILD} gave no count: ${listed}")
-endif()
-set(count ${CMAKE_MATCH_1})
+# The number of tests the README states is the number CTest has (HOMOGEN_TEST_COUNT, counted
+# when the build was configured), so a test that vanishes (a backend not found at configure
+# time, a lesson left out) is seen.
+set(count $ENV{HOMOGEN_TEST_COUNT})
 if(NOT text MATCHES "The whole run \\(([0-9]+) tests")
   message(FATAL_ERROR "README.md states no count: \"The whole run (N tests\" is missing")
 endif()

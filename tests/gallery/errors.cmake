@@ -8,7 +8,7 @@ file(COPY_FILE ${PICTURE} ${WORK}/pages/still.png)
 
 # An animation of LESSON in WORK/pages: anim.mp4, anim.gif and its frames in anim/.
 function(animate frames anim)
-  execute_process(COMMAND ${LESSON} --size 160x90 --frames ${frames} --anim ${anim}
+  execute_process(COMMAND ${LESSON} --plain --size 160x90 --frames ${frames} --anim ${anim}
     --out ${WORK}/pages/anim.png RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${LESSON} --frames ${frames} --anim ${anim}: exit ${rc}: ${err}")

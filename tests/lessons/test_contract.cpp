@@ -247,7 +247,8 @@ TEST_CASE("common contract: a user's file in a frames folder is kept: exit 3, on
   check_rejected_in(dir, first_lesson(), animate, 3);  // homogen's name, the user's notes
   // A PNG cut short: libpng's own complaint must not make the error two lines.
   const Run made =
-      run({lesson(first_lesson()), "--size", "64x36", "--out", "frame.png"}, dir.path.string());
+      run({lesson(first_lesson()), "--plain", "--size", "64x36", "--out", "frame.png"},
+          dir.path.string());
   REQUIRE(made.exit_code == 0);
   const std::string png = slurp(dir.path / "frame.png");
   std::ofstream(anim / "frame_0000.png", std::ios::binary) << png.substr(0, png.size() / 2);
@@ -260,6 +261,7 @@ TEST_CASE("common contract: a re-run replaces its animation's files and keeps th
   std::filesystem::create_directory(dir.path / "r");
   const auto animate = [&](const char* frames, const char* anim, bool json) {
     std::vector<std::string> command = {lesson(first_lesson()),
+                                        "--plain",
                                         "--size",
                                         "64x36",
                                         "--frames",

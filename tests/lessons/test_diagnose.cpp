@@ -287,7 +287,8 @@ TEST_CASE("diagnose: a closed or full stdout is one line on stderr and exit 3") 
 
 // Lesson::run answers --diagnose for every lesson; one more than 01_translation is run.
 TEST_CASE("diagnose: every lesson lists --diagnose in --help and answers it") {
-  for (const std::string& name : hg::test::lesson_names()) {
+  const std::vector<std::string> names = hg::test::lesson_names();
+  for (const std::string& name : names) {
     const Run help = run({lesson(name), "--help"});
     CHECK_MESSAGE(help.out.find("--diagnose") != std::string::npos, name);
   }
