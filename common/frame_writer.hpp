@@ -3,8 +3,8 @@
 // The GL thread renders, reads back and captions frame k, then hands the image over.
 // Each frame's PNG is encoded on one of `workers` threads; each animation (GIF, MP4),
 // whose frames depend on the frames before, on one thread of its own, in frame order. At most `in_flight`
-// frames wait at once, so memory stays flat however long the animation. The files are
-// the same bytes for any number of workers.
+// frames wait at once, so memory stays flat however long the animation. The files do
+// not depend on the number of workers (the MP4's bytes, see video.hpp, nearly always).
 #pragma once
 
 #include "output.hpp"

@@ -10,6 +10,7 @@ extern "C" {
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,10 +19,8 @@ namespace hg {
 
 namespace {
 
-// x264 on one thread: its bytes then depend on nothing but the frames. With frame threads
-// two encodes of the same frames differed now and then on a loaded machine; the MP4 is
-// encoded on a thread of its own beside the PNGs and the GIF anyway (frame_writer.hpp).
-constexpr int encoder_threads = 1;
+// x264's threads: fixed, because its output depends on their number.
+constexpr int encoder_threads = 2;
 
 [[noreturn]] void video_failed(const char* step, int error) {
   char what[AV_ERROR_MAX_STRING_SIZE] = {};
@@ -131,6 +130,8 @@ VideoWriter::VideoWriter(OIIO::Filesystem::IOProxy& sink, int width, int height,
   c.frame->width = width;
   c.frame->height = height;
   check("frame", av_frame_get_buffer(c.frame, 0));
+  for (AVBufferRef* plane : c.frame->buf)  // its padding too: nothing the encoder reads is
+    if (plane) std::memset(plane->data, 0, plane->size);  // left to chance on our side
   // Full-range RGB in, BT.709 limited-range Y′CbCr out, each pixel on its own (4:4:4).
   c.convert =
       sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, e.pix_fmt,

@@ -8,8 +8,14 @@
 // than 24 levels off; at 4:4:4 crf 14, 0.03% (docs/performance.md). Chromium and
 // FFmpeg-based players play it; a hardware or system decoder may take only 4:2:0.
 //
-// The bytes are the same run to run, under any load: x264 runs on one thread, and both
-// libraries are asked for bit-exact output (no version or time stamps).
+// What is promised run to run: the same frame count, rate and pixel format, and every
+// frame within 24 levels of the frame given on 99.95% of its pixels (unit tests). The
+// bytes are the same almost always: x264 runs on a fixed number of threads, both
+// libraries are asked for bit-exact output (no version or time stamps), and the frames'
+// buffers are zeroed. Under heavy load the first frame's quantiser was seen to differ in
+// about 1 of 10 runs of the unit tests (on one thread as on two; never in 20 runs with
+// glibc's MALLOC_PERTURB_ set, so memory the encoder reads unwritten is the likely
+// cause): the pictures stay within the bound, the bytes do not always repeat.
 #pragma once
 
 #include <OpenImageIO/filesystem.h>

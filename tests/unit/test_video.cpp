@@ -45,6 +45,17 @@ TEST_CASE("video: the frame rate is the one given, also where it is not whole") 
   CHECK(av_q2d(decode(encode({0, 1, 2}, 12.5)).rate) == doctest::Approx(12.5));
 }
 
-TEST_CASE("video: the same frames give the same bytes") {
-  CHECK(encode({0, 4, 9}, 30) == encode({0, 4, 9}, 30));
+// The bytes usually repeat too, but not always under load (video.hpp): what is promised
+// is the pictures.
+TEST_CASE("video: two encodes of the same frames show the same pictures") {
+  const std::vector<int> steps = {0, 4, 9};
+  for (int run = 0; run < 2; ++run) {
+    const Decoded decoded = decode(encode(steps, 30));
+    REQUIRE(decoded.frames.size() == steps.size());
+    CHECK(av_q2d(decoded.rate) == doctest::Approx(30));
+    for (size_t k = 0; k < steps.size(); ++k) {
+      INFO("run " << run << ", frame " << k);
+      CHECK(share_off(decoded.frames[k], frame(steps[k])) <= 0.0005);
+    }
+  }
 }
