@@ -74,8 +74,14 @@ add_test(NAME lessons.sizes COMMAND lesson_tests -tc=sizes*)
 set_tests_properties(lessons.sizes PROPERTIES LABELS "lessons;gl")
 
 # Outputs under hostile conditions (full disk, signals, collisions), through one lesson.
-add_test(NAME lessons.reliability COMMAND lesson_tests -tc=reliability*)
-set_tests_properties(lessons.reliability PROPERTIES LABELS "lessons;gl;reliability")
+# The full-disk case apart: where it cannot run (no private mount namespace) it alone is
+# reported as skipped.
+add_test(NAME lessons.reliability COMMAND lesson_tests -tc=reliability*
+  "-tce=reliability: a full filesystem*")
+add_test(NAME lessons.reliability.full_disk COMMAND lesson_tests
+  "-tc=reliability: a full filesystem*")
+set_tests_properties(lessons.reliability lessons.reliability.full_disk PROPERTIES
+  LABELS "lessons;gl;reliability")
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)
