@@ -73,21 +73,11 @@ TEST_CASE("labels: no two pieces of text overlap, and no label enters the captio
       {"14_skinning", {"--bend", "150", "--twist", "180", "--frames", "3"}},
   };
   for (const auto& [lesson, args] : cases) {
-    TempDir dir;
-    std::vector<std::string> command = {hg::test::lesson(lesson),
-                                        "--size",
-                                        std::to_string(width) + "x" + std::to_string(height),
-                                        "--out",
-                                        (dir.path / "x.png").string(),
-                                        "--json",
-                                        (dir.path / "x.json").string()};
-    command.insert(command.end(), args.begin(), args.end());
-    const Run r = run(command);
     std::string shown;
     for (const std::string& a : args) shown += " " + a;
     INFO(lesson << shown);
-    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-    const hg::json::Value doc = hg::json::parse(slurp(dir.path / "x.json"));
+    const hg::json::Value doc =
+        captioned(lesson, std::to_string(width) + "x" + std::to_string(height), args);
     for (const hg::json::Value& frame : doc.at("frames")) {
       const std::vector<hg::TextBox> text = boxes(frame);
       CHECK(text.size() >= 2);  // at least the title and the formula
