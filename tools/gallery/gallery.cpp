@@ -182,23 +182,30 @@ Picture picture(const Value& render, const fs::path& dir) {
 // readable and written by one run, as the stamp in their frames folder says (a later run
 // with other --anim would otherwise leave an MP4 of another length beside the GIF).
 Picture animation(const Value& render, const fs::path& dir) {
-  Picture video = picture(render, dir);
-  Value gif_render = render;
-  gif_render["file"] = fs::path(video.file).replace_extension(".gif").string();
-  picture(gif_render, dir);
-  const fs::path folder = (dir / video.file).replace_extension();
+  Picture video{render.at("file").get<std::string>(), shell_line(render.at("command"))};
+  const fs::path mp4 = dir / video.file, gif = fs::path(mp4).replace_extension(".gif");
+  const fs::path folder = fs::path(mp4).replace_extension();
+  for (const fs::path& file : {mp4, gif})
+    if (!fs::is_regular_file(file))
+      throw hg::ResourceError("the animation " + file.string() + " is missing");
   std::optional<hg::stamp::Stamp> run;
   try {
     run = hg::stamp::read(folder);
   } catch (const std::runtime_error& damaged) {
     throw hg::ResourceError(folder.string() + ": " + damaged.what());
   }
-  for (const fs::path& file : {dir / video.file, dir / gif_render["file"].get<std::string>()}) {
+  for (const fs::path& file : {mp4, gif}) {
     const hg::stamp::File* listed = run ? run->find(file.filename().string(), false) : nullptr;
     if (!listed || !hg::stamp::matches(*listed, file))
       throw hg::ResourceError(file.string() + " is not from the run whose frames are in " +
                               folder.string() + " (render the animation again)");
   }
+  // The stamp vouches that the frames are the video's, so the first gives its size (and
+  // OpenImageIO's FFmpeg reader, which leaks, is not needed).
+  Value first = render;
+  first["file"] = (fs::path(video.file).replace_extension() / "frame_0000.png").string();
+  const Picture frame = picture(first, dir);
+  video.width = frame.width, video.height = frame.height;
   return video;
 }
 
