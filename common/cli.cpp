@@ -389,13 +389,12 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   // anything: each stands alone, once (--diagnose --diagnose=json is two answers).
   for (const Binding* word : {&about, &diagnose}) {
     if (!word->given) continue;
-    const std::string name = word->declaration;
+    const std::string name = word->name();
     if (word->times > 1) throw UsageError(name + " is given twice");
     for (const auto& binding : bindings_)
       if (binding->given && binding.get() != word)
         throw UsageError(name + " takes no other option (it renders and writes nothing): " +
-                         binding->declaration.substr(0, binding->declaration.find(' ')) +
-                         " was given");
+                         binding->name() + " was given");
     word->assign("");
     return common;
   }
@@ -427,17 +426,15 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   if (common.frames < 2)  // a still: what only an animation reads would do nothing
     for (const Binding* animation_only : {&anim, &fps})
       if (animation_only->given)
-        throw UsageError(
-            animation_only->declaration.substr(0, animation_only->declaration.find(' ')) +
-            " is for an animation: give --frames N (N >= 2) too");
+        throw UsageError(animation_only->name() +
+                         " is for an animation: give --frames N (N >= 2) too");
   if (!json.empty()) common.json = json;
   return common;
 }
 
 std::optional<std::string> CommandLine::given(std::string_view name) const {
   for (const auto& binding : bindings_)
-    if (binding->declaration.substr(0, binding->declaration.find(' ')) == name)
-      return binding->given;
+    if (binding->name() == name) return binding->given;
   return std::nullopt;
 }
 

@@ -120,6 +120,7 @@ class CommandLine {
     std::function<void(std::string_view)> assign;  // parses and stores, or throws
     std::optional<std::string> given;              // the text after the option, if given
     int times = 0;                                 // how often it was given
+    std::string name() const { return declaration.substr(0, declaration.find(' ')); }
   };
   void add(const char* name, const char* metavar, std::string help,
            std::function<void(std::string_view)> assign, bool is_flag = false);
