@@ -276,8 +276,9 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
       [&out](std::string_view text) { out = parse_path(text, "--out"); });
   add("--size", "WxH",
       "image size in pixels (default 1280x720, each in [16, 16384]); captions need at "
-      "least 640x360, or 420x640 when taller than wide (the panel then goes below the "
-      "picture): smaller sizes only with --plain",
+      "least " +
+          captions_smallest() +
+          " (the panel then goes below the picture): smaller sizes only with --plain",
       [&size](std::string_view text) { size = text; });
   add("--samples", "N",
       "MSAA samples, 0 = off (default 4, or GL_MAX_SAMPLES if lower; an "

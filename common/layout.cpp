@@ -11,9 +11,17 @@ constexpr double smallest_scale = 0.5;  // the labels' 20 px at 720p are 10 px: 
 
 // The design's size: 1280x720 with the panel on the right (420 px); a tall image fits two
 // panel columns (2 x 420) across and 1280 rows down.
+constexpr int wide_width = 1280, wide_height = 720, tall_width = 840, tall_height = 1280;
+
 double scale_of(int width, int height) {
-  return height > width ? std::min(width / 840.0, height / 1280.0)
-                        : std::min(height / 720.0, width / 1280.0);
+  return height > width ? std::min(width / double(tall_width), height / double(tall_height))
+                        : std::min(height / double(wide_height), width / double(wide_width));
+}
+
+// "640x360": the design at the smallest scale.
+std::string smallest(int width, int height) {
+  return std::to_string(int(width * smallest_scale)) + "x" +
+         std::to_string(int(height * smallest_scale));
 }
 
 }  // namespace
@@ -41,11 +49,16 @@ Viewport Layout::scene() const {
   return {0, 0, width_ - p.width, height_};
 }
 
+std::string captions_smallest() {
+  return smallest(wide_width, wide_height) + ", or " + smallest(tall_width, tall_height) +
+         " when taller than wide";
+}
+
 std::optional<std::string> captions_refused(int width, int height) {
   if (scale_of(width, height) >= smallest_scale) return std::nullopt;
   return "--size " + std::to_string(width) + "x" + std::to_string(height) +
-         ": captions need at least 640x360 (wide) or 420x640 (tall, height > width), "
-         "so that their smallest text is 10 px; use --plain for smaller images";
+         ": captions need at least " + captions_smallest() +
+         ", so that their smallest text is 10 px; use --plain for smaller images";
 }
 
 }  // namespace hg

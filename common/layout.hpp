@@ -63,6 +63,9 @@ class Layout {
   bool plain_;
 };
 
+// The smallest sizes captions serve: "640x360, or 420x640 when taller than wide".
+std::string captions_smallest();
+
 // Why captions cannot be laid out legibly at width x height ("--size 64x64: captions need
 // ..."), or nothing where they can. --plain needs no layout and takes any size.
 std::optional<std::string> captions_refused(int width, int height);
