@@ -916,10 +916,17 @@ Quat rotation_between(const vec3& s_in, const vec3& t_in) {
   return normalize(Quat{glm::cross(s, t) / root, root / 2});
 }
 
+namespace {
+
+// e = s·t of unit s and t, kept in [−1, 1] (e_between).
+double e_of_units(const vec3& s, const vec3& t) {
+  return std::clamp(glm::dot(s, t), -1.0, 1.0);
+}
+
+}  // namespace
+
 double e_between(const vec3& s_in, const vec3& t_in) {
-  const vec3 s = unit(s_in, "e_between", "s");
-  const vec3 t = unit(t_in, "e_between", "t");
-  return std::clamp(glm::dot(s, t), -1.0, 1.0);  // slide: e = s·t = cos 2φ
+  return e_of_units(unit(s_in, "e_between", "s"), unit(t_in, "e_between", "t"));
 }
 
 mat4 R_between(const vec3& s_in, const vec3& t_in) {
@@ -938,7 +945,7 @@ mat4 R_between(const vec3& s_in, const vec3& t_in) {
     // clang-format on
   }
   const vec3 v = glm::cross(s, t);     // slide: v = s × t
-  const double e = e_between(s, t);    // slide: e = cos 2φ = s·t
+  const double e = e_of_units(s, t);   // slide: e = cos 2φ = s·t
   const double h = 2 / (root * root);  // slide: h = 1/(1 + e), 1 + e = ‖s + t‖²/2
   // clang-format off: the matrix as the slide prints it
   return from_rows({{
