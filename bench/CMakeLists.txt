@@ -2,3 +2,4 @@
 # stage (not a test; run it by hand: docs/performance.md).
 add_executable(bench bench.cpp)
 target_link_libraries(bench PRIVATE homogen_common homogen_warnings)
+add_dependencies(bench homogen-encoders)

@@ -74,7 +74,7 @@ void time_stages(const hg::CommonOptions& options, int frames) {
       renderer.draw(hg::mesh::airplane(),
                     slide::T({i % 3 * 1.5, 0.5, i / 3 * -1.5}) * slide::Ry(0.1 * k), camera,
                     glm::vec4(1.0f));
-    OIIO::ImageBuf image = target.read_rgb();
+    hg::Image image = target.read_rgb();
     draw_ms += ms_since(start);
 
     start = Clock::now();

@@ -4,7 +4,6 @@
 #include "layout.hpp"
 #include "palette.hpp"
 
-#include <OpenImageIO/imagebufalgo.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
@@ -18,8 +17,6 @@
 namespace hg {
 
 namespace {
-
-namespace IBA = OIIO::ImageBufAlgo;
 
 // fonts-dejavu-core: has the Hungarian letters (ő, ű) and a monospace face for numbers.
 constexpr const char* font_dir = "/usr/share/fonts/truetype/dejavu/";
@@ -73,7 +70,7 @@ Fonts& fonts() {
 }
 
 struct Painter {
-  OIIO::ImageBuf& image;
+  Image& image;
   double scale;  // of the 1280x720 design (Layout::scale), 1 there
 
   int px(double size) const { return int(std::lround(size * scale)); }
@@ -105,8 +102,6 @@ struct Painter {
             glm::vec3 colour, bool right_aligned = false) {
     if (right_aligned) x -= width(s, font, size);
     FT_Face face = fonts().face(font, px(size));
-    const OIIO::ImageSpec& spec = image.spec();
-    auto* pixels = static_cast<unsigned char*>(image.localpixels());
     long pen = long(x) << 6;  // 26.6 fixed point
     for (char32_t c : decode_utf8(s)) {
       if (FT_Load_Char(face, c, FT_LOAD_RENDER)) continue;
@@ -115,9 +110,9 @@ struct Painter {
       for (unsigned row = 0; row < g->bitmap.rows; ++row)
         for (unsigned col = 0; col < g->bitmap.width; ++col) {
           const int px_x = left + int(col), px_y = top + int(row);
-          if (px_x < 0 || px_y < 0 || px_x >= spec.width || px_y >= spec.height) continue;
+          if (px_x < 0 || px_y < 0 || px_x >= image.width || px_y >= image.height) continue;
           const float a = g->bitmap.buffer[row * unsigned(g->bitmap.pitch) + col] / 255.0f;
-          unsigned char* p = pixels + (size_t(px_y) * size_t(spec.width) + size_t(px_x)) * 3;
+          unsigned char* p = image.at(px_x, px_y);
           for (int ch = 0; ch < 3; ++ch)
             p[ch] = static_cast<unsigned char>(
                 std::lround(p[ch] * (1 - a) + 255.0f * colour[ch] * a));
@@ -127,8 +122,13 @@ struct Painter {
   }
 
   void box(int x0, int y0, int x1, int y1, glm::vec3 colour) {
-    const float rgb[3] = {colour.r, colour.g, colour.b};
-    IBA::fill(image, rgb, OIIO::ROI(x0, x1, y0, y1, 0, 1, 0, 3));
+    unsigned char rgb[3];
+    for (int ch = 0; ch < 3; ++ch)
+      rgb[ch] =
+          static_cast<unsigned char>(std::lround(std::clamp(colour[ch], 0.0f, 1.0f) * 255.0f));
+    for (int y = std::max(y0, 0); y < std::min(y1, image.height); ++y)
+      for (int x = std::max(x0, 0); x < std::min(x1, image.width); ++x)
+        std::copy(rgb, rgb + 3, image.at(x, y));
   }
 
   // "[ ... ]" brackets around a block of rows, drawn as thin bars.
@@ -302,8 +302,8 @@ PanelDrawing lay_out_panel(Painter& paint, const std::vector<PanelItem>& items, 
 
 }  // namespace
 
-std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption) {
-  const int width = image.spec().width, height = image.spec().height;
+std::vector<TextBox> draw_caption(Image& image, const Caption& caption) {
+  const int width = image.width, height = image.height;
   const Layout layout(width, height, false);
   Painter paint{image, layout.scale()};
   const Area panel = layout.panel();

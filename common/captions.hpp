@@ -4,8 +4,8 @@
 
 #include "slides.hpp"
 
-#include <OpenImageIO/imagebuf.h>
 #include <glm/glm.hpp>
+#include "image.hpp"
 
 #include <string>
 #include <vector>
@@ -57,7 +57,7 @@ struct Caption {
 // too long for its room, are drawn smaller to fit.
 // ResourceError if the DejaVu fonts are missing. Text is UTF-8 (DejaVu has the Hungarian
 // letters).
-std::vector<TextBox> draw_caption(OIIO::ImageBuf& image, const Caption& caption);
+std::vector<TextBox> draw_caption(Image& image, const Caption& caption);
 
 // A matrix entry as the panel prints it, so it fits its column: two decimals (one from
 // 10, none from 100, "-160"); a value that is not 0 but would read 0.00 (|x| < 0.005), or

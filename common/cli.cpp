@@ -3,8 +3,6 @@
 #include "error.hpp"
 #include "layout.hpp"  // hg::captions_refused: the sizes captions can be laid out at
 
-#include <OpenImageIO/argparse.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -174,8 +172,7 @@ CommandLine::CommandLine(std::string program, std::string summary)
 void CommandLine::add(const char* name, const char* metavar, std::string help,
                       std::function<void(std::string_view)> assign, bool is_flag) {
   bindings_.push_back(std::make_unique<Binding>(
-      Binding{std::string(name) + (is_flag ? "" : std::string(" ") + metavar), std::move(help),
-              std::move(assign), std::nullopt}));
+      Binding{name, is_flag ? "" : metavar, std::move(help), std::move(assign), std::nullopt}));
 }
 
 void CommandLine::option(const char* name, const char* metavar, const char* help, double& value,
@@ -258,6 +255,87 @@ void CommandLine::option(const char* name, const char* metavar, const char* help
 void CommandLine::flag(const char* name, const char* help, bool& value) {
   add(
       name, "", help, [&value](std::string_view) { value = true; }, true);
+}
+
+CommandLine::Binding* CommandLine::find(std::string_view name) const {
+  for (const auto& binding : bindings_)
+    if (binding->name == name) return binding.get();
+  return nullptr;
+}
+
+const CommandLine::Binding* CommandLine::nearest(std::string_view typed) const {
+  // Levenshtein distance: a name one or two edits from what was typed is a likely typo.
+  const auto distance = [](std::string_view a, std::string_view b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      size_t diagonal = row[0];
+      row[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        const size_t above = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+        diagonal = above;
+      }
+    }
+    return row[b.size()];
+  };
+  const Binding* best = nullptr;
+  size_t best_distance = 3;
+  for (const auto& binding : bindings_)
+    if (const size_t d = distance(typed, binding->name); d < best_distance)
+      best = binding.get(), best_distance = d;
+  return best;
+}
+
+// The summary, the usage, then each option with its help beside it, wrapped at 100
+// columns.
+void CommandLine::print_help() const {
+  constexpr size_t indent = 4, columns = 100;
+  size_t widest = 0;
+  for (const auto& binding : bindings_)
+    widest = std::max(widest, binding->name.size() + 1 + binding->metavar.size());
+  const size_t column = indent + std::min<size_t>(widest, 24) + 2;
+  std::string text = program_ + " -- " + summary_ + "\nUsage: " + program_ + " [options]\n";
+  for (const auto& binding : bindings_) {
+    std::string line(indent, ' ');
+    line += binding->name + (binding->is_flag() ? "" : " " + binding->metavar);
+    if (line.size() + 2 > column) {  // too wide: the help starts on the next line
+      text += line + "\n";
+      line.clear();
+    }
+    // Words, a range "[a, b]" or "[a, b] ∪ [c, d]" kept whole as one.
+    std::vector<std::string> words;
+    std::istringstream text_words(binding->help);
+    int depth = 0;
+    const std::string_view cup = "∪";
+    for (std::string word; text_words >> word;) {
+      const bool joined =
+          !words.empty() && words.back().size() >= cup.size() &&
+          words.back().compare(words.back().size() - cup.size(), cup.size(), cup) == 0;
+      if (depth > 0 || word == cup || joined)
+        words.back() += " " + word;
+      else
+        words.push_back(word);
+      depth += int(std::count(word.begin(), word.end(), '[')) -
+               int(std::count(word.begin(), word.end(), ']'));
+    }
+    bool first = true;
+    for (const std::string& word : words) {
+      if (!first && line.size() + 1 + word.size() > columns) {
+        text += line + "\n";
+        line.clear();
+        first = true;
+      }
+      if (first)
+        line.resize(column, ' ');
+      else
+        line += ' ';
+      line += word;
+      first = false;
+    }
+    text += line + "\n";
+  }
+  std::fwrite(text.data(), 1, text.size(), stdout);
 }
 
 CommonOptions CommandLine::parse(int argc, const char* const* argv) {
@@ -344,58 +422,56 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   const Binding& diagnose = *bindings_.back();
   for (auto& binding : lesson_bindings) bindings_.push_back(std::move(binding));
 
-  OIIO::ArgParse ap;
-  ap.prog(program_).intro(program_ + " -- " + summary_).usage(program_ + " [options]");
-  ap.exit_on_error(false).add_help(false);
-  for (const auto& owned : bindings_) {
-    Binding* binding = owned.get();
-    const bool is_flag = binding->declaration.find(' ') == std::string::npos;
-    ap.add_argument(binding->declaration.c_str())
-        .help(binding->help)
-        .action([binding, is_flag](OIIO::cspan<const char*> args) {
-          binding->given = is_flag ? std::string() : std::string(args[1]);
-          ++binding->times;
-        });
-  }
   // --help answers whatever else is given, even an option that would fail to parse.
   for (int i = 1; i < argc; ++i)
     if (argv[i] && std::string_view(argv[i]) == "--help") {
       help.assign("");
-      ap.print_help();
+      print_help();
       return common;
     }
 
-  // --diagnose=json and --about=json are read here, as ArgParse has no "=" form. Any other
-  // word that starts with --diagnose or --about is refused: ArgParse would read
-  // "--diagnose:json" as --diagnose (it ignores what follows a colon).
-  std::vector<const char*> arguments(argv, argv + argc);
-  for (const char*& arg : arguments) {
-    const std::string_view text = arg ? arg : "";
-    for (const char* name : {"--diagnose", "--about"}) {
-      if (text.rfind(name, 0) != 0 || text == name) continue;
-      if (text != std::string(name) + "=json")
-        throw UsageError(in_quotes(text) + " is not " + name + " or " + name + "=json");
+  // Each word is an option's name, then its value unless it is a flag; the value is
+  // taken as typed ("--json --plain" gives --json the value "--plain", which it refuses).
+  // The one "=" form is --diagnose=json and --about=json: any other word that starts
+  // with --diagnose or --about is refused, so "--diagnose:json" is no --diagnose.
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view text = argv[i] ? argv[i] : "";
+    std::string_view name = text;
+    for (const char* word : {"--diagnose", "--about"}) {
+      if (text.rfind(word, 0) != 0 || text == word) continue;
+      if (text != std::string(word) + "=json")
+        throw UsageError(in_quotes(text) + " is not " + word + " or " + word + "=json");
       if (text == "--diagnose=json") common.diagnose = DiagnoseFormat::json;
       if (text == "--about=json") common.about_json = true;
-      arg = name;
+      name = word;
     }
-  }
-
-  if (ap.parse_args(int(arguments.size()), arguments.data()) < 0) {
-    std::string why = ap.geterror();
-    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-    throw UsageError(why.substr(0, why.find('\n')));
+    Binding* binding = find(name);
+    if (!binding) {
+      if (text.empty() || text[0] != '-')
+        throw UsageError("Argument " + in_quotes(text) + " does not have an associated option");
+      const Binding* near = nearest(text);
+      throw UsageError("Invalid option " + in_quotes(text) +
+                       (near ? " (did you mean " + near->name + "?)" : ""));
+    }
+    if (binding->is_flag()) {
+      binding->given = std::string();
+    } else {
+      if (i + 1 == argc)
+        throw UsageError("Missing parameter 1 from option " + in_quotes(binding->name));
+      binding->given = std::string(argv[++i] ? argv[i] : "");
+    }
+    ++binding->times;
   }
   // --about and --diagnose render and write nothing, so no other option would mean
   // anything: each stands alone, once (--diagnose --diagnose=json is two answers).
   for (const Binding* word : {&about, &diagnose}) {
     if (!word->given) continue;
-    const std::string name = word->name();
+    const std::string& name = word->name;
     if (word->times > 1) throw UsageError(name + " is given twice");
     for (const auto& binding : bindings_)
       if (binding->given && binding.get() != word)
         throw UsageError(name + " takes no other option (it renders and writes nothing): " +
-                         binding->name() + " was given");
+                         binding->name + " was given");
     word->assign("");
     return common;
   }
@@ -427,7 +503,7 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   if (common.frames < 2)  // a still: what only an animation reads would do nothing
     for (const Binding* animation_only : {&anim, &fps})
       if (animation_only->given)
-        throw UsageError(animation_only->name() +
+        throw UsageError(animation_only->name +
                          " is for an animation: give --frames N (N >= 2) too");
   if (!json.empty()) common.json = json;
   return common;
@@ -435,7 +511,7 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
 
 std::optional<std::string> CommandLine::given(std::string_view name) const {
   for (const auto& binding : bindings_)
-    if (binding->name() == name) return binding->given;
+    if (binding->name == name) return binding->given;
   return std::nullopt;
 }
 

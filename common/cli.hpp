@@ -1,4 +1,4 @@
-// The command line every lesson speaks (docs/LESSON_CONTRACT.md), on OIIO::ArgParse.
+// The command line every lesson speaks (docs/LESSON_CONTRACT.md).
 //
 // Values are parsed strictly: "1,5", "12abc", "nan", "inf" and out-of-range values are
 // UsageErrors that name the option, so a typo never turns into a silent default.
@@ -115,13 +115,17 @@ class CommandLine {
 
  private:
   struct Binding {
-    std::string declaration;  // "--t X,Y,Z" as ArgParse reads it; a flag has no metavar
+    std::string name;     // "--t"
+    std::string metavar;  // "X,Y,Z"; a flag has none
     std::string help;
     std::function<void(std::string_view)> assign;  // parses and stores, or throws
     std::optional<std::string> given;              // the text after the option, if given
     int times = 0;                                 // how often it was given
-    std::string name() const { return declaration.substr(0, declaration.find(' ')); }
+    bool is_flag() const { return metavar.empty(); }
   };
+  Binding* find(std::string_view name) const;
+  const Binding* nearest(std::string_view typed) const;  // a likely typo's option, or none
+  void print_help() const;
   void add(const char* name, const char* metavar, std::string help,
            std::function<void(std::string_view)> assign, bool is_flag = false);
 

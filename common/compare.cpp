@@ -74,8 +74,12 @@ bool within(const Difference& d, double max_limit, double mean_limit) {
   return d.max <= max_limit && d.mean <= mean_limit;
 }
 
-OIIO::ImageBuf difference_image(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b) {
-  return IBA::mul(IBA::absdiff(a, b), 4.0f).copy(OIIO::TypeDesc::UINT8);
+Image difference_image(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b) {
+  const OIIO::ImageBuf difference = IBA::mul(IBA::absdiff(a, b), 4.0f);
+  Image image(difference.spec().width, difference.spec().height);
+  difference.get_pixels(OIIO::ROI(0, image.width, 0, image.height, 0, 1, 0, 3),
+                        OIIO::TypeDesc::UINT8, image.pixels.data());
+  return image;
 }
 
 }  // namespace hg

@@ -2,6 +2,8 @@
 // picture (tests/golden/golden.cpp) and homogen-compare (tools/compare/) judges any pair.
 #pragma once
 
+#include "image.hpp"
+
 #include <OpenImageIO/imagebuf.h>
 
 #include <filesystem>
@@ -40,7 +42,7 @@ Difference compare(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, double max_
 
 bool within(const Difference& d, double max_limit, double mean_limit);
 
-// |a − b| × 4: small differences made visible.
-OIIO::ImageBuf difference_image(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b);
+// |a − b| × 4 of the colour channels: small differences made visible.
+Image difference_image(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b);
 
 }  // namespace hg

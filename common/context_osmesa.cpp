@@ -6,6 +6,8 @@
 
 #include "context_probe.hpp"
 
+#include <dlfcn.h>
+
 #include <array>
 #include <chrono>
 #include <string>
@@ -15,6 +17,37 @@ namespace hg {
 bool osmesa_available() { return true; }
 
 namespace {
+
+// libOSMesa is opened when this backend is tried, not linked: it links Mesa's LLVM, whose
+// loading and relocation would otherwise be paid by every start of every lesson.
+constexpr const char* osmesa_library = "libOSMesa.so.8";
+
+struct OsmesaFunctions {
+  decltype(&::OSMesaCreateContextAttribs) create_context_attribs;
+  decltype(&::OSMesaMakeCurrent) make_current;
+  decltype(&::OSMesaDestroyContext) destroy_context;
+  decltype(&::OSMesaGetProcAddress) get_proc_address;
+};
+
+const OsmesaFunctions& osmesa() {
+  static const OsmesaFunctions functions = [] {
+    void* library = dlopen(osmesa_library, RTLD_NOW | RTLD_LOCAL);  // kept to the end
+    if (!library) throw ContextError(one_line(std::string("osmesa: cannot load ") + dlerror()));
+    const auto find = [library](const char* name) {
+      void* function = dlsym(library, name);
+      if (!function)
+        throw ContextError(std::string("osmesa: ") + osmesa_library + " has no " + name);
+      return function;
+    };
+    return OsmesaFunctions{
+        reinterpret_cast<decltype(&::OSMesaCreateContextAttribs)>(
+            find("OSMesaCreateContextAttribs")),
+        reinterpret_cast<decltype(&::OSMesaMakeCurrent)>(find("OSMesaMakeCurrent")),
+        reinterpret_cast<decltype(&::OSMesaDestroyContext)>(find("OSMesaDestroyContext")),
+        reinterpret_cast<decltype(&::OSMesaGetProcAddress)>(find("OSMesaGetProcAddress"))};
+  }();
+  return functions;
+}
 
 struct OsmesaContext : ContextBackend {
   OSMesaContext context = nullptr;
@@ -34,22 +67,22 @@ struct OsmesaContext : ContextBackend {
                               3,
                               0};
     // clang-format on
-    context = OSMesaCreateContextAttribs(attributes, nullptr);
+    context = osmesa().create_context_attribs(attributes, nullptr);
     if (!context) throw ContextError("osmesa: OSMesaCreateContextAttribs(3.3 core) failed");
-    if (!OSMesaMakeCurrent(context, pixel.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-      OSMesaDestroyContext(context);
+    if (!osmesa().make_current(context, pixel.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+      osmesa().destroy_context(context);
       throw ContextError("osmesa: OSMesaMakeCurrent failed");
     }
     try {
-      load_gl(reinterpret_cast<void (*(*)(const char*))()>(OSMesaGetProcAddress));
+      load_gl(reinterpret_cast<void (*(*)(const char*))()>(osmesa().get_proc_address));
       require_gl33(backend);
     } catch (...) {
-      OSMesaDestroyContext(context);
+      osmesa().destroy_context(context);
       throw;
     }
   }
 
-  ~OsmesaContext() override { OSMesaDestroyContext(context); }
+  ~OsmesaContext() override { osmesa().destroy_context(context); }
 };
 
 // Why the probe: a broken OSMesa does not fail, it crashes the process, and a crash

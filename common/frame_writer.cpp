@@ -52,8 +52,8 @@ void FrameWriter::rethrow() {
   if (error_) std::rethrow_exception(error_);
 }
 
-void FrameWriter::add(int index, OIIO::ImageBuf image) {
-  auto shared = std::make_shared<const OIIO::ImageBuf>(std::move(image));
+void FrameWriter::add(int index, Image image) {
+  auto shared = std::make_shared<const Image>(std::move(image));
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] {
     return error_ || (pngs_.size() < in_flight_ &&

@@ -9,8 +9,6 @@
 
 #include "output.hpp"
 
-#include <OpenImageIO/imagebuf.h>
-
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -35,14 +33,14 @@ class FrameWriter {
 
   // Frame `index` (0, 1, 2, ... in order). Waits while `in_flight` frames are queued;
   // throws what a worker threw, if one failed.
-  void add(int index, OIIO::ImageBuf image);
+  void add(int index, Image image);
   // Waits for every frame to be written and the animations closed; throws a worker's error.
   void finish();
 
  private:
   struct Job {
     int index;
-    std::shared_ptr<const OIIO::ImageBuf> image;
+    std::shared_ptr<const Image> image;
   };
   // The next frame of `queue`; none once a thread failed, or when closing and all taken.
   std::optional<Job> next(std::deque<Job>& queue);

@@ -63,10 +63,10 @@ struct GifWriter::Gif {
   }
 };
 
-GifWriter::GifWriter(OIIO::Filesystem::IOProxy& sink, int width, int height, double fps)
+GifWriter::GifWriter(Sink& sink, int width, int height, double fps)
     : gif_(std::make_unique<Gif>()), width_(width), height_(height), fps_(fps) {
   const OutputFunc write = [](GifFileType* gif, const GifByteType* data, int size) {
-    auto* out = static_cast<OIIO::Filesystem::IOProxy*>(gif->UserData);
+    auto* out = static_cast<Sink*>(gif->UserData);
     return int(out->write(data, size_t(size)));
   };
   int error = 0;
@@ -86,11 +86,11 @@ GifWriter::GifWriter(OIIO::Filesystem::IOProxy& sink, int width, int height, dou
 
 GifWriter::~GifWriter() = default;
 
-void GifWriter::add(const OIIO::ImageBuf& frame) {
+void GifWriter::add(const Image& frame) {
+  if (frame.width != width_ || frame.height != height_)
+    throw std::logic_error("GIF: a frame of another size");
   const size_t pixels = size_t(width_) * size_t(height_);
-  std::vector<uint8_t> rgb(pixels * 3);
-  frame.get_pixels(OIIO::ROI(0, width_, 0, height_, 0, 1, 0, 3), OIIO::TypeDesc::UINT8,
-                   rgb.data());
+  const std::vector<uint8_t>& rgb = frame.pixels;
 
   // Which pixels to store.
   const bool first = shown_.empty();

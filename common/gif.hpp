@@ -12,8 +12,7 @@
 // quantise well without it, and dithering noise would defeat the transparency).
 #pragma once
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
+#include "encoders.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -27,21 +26,21 @@ namespace hg {
 // rates above 50 play slowly there; rates that divide 100 (25, 50) play evenly.
 int gif_delay_cs(int k, double fps);
 
-class GifWriter {
+class GifWriter final : public AnimationWriter {
  public:
   static constexpr int keep_tolerance = 6;  // levels of 255, per channel
 
   // Writes into `sink` (from its current position): the header now, frames on add(),
   // the trailer on close(). Throws std::runtime_error naming giflib's or libimagequant's
   // error; a write error of the sink is left to the sink to report.
-  GifWriter(OIIO::Filesystem::IOProxy& sink, int width, int height, double fps);
-  ~GifWriter();
+  GifWriter(Sink& sink, int width, int height, double fps);
+  ~GifWriter() override;
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;
 
   // One frame, RGB (8 bits per channel) of the size given above.
-  void add(const OIIO::ImageBuf& frame);
-  void close();
+  void add(const Image& frame) override;
+  void close() override;
 
  private:
   struct Gif;  // giflib's file

@@ -2,6 +2,7 @@
 
 #include "context.hpp"
 #include "diagnose.hpp"
+#include "encoders.hpp"
 #include "error.hpp"
 #include "frame_writer.hpp"
 #include "offscreen.hpp"
@@ -66,7 +67,7 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
 
     target.bind();
     frame.render();
-    OIIO::ImageBuf image = target.read_rgb();
+    Image image = target.read_rgb();
     json::Value text = json::Value::array();  // where each piece of text ended up
     if (!options.plain)
       for (const TextBox& box : draw_caption(image, caption(info, frame)))
@@ -146,6 +147,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     Outputs outputs(plan);
 
     GLContext context(options.backend, options.device);
+    preload_encoders();  // while the first frame is drawn (encoders.hpp)
     const int samples =
         options.samples_given ? options.samples : std::min(options.samples, max_samples());
     json::Value frames = render_frames(info_, options, samples, plan, outputs, draw);

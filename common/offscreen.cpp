@@ -112,7 +112,7 @@ void flip_rows(unsigned char* pixels, int row_bytes, int rows) {
                      pixels + size_t(bottom) * row_bytes);
 }
 
-OIIO::ImageBuf Offscreen::read_rgb() {
+Image Offscreen::read_rgb() {
   GLuint source = draw_fbo_;
   if (samples_ > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
@@ -124,8 +124,8 @@ OIIO::ImageBuf Offscreen::read_rgb() {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);  // RGB rows of odd widths are not 4-byte aligned
-  OIIO::ImageBuf image(OIIO::ImageSpec(width_, height_, 3, OIIO::TypeDesc::UINT8));
-  auto* pixels = static_cast<unsigned char*>(image.localpixels());
+  Image image(width_, height_);
+  unsigned char* pixels = image.pixels.data();
   glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, pixels);
   HG_GL_CHECK();
   flip_rows(pixels, width_ * 3, height_);

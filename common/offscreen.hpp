@@ -2,7 +2,7 @@
 // by a blit into a single-sampled one and read back top row first.
 #pragma once
 
-#include <OpenImageIO/imagebuf.h>
+#include "image.hpp"
 
 namespace hg {
 
@@ -15,8 +15,8 @@ class Offscreen {
   Offscreen(const Offscreen&) = delete;
   Offscreen& operator=(const Offscreen&) = delete;
 
-  void bind();                // makes this the draw framebuffer
-  OIIO::ImageBuf read_rgb();  // resolves and reads back: 8-bit RGB, row 0 at the top
+  void bind();       // makes this the draw framebuffer
+  Image read_rgb();  // resolves and reads back: 8-bit RGB, row 0 at the top
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -5,9 +5,6 @@
 #include "signals.hpp"
 #include "stamp.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -95,38 +92,38 @@ int sync_directory(const fs::path& dir) {
 }
 
 // A file being written: every write checked, fsync'ed and closed by finish(), which
-// throws an OutputError naming the output (`shown`), not its temporary. OpenImageIO
-// writes through it as an IOProxy, so its encoders' writes are checked too.
-class CheckedFile : public OIIO::Filesystem::IOProxy {
+// throws an OutputError naming the output (`shown`), not its temporary. The encoders
+// write through it as a Sink, so their writes are checked too.
+class CheckedFile : public Sink {
  public:
-  CheckedFile(const fs::path& path, fs::path shown, int flags)
-      : IOProxy(path.string(), Write), shown_(std::move(shown)) {
+  CheckedFile(const fs::path& path, fs::path shown, int flags) : shown_(std::move(shown)) {
     fd_ = open(path.c_str(), O_WRONLY | O_CLOEXEC | flags, 0666);
     if (fd_ < 0) fail(shown_, why(errno));
   }
   ~CheckedFile() override {
     if (fd_ >= 0) ::close(fd_);
   }
-  const char* proxytype() const override { return "checked file"; }
   size_t write(const void* data, size_t size) override {
-    const size_t written = pwrite(data, size, m_pos);
-    m_pos += int64_t(written);
-    return written;
-  }
-  size_t pwrite(const void* data, size_t size, int64_t offset) override {
     size_t done = 0;
     while (error_ == 0 && done < size) {
       const ssize_t n = ::pwrite(fd_, static_cast<const char*>(data) + done, size - done,
-                                 off_t(offset + int64_t(done)));
+                                 off_t(position_ + int64_t(done)));
       if (n > 0)
         done += size_t(n);
       else if (n < 0 && errno != EINTR)
         error_ = errno;
     }
-    size_ = std::max(size_, size_t(offset) + done);
+    position_ += int64_t(done);
+    size_ = std::max(size_, position_);
     return done;
   }
-  size_t size() const override { return size_; }
+  bool seek(int64_t position) override {
+    if (position < 0) return false;
+    position_ = position;
+    return true;
+  }
+  int64_t tell() const override { return position_; }
+  int64_t size() const override { return size_; }
 
   const fs::path& shown() const { return shown_; }
   // A write error seen so far (say it before OpenImageIO's own account of it).
@@ -144,23 +141,18 @@ class CheckedFile : public OIIO::Filesystem::IOProxy {
   fs::path shown_;
   int fd_ = -1;
   int error_ = 0;
-  size_t size_ = 0;
+  int64_t position_ = 0, size_ = 0;
 };
 
-void encode_png(const OIIO::ImageBuf& image, CheckedFile& file) {
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) fail(file.shown(), "OpenImageIO has no PNG writer");
-  OIIO::ImageSpec spec = image.spec();
-  // zlib level 6 with libpng's "up" filter on every row: on a 1280×720 lesson frame
-  // 33 ms and 76 KB, against 68 ms and 74 KB for libpng's adaptive choice of filter.
-  spec.attribute("png:compressionLevel", 6);
-  spec.attribute("png:filter", 0x20);  // PNG_FILTER_UP
-  OIIO::Filesystem::IOProxy* proxy = &file;
-  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  const bool written = out->open(file.shown().string(), spec) && image.write(out.get());
-  const bool closed = out->close();
+void encode_png(const Image& image, CheckedFile& file) {
+  const Encoders& png = encoders();  // a module that will not load is no write error
+  try {
+    png.write_png(image, file);
+  } catch (const std::runtime_error& error) {
+    file.check();  // a write error is the better account
+    fail(file.shown(), error.what());
+  }
   file.check();
-  if (!written || !closed) fail(file.shown(), out->geterror());
   file.finish();
 }
 
@@ -212,21 +204,6 @@ void check_file(const OutputPath& output, const std::optional<fs::path>& may_cre
 // The hint of every refusal of a frames folder.
 constexpr const char* not_ours = " (move it, or choose another --out)";
 
-// Whether `file` is a PNG image that decodes whole; its size in `width`, `height`.
-bool decodes_as_png(const fs::path& file, int& width, int& height) {
-  if (!png_fault(file).empty()) return false;
-  auto in = OIIO::ImageInput::open(file.string());
-  bool whole = in && std::string_view(in->format_name()) == "png";
-  if (whole) {
-    const OIIO::ImageSpec& spec = in->spec();
-    width = spec.width, height = spec.height;
-    std::vector<unsigned char> pixels(spec.image_bytes());
-    whole = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
-  }
-  OIIO::geterror();  // the reason is told by the caller
-  return whole;
-}
-
 // A frames folder from before the stamp is homogen's only if it holds frame_NNNN.png
 // files alone, each a whole PNG, all of one size: anything else is the user's.
 void check_unstamped_frames(const fs::path& folder) {
@@ -237,9 +214,13 @@ void check_unstamped_frames(const fs::path& folder) {
     const std::string file = item.path().filename().string();
     if (!item.is_regular_file(error) || item.is_symlink(error) || !is_frame_name(file))
       fail(folder, "it holds " + file + ", which is not a frame homogen writes" + not_ours);
-    int w = 0, h = 0;
-    if (!decodes_as_png(item.path(), w, h))
+    const PngCheck png = check_png(item.path());
+    if (!png.fault.empty())
       fail(folder, file + " is not a whole PNG image, so not a frame homogen wrote" + not_ours);
+    if (!png.rgb8)
+      fail(folder,
+           file + " is not an 8-bit RGB PNG that decodes whole, as homogen writes" + not_ours);
+    const int w = png.width, h = png.height;
     if (first.empty()) {
       first = file, width = w, height = h;
     } else if (w != width || h != height) {
@@ -387,12 +368,12 @@ void Outputs::write_text(const fs::path& file, std::string_view text) {
   out.finish();
 }
 
-void Outputs::write_png(const fs::path& file, const OIIO::ImageBuf& image) {
+void Outputs::write_png(const fs::path& file, const Image& image) {
   CheckedFile out(entry(file).temporary, file, O_TRUNC);
   encode_png(image, out);
 }
 
-void Outputs::write_frame(int index, const OIIO::ImageBuf& image) {
+void Outputs::write_frame(int index, const Image& image) {
   for (const Entry& e : entries_) {
     if (!e.is_folder()) continue;
     char name[32];
@@ -404,50 +385,44 @@ void Outputs::write_frame(int index, const OIIO::ImageBuf& image) {
   throw std::logic_error("no frames folder was planned");
 }
 
-struct Outputs::Animation::Sink : CheckedFile {
+struct Outputs::Animation::File : CheckedFile {
   using CheckedFile::CheckedFile;
 };
 
 Outputs::Animation Outputs::animation(const fs::path& file, double fps) {
-  const fs::path extension = file.extension();
+  const std::string extension = file.extension().string();
   if (extension != ".gif" && extension != ".mp4")
     throw std::logic_error("no animation format for " + file.string());
-  return Animation(std::make_unique<Animation::Sink>(entry(file).temporary, file, O_TRUNC),
-                   extension == ".mp4", fps);
+  return Animation(std::make_unique<Animation::File>(entry(file).temporary, file, O_TRUNC),
+                   extension.substr(1), fps);
 }
 
-Outputs::Animation::Animation(std::unique_ptr<Sink> sink, bool video, double fps)
-    : sink_(std::move(sink)), video_file_(video), fps_(fps) {}
+Outputs::Animation::Animation(std::unique_ptr<File> file, std::string format, double fps)
+    : file_(std::move(file)), format_(std::move(format)), fps_(fps) {}
 
 Outputs::Animation::Animation(Animation&&) noexcept = default;
 Outputs::Animation::~Animation() = default;
 
-void Outputs::Animation::add(const OIIO::ImageBuf& frame) {
+void Outputs::Animation::add(const Image& frame) {
+  const Encoders& encoder = encoders();  // a module that will not load is no write error
   try {
-    const int width = frame.spec().width, height = frame.spec().height;
-    if (video_file_) {
-      if (!video_) video_ = std::make_unique<VideoWriter>(*sink_, width, height, fps_);
-      video_->add(frame);
-    } else {
-      if (!gif_) gif_ = std::make_unique<GifWriter>(*sink_, width, height, fps_);
-      gif_->add(frame);
-    }
+    if (!writer_) writer_ = encoder.animation(format_, *file_, frame.width, frame.height, fps_);
+    writer_->add(frame);
   } catch (const std::runtime_error& error) {
-    sink_->check();  // a write error is the better account
-    fail(sink_->shown(), error.what());
+    file_->check();  // a write error is the better account
+    fail(file_->shown(), error.what());
   }
-  sink_->check();
+  file_->check();
 }
 
 void Outputs::Animation::close() {
   try {
-    if (gif_) gif_->close();
-    if (video_) video_->close();
+    if (writer_) writer_->close();
   } catch (const std::runtime_error& error) {
-    sink_->check();
-    fail(sink_->shown(), error.what());
+    file_->check();
+    fail(file_->shown(), error.what());
   }
-  sink_->finish();
+  file_->finish();
 }
 
 // STEM/.homogen.json in the folder's temporary: its frames, and the animation files

@@ -21,12 +21,10 @@
 // unchanged; one the stamp does not vouch for is kept and named in leftovers().
 #pragma once
 
-#include "gif.hpp"
+#include "encoders.hpp"
+#include "image.hpp"
 #include "signals.hpp"
 #include "stamp.hpp"
-#include "video.hpp"
-
-#include <OpenImageIO/imagebuf.h>
 
 #include <filesystem>
 #include <memory>
@@ -65,29 +63,28 @@ class Outputs {
 
   // The content of one planned file.
   void write_text(const fs::path& file, std::string_view text);
-  void write_png(const fs::path& file, const OIIO::ImageBuf& image);
+  void write_png(const fs::path& file, const Image& image);
   // frame_NNNN.png in the planned frames folder.
-  void write_frame(int index, const OIIO::ImageBuf& image);
+  void write_frame(int index, const Image& image);
 
   // An animation in a planned file, a frame at a time in order, at a fixed frame rate:
   // by the file's extension, a GIF (".gif", gif.hpp) or an MP4 video (".mp4", video.hpp).
   class Animation {
    public:
-    void add(const OIIO::ImageBuf& frame);
+    void add(const Image& frame);
     void close();  // before commit()
     Animation(Animation&&) noexcept;
     ~Animation();
 
    private:
     friend class Outputs;
-    struct Sink;
-    Animation(std::unique_ptr<Sink> sink, bool video, double fps);
-    std::unique_ptr<Sink> sink_;
-    bool video_file_;
+    struct File;
+    Animation(std::unique_ptr<File> file, std::string format, double fps);
+    std::unique_ptr<File> file_;
+    std::string format_;  // "gif" or "mp4"
     double fps_;
-    // Made with the first frame, which gives the size.
-    std::unique_ptr<GifWriter> gif_;
-    std::unique_ptr<VideoWriter> video_;
+    std::unique_ptr<AnimationWriter>
+        writer_;  // made with the first frame, which gives the size
   };
   Animation animation(const fs::path& file, double fps);
 

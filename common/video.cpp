@@ -34,12 +34,12 @@ void check(const char* step, int result) {
 
 // libavformat writes through these into the sink.
 int write_packet(void* sink, uint8_t* data, int size) {
-  auto& file = *static_cast<OIIO::Filesystem::IOProxy*>(sink);
+  auto& file = *static_cast<Sink*>(sink);
   return file.write(data, size_t(size)) == size_t(size) ? size : AVERROR(EIO);
 }
 
 int64_t seek(void* sink, int64_t offset, int whence) {
-  auto& file = *static_cast<OIIO::Filesystem::IOProxy*>(sink);
+  auto& file = *static_cast<Sink*>(sink);
   if (whence == AVSEEK_SIZE) return int64_t(file.size());
   const int64_t to = whence == SEEK_SET   ? offset
                      : whence == SEEK_CUR ? file.tell() + offset
@@ -82,7 +82,7 @@ struct VideoWriter::Codec {
   }
 };
 
-VideoWriter::VideoWriter(OIIO::Filesystem::IOProxy& sink, int width, int height, double fps)
+VideoWriter::VideoWriter(Sink& sink, int width, int height, double fps)
     : codec_(std::make_unique<Codec>()), width_(width), height_(height) {
   Codec& c = *codec_;
   if (!c.frame || !c.packet) throw std::bad_alloc();
@@ -143,13 +143,12 @@ VideoWriter::VideoWriter(OIIO::Filesystem::IOProxy& sink, int width, int height,
 
 VideoWriter::~VideoWriter() = default;
 
-void VideoWriter::add(const OIIO::ImageBuf& frame) {
+void VideoWriter::add(const Image& frame) {
+  if (frame.width != width_ || frame.height != height_)
+    throw std::logic_error("MP4: a frame of another size");
   Codec& c = *codec_;
-  std::vector<uint8_t> rgb(size_t(width_) * height_ * 3);
-  frame.get_pixels(OIIO::ROI(0, width_, 0, height_, 0, 1, 0, 3), OIIO::TypeDesc::UINT8,
-                   rgb.data());
   check("frame", av_frame_make_writable(c.frame));
-  const uint8_t* planes[] = {rgb.data()};
+  const uint8_t* planes[] = {frame.pixels.data()};
   const int strides[] = {3 * width_};
   sws_scale(c.convert, planes, strides, 0, height_, c.frame->data, c.frame->linesize);
   c.frame->pts = frames_++;

@@ -18,28 +18,27 @@
 // cause): the pictures stay within the bound, the bytes do not always repeat.
 #pragma once
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
+#include "encoders.hpp"
 
 #include <memory>
 
 namespace hg {
 
-class VideoWriter {
+class VideoWriter final : public AnimationWriter {
  public:
   static constexpr int crf = 14;  // x264's constant quality: 0 lossless, 51 worst
 
   // Writes into `sink` (seeks back at close() to finish the MP4 header). Throws
   // std::runtime_error naming FFmpeg's error; a write error of the sink is left to the
   // sink to report.
-  VideoWriter(OIIO::Filesystem::IOProxy& sink, int width, int height, double fps);
-  ~VideoWriter();
+  VideoWriter(Sink& sink, int width, int height, double fps);
+  ~VideoWriter() override;
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
   // One frame, RGB (8 bits per channel) of the size given above, shown for 1 / fps s.
-  void add(const OIIO::ImageBuf& frame);
-  void close();
+  void add(const Image& frame) override;
+  void close() override;
 
  private:
   struct Codec;  // FFmpeg's objects

@@ -6,8 +6,9 @@ add_subdirectory(math)
 add_executable(unit_tests unit/main.cpp unit/test_captions.cpp unit/test_cli.cpp unit/test_json.cpp
   unit/test_output.cpp unit/test_readback.cpp unit/test_soak.cpp unit/test_uploads.cpp
   unit/test_views.cpp unit/test_fuzz_findings.cpp unit/test_gif.cpp unit/test_video.cpp)
-target_link_libraries(unit_tests PRIVATE homogen_common doctest::doctest GIF::GIF PkgConfig::FFMPEG
-  homogen_warnings)
+target_link_libraries(unit_tests PRIVATE homogen_common homogen_encoding doctest::doctest GIF::GIF
+  PkgConfig::FFMPEG PkgConfig::OIIO homogen_warnings)
+add_dependencies(unit_tests homogen-encoders)
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 
@@ -22,7 +23,7 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
 endforeach()
 add_executable(lesson_tests ${lesson_test_sources})
 target_link_libraries(lesson_tests PRIVATE homogen_common doctest::doctest PkgConfig::FFMPEG
-  homogen_warnings)
+  PkgConfig::OIIO homogen_warnings)
 target_compile_definitions(lesson_tests PRIVATE
   HOMOGEN_LESSON_DIR="${PROJECT_BINARY_DIR}/lessons"
   HOMOGEN_LESSON_NAMES="${lesson_names}")
@@ -85,7 +86,8 @@ set_tests_properties(lessons.reliability lessons.reliability.full_disk PROPERTIE
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)
-target_link_libraries(golden PRIVATE homogen_common Freetype::Freetype homogen_warnings)
+target_link_libraries(golden PRIVATE homogen_compare Freetype::Freetype homogen_warnings)
+add_dependencies(golden homogen-encoders)
 set(golden_backends egl-device egl-surfaceless)
 if(OSMESA_FOUND)
   list(APPEND golden_backends osmesa)
@@ -157,7 +159,7 @@ add_custom_target(update-goldens ${golden_updates} DEPENDS golden ${HOMOGEN_LESS
 find_program(CHROMIUM chromium)  # setup.sh installs it; a missing one fails the test
 add_executable(browser_tests gallery/browser.cpp)
 target_link_libraries(browser_tests PRIVATE homogen_common doctest::doctest GIF::GIF PkgConfig::FFMPEG
-  homogen_warnings)
+  PkgConfig::OIIO homogen_warnings)
 target_compile_definitions(browser_tests PRIVATE
   HOMOGEN_GALLERY_TEST_DIR="${PROJECT_BINARY_DIR}/gallery_test"
   HOMOGEN_GALLERY_TEST_MANIFEST="${PROJECT_BINARY_DIR}/lessons/render-gallery-test.json"

@@ -156,7 +156,10 @@ int update(const std::string& name, const std::string& lesson, const std::string
       OIIO::ImageBuf side(OIIO::ImageSpec(3 * w, h, 3, OIIO::TypeDesc::UINT8));
       OIIO::ImageBufAlgo::paste(side, 0, 0, 0, 0, old);
       OIIO::ImageBufAlgo::paste(side, w, 0, 0, 0, fresh);
-      OIIO::ImageBufAlgo::paste(side, 2 * w, 0, 0, 0, hg::difference_image(fresh, old));
+      hg::Image difference = hg::difference_image(fresh, old);
+      OIIO::ImageBufAlgo::paste(side, 2 * w, 0, 0, 0,
+                                OIIO::ImageBuf(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8),
+                                               difference.pixels.data()));
       const fs::path shown = work_dir / (name + ".update.png");
       side.write(shown.string());
       std::cout << name << ": changed: " << describe(d) << "; old | new | diff: " << shown
@@ -246,7 +249,10 @@ int main(int argc, char** argv) {
             << ", mean " << limits.mean << ": " << limits.reason << ")\n";
   if (hg::within(d, limits.max, limits.mean)) return 0;
   const fs::path diff = work_dir / (name + "." + backend + ".diff.png");
-  hg::difference_image(got, expected).write(diff.string());
+  hg::Image difference = hg::difference_image(got, expected);
+  OIIO::ImageBuf(OIIO::ImageSpec(difference.width, difference.height, 3, OIIO::TypeDesc::UINT8),
+                 difference.pixels.data())
+      .write(diff.string());
   std::cerr << "FAIL: " << name << " differs from " << golden << "\n  golden " << info << ":\n"
             << hg::test::slurp(info) << "  this run: made with " << run.made_with
             << "\n  actual: " << run.image << "\n  diff:   " << diff << "\n";

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>  // glm::translate, rotate, scale: the reference
 
 #include <cmath>
+#include <sstream>
 
 using namespace hg::test;
 
@@ -122,7 +123,9 @@ TEST_CASE("09_decomposition: --help states the bound on --s that the check enfor
   const std::string rule = "[-3, -0.05] ∪ [0.05, 3]";
   const Run r = check_rejected("09_decomposition", {"--s", "0.01,3,3"}, 2);
   CHECK(r.err.find("--s: \"0.01\" is outside " + rule) != std::string::npos);
-  const std::string help = run({lesson("09_decomposition"), "--help"}).out;
+  std::string help;  // as one line: --help wraps its prose at 100 columns
+  std::istringstream words(run({lesson("09_decomposition"), "--help"}).out);
+  for (std::string word; words >> word;) help += word + " ";
   CHECK(help.find("--s X,Y,Z") != std::string::npos);
   CHECK(help.find("each in " + rule) != std::string::npos);
   check_rejected("09_decomposition", {"--s", "-0.049,1,1"}, 2);

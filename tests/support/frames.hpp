@@ -1,9 +1,10 @@
-// Lesson-like frames for the animation encoders' tests, and how far a decoded frame is
-// from the frame given.
+// Lesson-like frames for the animation encoders' tests, how far a decoded frame is from
+// the frame given, and a sink that keeps the bytes in memory.
 #pragma once
 
-#include <OpenImageIO/imagebuf.h>
+#include "image.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <vector>
@@ -14,9 +15,9 @@ constexpr int W = 192, H = 108;
 
 // A light background, a shaded (gradient) square moved right by `k` pixels, a fixed red
 // line two pixels thick, and one antialiased-looking grey edge.
-inline OIIO::ImageBuf frame(int k) {
-  OIIO::ImageBuf image(OIIO::ImageSpec(W, H, 3, OIIO::TypeDesc::UINT8));
-  std::vector<uint8_t> rgb(W * H * 3);
+inline hg::Image frame(int k) {
+  hg::Image image(W, H);
+  std::vector<uint8_t>& rgb = image.pixels;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       uint8_t* p = &rgb[3 * (y * W + x)];
@@ -27,15 +28,13 @@ inline OIIO::ImageBuf frame(int k) {
       }
       if (x == 70) p[0] = p[1] = p[2] = uint8_t(128 + y);
     }
-  image.set_pixels(OIIO::ROI(0, W, 0, H, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, rgb.data());
   return image;
 }
 
 // The share of the pixels of `shown` (RGB, W × H) more than 24 levels off `given` on
 // some channel.
-inline double share_off(const std::vector<uint8_t>& shown, const OIIO::ImageBuf& given) {
-  std::vector<uint8_t> rgb(W * H * 3);
-  given.get_pixels(OIIO::ROI(0, W, 0, H, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, rgb.data());
+inline double share_off(const std::vector<uint8_t>& shown, const hg::Image& given) {
+  const std::vector<uint8_t>& rgb = given.pixels;
   int off = 0;
   for (int i = 0; i < W * H; ++i)
     for (int c = 0; c < 3; ++c)
@@ -45,5 +44,29 @@ inline double share_off(const std::vector<uint8_t>& shown, const OIIO::ImageBuf&
       }
   return double(off) / (W * H);
 }
+
+// An encoder's file in memory.
+class MemorySink final : public hg::Sink {
+ public:
+  explicit MemorySink(std::vector<unsigned char>& bytes) : bytes_(bytes) {}
+  size_t write(const void* data, size_t size) override {
+    const auto* from = static_cast<const unsigned char*>(data);
+    if (bytes_.size() < size_t(position_) + size) bytes_.resize(size_t(position_) + size);
+    std::copy(from, from + size, bytes_.begin() + position_);
+    position_ += int64_t(size);
+    return size;
+  }
+  bool seek(int64_t position) override {
+    if (position < 0) return false;
+    position_ = position;
+    return true;
+  }
+  int64_t tell() const override { return position_; }
+  int64_t size() const override { return int64_t(bytes_.size()); }
+
+ private:
+  std::vector<unsigned char>& bytes_;
+  int64_t position_ = 0;
+};
 
 }  // namespace test_frames

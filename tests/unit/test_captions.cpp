@@ -4,8 +4,6 @@
 
 #include <doctest/doctest.h>
 
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <cmath>
 
 TEST_CASE("captions: matrix entries keep to their column width, without -0.00") {
@@ -38,8 +36,8 @@ TEST_CASE("captions: rounding error prints 0.00, unless the caller says it canno
 
 namespace {
 
-OIIO::ImageBuf caption_image(const std::string& title) {
-  OIIO::ImageBuf image(OIIO::ImageSpec(320, 180, 3, OIIO::TypeDesc::UINT8));
+hg::Image caption_image(const std::string& title) {
+  hg::Image image(320, 180);
   hg::draw_caption(image, {title, "", {}, {}});
   return image;
 }
@@ -48,8 +46,8 @@ OIIO::ImageBuf caption_image(const std::string& title) {
 
 TEST_CASE("captions: a Hungarian letter is drawn as itself, not as its last UTF-8 byte") {
   // OIIO 2.4's render_text drew "á" (C3 A1) as "!" (0x21): the captions must not.
-  const auto differ = [](const OIIO::ImageBuf& a, const OIIO::ImageBuf& b) {
-    return OIIO::ImageBufAlgo::compare(a, b, 0.0f, 0.0f).maxerror > 0;
+  const auto differ = [](const hg::Image& a, const hg::Image& b) {
+    return a.pixels != b.pixels;
   };
   CHECK(differ(caption_image("Eltolás"), caption_image("Eltol!s")));
   CHECK(differ(caption_image("ő"), caption_image("\x11")));

@@ -76,7 +76,7 @@ Shown decode(const std::vector<unsigned char>& bytes) {
 
 std::vector<unsigned char> encode(const std::vector<int>& steps, double fps) {
   std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput sink(bytes);
+  test_frames::MemorySink sink(bytes);
   hg::GifWriter gif(sink, W, H, fps);
   for (int k : steps) gif.add(frame(k));
   gif.close();

@@ -53,16 +53,18 @@ std::string refusal(const hg::OutputPlan& plan) {
   return "";
 }
 
-OIIO::ImageBuf grey_image(int width = 32) {
-  OIIO::ImageBuf image(OIIO::ImageSpec(width, 16, 3, OIIO::TypeDesc::UINT8));
-  const float grey[3] = {0.5f, 0.5f, 0.5f};
-  OIIO::ImageBufAlgo::fill(image, grey);
+hg::Image grey_image(int width = 32) {
+  hg::Image image(width, 16);
+  std::fill(image.pixels.begin(), image.pixels.end(), 128);
   return image;
 }
 
 // A PNG as a frame of homogen's before the stamp: written by OpenImageIO, not Outputs.
 void put_png(const fs::path& path, int width = 32) {
-  REQUIRE(grey_image(width).write(path.string()));
+  const hg::Image grey = grey_image(width);
+  OIIO::ImageBuf image(OIIO::ImageSpec(grey.width, grey.height, 3, OIIO::TypeDesc::UINT8),
+                       const_cast<unsigned char*>(grey.pixels.data()));
+  REQUIRE(image.write(path.string()));
 }
 
 // An animation of `frames` frames into `stem`/ and each of `files` (STEM.gif, STEM.mp4),
@@ -371,12 +373,13 @@ TEST_CASE("output: a write over the file size limit is an error naming the outpu
 namespace {
 
 // Frame k of a small animation: a grey ramp whose bright band moves with k.
-OIIO::ImageBuf ramp(int k) {
-  OIIO::ImageBuf image(OIIO::ImageSpec(48, 27, 3, OIIO::TypeDesc::UINT8));
+hg::Image ramp(int k) {
+  hg::Image image(48, 27);
   for (int y = 0; y < 27; ++y)
     for (int x = 0; x < 48; ++x) {
-      const float v = (x == 4 + k) ? 1.0f : float(x) / 96.0f, rgb[3] = {v, v, 0.5f};
-      image.setpixel(x, y, rgb);
+      const float v = (x == 4 + k) ? 1.0f : float(x) / 96.0f;
+      unsigned char* p = image.at(x, y);
+      p[0] = p[1] = static_cast<unsigned char>(std::lround(v * 255)), p[2] = 128;
     }
   return image;
 }

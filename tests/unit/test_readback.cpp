@@ -10,7 +10,7 @@
 namespace {
 
 // Clears the GL top-left quadrant (GL's origin is bottom-left) to red, the rest black.
-OIIO::ImageBuf render_top_left_red(int width, int height, int samples) {
+hg::Image render_top_left_red(int width, int height, int samples) {
   hg::Offscreen target(width, height, samples);
   target.bind();
   glClearColor(0, 0, 0, 1);
@@ -23,13 +23,13 @@ OIIO::ImageBuf render_top_left_red(int width, int height, int samples) {
   return target.read_rgb();
 }
 
-float red(const OIIO::ImageBuf& image, int x, int y) { return image.getchannel(x, y, 0, 0); }
+float red(const hg::Image& image, int x, int y) { return image.at(x, y)[0] / 255.0f; }
 
 }  // namespace
 
 TEST_CASE("readback: the top-left of the picture is pixel (0, 0), odd width, no MSAA") {
   hg::GLContext context;
-  const OIIO::ImageBuf image = render_top_left_red(7, 5, 0);  // 7*3 bytes: unaligned rows
+  const hg::Image image = render_top_left_red(7, 5, 0);  // 7*3 bytes: unaligned rows
   CHECK(red(image, 0, 0) == 1.0f);
   CHECK(red(image, 2, 0) == 1.0f);
   CHECK(red(image, 0, 4) == 0.0f);  // bottom-left
@@ -39,7 +39,7 @@ TEST_CASE("readback: the top-left of the picture is pixel (0, 0), odd width, no 
 TEST_CASE("readback: the MSAA resolve keeps the same orientation") {
   hg::GLContext context;
   const int samples = std::min(4, hg::max_samples());
-  const OIIO::ImageBuf image = render_top_left_red(9, 6, samples);
+  const hg::Image image = render_top_left_red(9, 6, samples);
   CHECK(red(image, 0, 0) == 1.0f);
   CHECK(red(image, 0, 5) == 0.0f);
   CHECK(red(image, 8, 0) == 0.0f);

@@ -17,7 +17,7 @@ float centre_red(hg::Renderer& renderer, const hg::Mesh& mesh) {
   renderer.clear();
   const hg::Camera camera = hg::look_at({0, 0, 5}, {0, 0, 0}, {0, 0, 32, 32});
   renderer.draw(mesh, glm::dmat4(1.0), camera, {0, 0, 0, 1});
-  return target.read_rgb().getchannel(16, 16, 0, 0);
+  return target.read_rgb().at(16, 16)[0] / 255.0f;
 }
 
 }  // namespace

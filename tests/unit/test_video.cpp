@@ -7,8 +7,6 @@
 
 #include <doctest/doctest.h>
 
-#include <OpenImageIO/filesystem.h>
-
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -20,7 +18,7 @@ using test_video::decode, test_video::Decoded;
 
 std::vector<unsigned char> encode(const std::vector<int>& steps, double fps) {
   std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput sink(bytes);
+  test_frames::MemorySink sink(bytes);
   hg::VideoWriter video(sink, W, H, fps);
   for (int k : steps) video.add(frame(k));
   video.close();

@@ -19,11 +19,10 @@
 #include "error.hpp"
 #include "json.hpp"
 #include "output.hpp"
+#include "png_check.hpp"
 #include "signals.hpp"
 #include "stamp.hpp"
 #include "text.hpp"
-
-#include <OpenImageIO/imageio.h>
 
 #include <sys/wait.h>
 #include <cctype>
@@ -169,12 +168,11 @@ class About {
 Picture picture(const Value& render, const fs::path& dir) {
   Picture p{render.at("file").get<std::string>(), shell_line(render.at("command"))};
   const fs::path path = dir / p.file;
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in)
-    throw hg::ResourceError("cannot read the picture " + path.string() + ": " +
-                            OIIO::geterror());
-  p.width = in->spec().width;
-  p.height = in->spec().height;
+  const hg::PngCheck png = hg::check_png(path);  // the gallery's pictures are homogen's PNGs
+  if (!png.fault.empty())
+    throw hg::ResourceError("cannot read the picture " + path.string() + ": " + png.fault);
+  p.width = png.width;
+  p.height = png.height;
   return p;
 }
 
