@@ -142,7 +142,7 @@ struct Case {
   std::string name;
   std::vector<std::string> command;
   int compared_to = -1;  // the reference case it is measured against, if any
-  double target = 0;     // the ratio it should stay within
+  double target = 0;     // the ratio it should stay within, or with none, its seconds
   std::vector<double> seconds;
   double peak_mb = 0;
 };
@@ -170,6 +170,8 @@ void time_runs(std::vector<Case>& cases, int runs) {
       const double ratio = m / median(cases[size_t(c.compared_to)].seconds);
       std::printf("  %.2fx the reference (target %.2fx): %s", ratio, c.target,
                   ratio <= c.target ? "met" : "MISSED");
+    } else if (c.target > 0) {
+      std::printf("  (target %.2f s): %s", c.target, m <= c.target ? "met" : "MISSED");
     }
     std::printf("\n");
   }
@@ -227,8 +229,11 @@ int main(int argc, char** argv) {
                       "--size", size, "--out", (out / "floor").string()},
                      -1, 0);
     }
+    // Words: no image library, no GL (encoders.hpp); a bad option exits 2.
+    add("lesson --help", {lesson, "--help"}, -1, 0.05);
+    add("lesson --about=json", {lesson, "--about=json"}, -1, 0.05);
     add("lesson still", {lesson, "--size", size, "--out", (out / "still.png").string()}, still,
-        1.2);
+        0.6);
     add("lesson " + n + " PNGs (--anim none)", animation("none"), sequence, 1.15);
     add("lesson " + n + " PNGs + GIF (default)", animation("gif"), sequence, 2.0);
     add("lesson " + n + " PNGs + MP4", animation("mp4"), sequence, 2.0);

@@ -350,7 +350,7 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
       "beside it (default out/" +
           program_ +
           ".png; out/ is made if missing, any other "
-          "directory must exist)",
+          "directory must exist); none: no picture, only the numbers of --json",
       [&out](std::string_view text) { out = parse_path(text, "--out"); });
   add("--size", "WxH",
       "image size in pixels (default 1280x720, each in [16, 16384]); captions need at "
@@ -490,15 +490,21 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
       throw UsageError("--device selects an EGL device; --backend " + backend + " has none");
     common.device = device;
   }
-  if (out.empty()) {
+  if (out == "none") {  // no picture: the frames are drawn for --json alone
+    if (json.empty())
+      throw UsageError("--out none writes no picture, so nothing at all: give --json FILE");
+    if (anim.given)
+      throw UsageError("--anim: --out none writes no picture, so no animation either");
+    common.picture = false;
+  } else if (out.empty()) {
     common.out = std::filesystem::path("out") / (program_ + ".png");
     common.out_is_default = true;  // out/ is made when the outputs are, not before
   } else {
     common.out = out;
   }
-  if (common.out.filename() == ".png")
+  if (common.picture && common.out.filename() == ".png")
     throw UsageError("--out: " + in_quotes(common.out.string()) + " has no name before .png");
-  if (common.out.extension() != ".png")
+  if (common.picture && common.out.extension() != ".png")
     throw UsageError("--out: " + in_quotes(common.out.string()) + " must end in .png");
   if (common.frames < 2)  // a still: what only an animation reads would do nothing
     for (const Binding* animation_only : {&anim, &fps})

@@ -61,6 +61,7 @@ enum class DiagnoseFormat { text, json };  // --diagnose, --diagnose=json
 struct CommonOptions {
   std::filesystem::path out;       // still image; animations write STEM/ and STEM.gif
   bool out_is_default = false;     // out/NN_name.png: out/ may be created
+  bool picture = true;             // false: --out none, only the --json
   int width = 1280, height = 720;  // pixels
   int samples = 4;                 // MSAA samples, 0 = off
   bool samples_given = false;      // an explicit --samples is never clamped

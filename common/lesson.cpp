@@ -18,10 +18,11 @@ namespace hg {
 namespace {
 
 // What the run writes: a still, or an animation's files (first, in --anim's order) and
-// frames folder; the JSON.
+// frames folder (neither with --out none); the JSON.
 OutputPlan plan_outputs(const CommonOptions& options) {
   OutputPlan plan;
-  if (options.frames >= 2) {
+  if (!options.picture) {
+  } else if (options.frames >= 2) {
     const std::filesystem::path stem = options.out.parent_path() / options.out.stem();
     const std::string implies = " that --out " + options.out.string() + " implies";
     for (const std::string& format : options.animations)
@@ -50,10 +51,10 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
                           const std::function<void(Frame&)>& draw) {
   Offscreen target(options.width, options.height, samples);
   Renderer renderer;
-  const bool animated = plan.frames.has_value();
+  const bool animated = options.frames >= 2;
   std::vector<Outputs::Animation> animations;
   std::optional<FrameWriter> writer;  // an animation's PNGs and files, on worker threads
-  if (animated) {
+  if (plan.frames) {
     for (size_t a = 0; a < options.animations.size(); ++a)
       animations.push_back(outputs.animation(plan.files[a].path, options.fps));
     std::vector<Outputs::Animation*> each;
@@ -75,11 +76,10 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
             {{"kind", box.kind},
              {"text", box.text},
              {"box", json::Value::array({box.x, box.y, box.width, box.height})}}));
-    if (animated) {
+    if (writer)
       writer->add(k, std::move(image));
-    } else {
+    else if (options.picture)
       outputs.write_png(options.out, image);
-    }
     json::Value numbers = frame.to_json();
     numbers["text"] = std::move(text);
     frames.push_back(std::move(numbers));
@@ -147,7 +147,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     Outputs outputs(plan);
 
     GLContext context(options.backend, options.device);
-    preload_encoders();  // while the first frame is drawn (encoders.hpp)
+    if (options.picture) preload_encoders();  // while the first frame is drawn (encoders.hpp)
     const int samples =
         options.samples_given ? options.samples : std::min(options.samples, max_samples());
     json::Value frames = render_frames(info_, options, samples, plan, outputs, draw);

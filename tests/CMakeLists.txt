@@ -22,8 +22,10 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND lesson_test_sources lessons/test_${lesson}.cpp)
 endforeach()
 add_executable(lesson_tests ${lesson_test_sources})
+# No OpenImageIO: giflib counts a GIF's frames, libpng reads pixels (support/png.hpp).
+find_package(PNG REQUIRED)
 target_link_libraries(lesson_tests PRIVATE homogen_common doctest::doctest PkgConfig::FFMPEG
-  PkgConfig::OIIO homogen_warnings)
+  GIF::GIF PNG::PNG homogen_warnings)
 target_compile_definitions(lesson_tests PRIVATE
   HOMOGEN_LESSON_DIR="${PROJECT_BINARY_DIR}/lessons"
   HOMOGEN_LESSON_NAMES="${lesson_names}")

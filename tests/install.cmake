@@ -70,3 +70,20 @@ if(NOT EXISTS ${PREFIX}/cwd/out/02_rotation.png)
 endif()
 run(/ ${bin}/homogen-compare ${PREFIX}/cwd/out/02_rotation.png
     ${PREFIX}/cwd/out/02_rotation.png)
+
+# The encoders are a module at ../lib/homogen/ from bin/ (common/encoders.hpp): the prefix
+# moves as a whole, and an animation (GIF and MP4) renders from the moved one.
+if(NOT EXISTS ${PREFIX}/lib/homogen/homogen-encoders.so)
+  message(FATAL_ERROR "cmake --install put no homogen-encoders.so into ${PREFIX}/lib/homogen")
+endif()
+file(REMOVE_RECURSE ${PREFIX}.moved)
+file(RENAME ${PREFIX} ${PREFIX}.moved)
+file(MAKE_DIRECTORY ${PREFIX}.moved/anim)
+run(/ ${PREFIX}.moved/bin/03_scaling --size 640x360 --frames 2 --anim gif,mp4
+    --out ${PREFIX}.moved/anim/s.png)
+foreach(file s.gif s.mp4 s/frame_0001.png)
+  if(NOT EXISTS ${PREFIX}.moved/anim/${file})
+    message(FATAL_ERROR "03_scaling from the moved prefix wrote no ${file}")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${PREFIX}.moved)

@@ -3,8 +3,8 @@
 #include "../support/lesson.hpp"
 #include "slides.hpp"
 
-#include <OpenImageIO/imagebuf.h>
 #include <glm/gtc/matrix_transform.hpp>  // glm::lookAt, perspective, project
+#include "../support/png.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -96,10 +96,10 @@ TEST_CASE("00_pipeline: the default vertex is drawn, orange, at p_window") {
   const hg::json::Value frame = hg::json::parse(slurp(dir.path / "r.json")).at("frames").at(0);
   check_pipeline(frame, {0.5, 0.5, 0.5}, 390);  // a still is the animation's last frame
   const glm::dvec3 window = vec3(frame.at("values").at("p_window"));
-  OIIO::ImageBuf image((dir.path / "r.png").string());
-  REQUIRE(image.read(0, 0, true, OIIO::TypeDesc::FLOAT));
-  float rgb[3];  // GL rows run up from the bottom, image rows down from the top
-  image.getpixel(int(window.x), 360 - 1 - int(window.y), rgb, 3);
+  const hg::Image image = read_png(dir.path / "r.png");
+  // GL rows run up from the bottom, image rows down from the top
+  const unsigned char* pixel = image.at(int(window.x), 360 - 1 - int(window.y));
+  const float rgb[3] = {pixel[0] / 255.0f, pixel[1] / 255.0f, pixel[2] / 255.0f};
   // hg::color::accent (0.93, 0.58, 0.20), lit or not: red > green > blue, red over 1.5 blue;
   // the cube (0.33, 0.55, 0.78) and the background (0.965, 0.96, 0.945) are neither.
   INFO("rgb " << rgb[0] << " " << rgb[1] << " " << rgb[2]);

@@ -49,8 +49,7 @@ TEST_CASE("12_slerp: q in the JSON is slide::slerp(q0, q1, t) for --t") {
     const hg::json::Value still =
         lesson_json("12_slerp", dir, {"--to", to, "--t", "0.9"}).at("frames").at(0);
     const hg::json::Value frames =
-        lesson_json("12_slerp", dir, {"--to", to, "--frames", "5", "--anim", "none"})
-            .at("frames");
+        lesson_json("12_slerp", dir, {"--to", to, "--frames", "5"}).at("frames");
     std::vector<std::pair<double, hg::json::Value>> cases = {{0.9, still.at("values")}};
     for (size_t k = 0; k < 5; ++k)
       cases.push_back({double(k) / 4.0, frames.at(k).at("values")});

@@ -3,7 +3,7 @@
 #include "../support/lesson.hpp"
 #include "slides.hpp"
 
-#include <OpenImageIO/imagebuf.h>
+#include "../support/png.hpp"
 
 #include <cmath>
 
@@ -33,10 +33,10 @@ glm::ivec2 pixel(const hg::json::Value& object, int height, glm::dvec3 p) {
   return {int(x), height - 1 - int(y)};
 }
 
-glm::vec3 colour_at(const OIIO::ImageBuf& image, glm::ivec2 at) {
-  float rgb[3];
-  image.getpixel(at.x, at.y, rgb, 3);
-  return {rgb[0], rgb[1], rgb[2]};
+glm::vec3 colour_at(const hg::Image& image, glm::ivec2 at) {
+  if (at.x < 0 || at.y < 0 || at.x >= image.width || at.y >= image.height) return glm::vec3(0);
+  const unsigned char* rgb = image.at(at.x, at.y);
+  return glm::vec3(rgb[0], rgb[1], rgb[2]) / 255.0f;
 }
 
 bool is_background(glm::vec3 c) {  // hg::color::background, up to antialiasing noise
@@ -46,7 +46,7 @@ bool is_background(glm::vec3 c) {  // hg::color::background, up to antialiasing 
 
 // A plain 480x270 render with its JSON.
 struct Render {
-  OIIO::ImageBuf image;
+  hg::Image image;
   hg::json::Value frame;
 };
 Render render(const TempDir& dir, std::vector<std::string> args) {
@@ -61,9 +61,8 @@ Render render(const TempDir& dir, std::vector<std::string> args) {
   command.insert(command.end(), args.begin(), args.end());
   const Run r = run(command);
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-  OIIO::ImageBuf image((dir.path / "r.png").string());
-  REQUIRE(image.read(0, 0, true, OIIO::TypeDesc::FLOAT));
-  return {image, hg::json::parse(slurp(dir.path / "r.json")).at("frames").at(0)};
+  return {read_png(dir.path / "r.png"),
+          hg::json::parse(slurp(dir.path / "r.json")).at("frames").at(0)};
 }
 
 }  // namespace

@@ -91,7 +91,8 @@ TEST_CASE("contract: Mesa's softpipe rasterizer (GL 3.3 core, no MSAA) renders e
   for (const std::string& name : lessons()) {
     TempDir dir;
     INFO(name);
-    const hg::json::Value doc = lesson_json(name, dir, {});
+    const hg::json::Value doc =
+        lesson_json(name, dir, {"--out", (dir.path / "x.png").string()});
     CHECK(doc.at("renderer").at("backend").get<std::string>() == "egl-device");
     CHECK(doc.at("renderer").at("gl_renderer").get<std::string>() == "softpipe");
     CHECK(doc.at("renderer").at("gl_version").get<std::string>().rfind("3.3", 0) == 0);
@@ -319,4 +320,84 @@ TEST_CASE("common contract: softpipe on each backend by name") {
     CHECK(doc.at("renderer").at("gl_renderer").get<std::string>() == "softpipe");
   }
   unsetenv("GALLIUM_DRIVER");
+}
+
+namespace {
+
+// The shared libraries a run of the first lesson loaded, as the dynamic loader reports them
+// (LD_DEBUG=files, on stderr): each "file=NAME [0];  needed by" or "dynamically loaded by".
+std::string libraries_loaded(const std::vector<std::string>& args, const TempDir& dir) {
+  std::vector<std::string> argv = {lesson(first_lesson())};
+  argv.insert(argv.end(), args.begin(), args.end());
+  setenv("LD_DEBUG", "files", 1);
+  const Run r = run(argv, dir.path.string());
+  unsetenv("LD_DEBUG");
+  return r.err;
+}
+
+}  // namespace
+
+TEST_CASE("common contract: words load no image library; a render loads the encoder module") {
+  TempDir dir;
+  for (const std::vector<std::string>& words :
+       std::vector<std::vector<std::string>>{{"--help"},
+                                             {"--about"},
+                                             {"--about=json"},
+                                             {"--bogus"},
+                                             {"--size", "12x"},
+                                             {"--diagnose"}}) {
+    INFO(words[0]);
+    const std::string loaded = libraries_loaded(words, dir);
+    CHECK(loaded.find("file=") != std::string::npos);  // the loader did report
+    for (const char* heavy : {"libOpenImageIO", "libavcodec", "homogen-encoders"})
+      CHECK_MESSAGE(loaded.find(heavy) == std::string::npos, heavy << " was loaded");
+    if (words[0] != "--diagnose")  // which probes GL, so loads Mesa's driver and its LLVM
+      CHECK(loaded.find("libLLVM") == std::string::npos);
+  }
+  const std::string loaded = libraries_loaded({"--plain", "--size", "64x64"}, dir);
+  CHECK(loaded.find("homogen-encoders.so") != std::string::npos);
+  CHECK(loaded.find("libOpenImageIO") != std::string::npos);
+  CHECK(std::filesystem::exists(dir.path / "out" / (first_lesson() + ".png")));
+}
+
+TEST_CASE("common contract: a lesson without its encoder module exits 4, one line, no file") {
+  // An installed lesson moved away from ../lib/homogen/: words still work, a render cannot.
+  TempDir dir;
+  std::filesystem::create_directory(dir.path / "bin");
+  const std::filesystem::path copy = dir.path / "bin" / first_lesson();
+  std::filesystem::copy_file(lesson(first_lesson()), copy);
+  CHECK(run({copy.string(), "--help"}).exit_code == 0);
+  const Run r = run({copy.string(), "--out", (dir.path / "x.png").string(), "--frames", "2",
+                     "--anim", "gif,mp4"});
+  CHECK(r.exit_code == 4);
+  CHECK(r.err.find('\n') == r.err.size() - 1);
+  CHECK(r.err.find("the encoder module: " + (dir.path / "lib" / "homogen").string() +
+                   "/homogen-encoders.so: cannot open shared object file") !=
+        std::string::npos);
+  std::vector<std::string> left;
+  for (const auto& item : std::filesystem::directory_iterator(dir.path))
+    left.push_back(item.path().filename().string());
+  CHECK(left == std::vector<std::string>{"bin"});  // no x.png, x/, x.gif, x.mp4, temporary
+}
+
+TEST_CASE("common contract: --out none writes only the --json, the same numbers and text") {
+  TempDir dir;
+  const std::string json = (dir.path / "n.json").string();
+  const Run none = run({lesson(first_lesson()), "--out", "none", "--json", json});
+  REQUIRE_MESSAGE(none.exit_code == 0, none.err);
+  std::vector<std::string> written;
+  for (const auto& item : std::filesystem::directory_iterator(dir.path))
+    written.push_back(item.path().filename().string());
+  CHECK(written == std::vector<std::string>{"n.json"});
+  const hg::json::Value numbers = lesson_json(first_lesson(), dir, {"--size", "1280x720"});
+  const Run with_picture = run({lesson(first_lesson()), "--out", (dir.path / "p.png").string(),
+                                "--json", (dir.path / "p.json").string()});
+  REQUIRE(with_picture.exit_code == 0);
+  CHECK(hg::json::parse(slurp(dir.path / "p.json")).at("frames") ==
+        hg::json::parse(slurp(json)).at("frames"));  // values, objects, text boxes
+  CHECK(numbers.at("frames").size() == 1);
+  // Nothing to write at all, or an animation's files without a picture: exit 2.
+  check_rejected(first_lesson(), {"--out", "none"}, 2);
+  check_rejected(first_lesson(),
+                 {"--out", "none", "--json", "n.json", "--frames", "3", "--anim", "gif"}, 2);
 }

@@ -141,7 +141,7 @@ TEST_CASE(
     r.started = std::make_unique<Started>(std::vector<std::string>{
         hg::test::lesson(r.lesson), "--size",
         std::to_string(r.width) + "x" + std::to_string(r.height), "--samples", "0", "--out",
-        (r.dir->path / "x.png").string(), "--json", (r.dir->path / "x.json").string()});
+        "none", "--json", (r.dir->path / "x.json").string()});
   };
   for (size_t i = 0; i < renders.size(); ++i) {
     if (i == 0) start(renders[0]);

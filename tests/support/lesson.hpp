@@ -9,7 +9,7 @@
 
 #include <doctest/doctest.h>
 
-#include <OpenImageIO/imageio.h>
+#include <gif_lib.h>
 
 #include <map>
 #include <string>
@@ -34,13 +34,14 @@ inline std::vector<std::string> lesson_names() {
   return names;
 }
 
-// Runs a lesson small and plain with `args`, writing into `dir`; returns its JSON.
+// Runs a lesson small and plain with `args`, writing its JSON into `dir` and no picture
+// (--out none: the encoders are not even loaded; an --out in `args` writes one); returns
+// the JSON.
 inline json::Value lesson_json(const std::string& name, const TempDir& dir,
                                std::vector<std::string> args) {
-  std::vector<std::string> command = {lesson(name), "--plain",
-                                      "--size",     "160x90",
-                                      "--out",      (dir.path / "x.png").string(),
-                                      "--json",     (dir.path / "x.json").string()};
+  std::vector<std::string> command = {
+      lesson(name), "--plain", "--size", "160x90",
+      "--out",      "none",    "--json", (dir.path / "x.json").string()};
   command.insert(command.end(), args.begin(), args.end());
   const Run r = run(command);
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
@@ -92,18 +93,18 @@ inline Run check_rejected(const std::string& name, std::vector<std::string> args
   return check_rejected_in(dir, name, args, code);
 }
 
-// The number of frames in a GIF (OpenImageIO reads its frames as subimages) or an MP4
-// (decoded through FFmpeg: OpenImageIO's FFmpeg reader loses frames of short videos, and
-// leaks).
+// The number of frames in a GIF (giflib) or an MP4 (decoded through FFmpeg: OpenImageIO's
+// FFmpeg reader loses frames of short videos, and leaks).
 inline int frames_in(const std::filesystem::path& animation) {
   if (animation.extension() == ".mp4") {
     const std::string bytes = slurp(animation);
     return int(test_video::decode({bytes.begin(), bytes.end()}).frames.size());
   }
-  auto in = OIIO::ImageInput::open(animation.string());
-  if (!in) return 0;
-  int count = 0;
-  while (in->seek_subimage(count, 0)) ++count;
+  int error = 0;
+  GifFileType* gif = DGifOpenFileName(animation.c_str(), &error);
+  if (!gif) return 0;
+  const int count = DGifSlurp(gif) == GIF_OK ? gif->ImageCount : 0;
+  DGifCloseFile(gif, &error);
   return count;
 }
 

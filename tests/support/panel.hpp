@@ -56,17 +56,14 @@ inline std::string line_starting(const hg::json::Value& frame, const std::string
   return "";
 }
 
-// Runs `lesson` captioned at `size` with `args`; returns its JSON.
+// Runs `lesson` captioned at `size` with `args`; returns its JSON (--out none: the
+// captions are drawn, the picture is not encoded).
 inline hg::json::Value captioned(const std::string& lesson, const std::string& size,
                                  const std::vector<std::string>& args = {}) {
   TempDir dir;
-  std::vector<std::string> command = {hg::test::lesson(lesson),
-                                      "--size",
-                                      size,
-                                      "--out",
-                                      (dir.path / "x.png").string(),
-                                      "--json",
-                                      (dir.path / "x.json").string()};
+  std::vector<std::string> command = {
+      hg::test::lesson(lesson),      "--size", size, "--out", "none", "--json",
+      (dir.path / "x.json").string()};
   command.insert(command.end(), args.begin(), args.end());
   const Run r = run(command);
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);

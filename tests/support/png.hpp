@@ -1,0 +1,28 @@
+// A PNG read into an hg::Image (8-bit RGB) with libpng's simplified API, for the tests
+// that look at a lesson's pixels: libpng is light, where OpenImageIO would add its 260
+// libraries to the start of every lesson test.
+#pragma once
+
+#include "image.hpp"
+
+#include <png.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace hg::test {
+
+inline Image read_png(const std::filesystem::path& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str()))
+    throw std::runtime_error("cannot read " + path.string() + ": " + png.message);
+  png.format = PNG_FORMAT_RGB;
+  Image image(int(png.width), int(png.height));
+  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr))
+    throw std::runtime_error("cannot read " + path.string() + ": " + png.message);
+  return image;
+}
+
+}  // namespace hg::test
