@@ -74,12 +74,15 @@ bool within(const Difference& d, double max_limit, double mean_limit) {
   return d.max <= max_limit && d.mean <= mean_limit;
 }
 
+Image to_image(const OIIO::ImageBuf& image) {
+  Image rgb(image.spec().width, image.spec().height);
+  image.get_pixels(OIIO::ROI(0, rgb.width, 0, rgb.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8,
+                   rgb.pixels.data());
+  return rgb;
+}
+
 Image difference_image(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b) {
-  const OIIO::ImageBuf difference = IBA::mul(IBA::absdiff(a, b), 4.0f);
-  Image image(difference.spec().width, difference.spec().height);
-  difference.get_pixels(OIIO::ROI(0, image.width, 0, image.height, 0, 1, 0, 3),
-                        OIIO::TypeDesc::UINT8, image.pixels.data());
-  return image;
+  return to_image(IBA::mul(IBA::absdiff(a, b), 4.0f));
 }
 
 }  // namespace hg

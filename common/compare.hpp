@@ -42,6 +42,9 @@ Difference compare(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, double max_
 
 bool within(const Difference& d, double max_limit, double mean_limit);
 
+// The colour channels as 8-bit RGB.
+Image to_image(const OIIO::ImageBuf& image);
+
 // |a − b| × 4 of the colour channels: small differences made visible.
 Image difference_image(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b);
 

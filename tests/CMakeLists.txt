@@ -88,8 +88,9 @@ set_tests_properties(lessons.reliability lessons.reliability.full_disk PROPERTIE
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)
-target_link_libraries(golden PRIVATE homogen_compare Freetype::Freetype homogen_warnings)
-add_dependencies(golden homogen-encoders)
+target_link_libraries(golden PRIVATE homogen_common Freetype::Freetype homogen_warnings)
+target_compile_definitions(golden PRIVATE HOMOGEN_COMPARE="$<TARGET_FILE:homogen-compare>")
+add_dependencies(golden homogen-compare)
 set(golden_backends egl-device egl-surfaceless)
 if(OSMESA_FOUND)
   list(APPEND golden_backends osmesa)

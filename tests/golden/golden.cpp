@@ -15,12 +15,14 @@
 // beyond the limits, else says whether and how much the golden changes, writes
 // WORK_DIR/NAME.update.png (old | new | difference × 4) where it does, and writes the
 // golden and NAME.txt (the renderer, the font and FreeType it was made with).
+//
+// Two files of the same bytes hold the same pixels, and are passed without decoding;
+// otherwise homogen-compare (HOMOGEN_COMPARE) measures them, as in another project's CI.
+// So this program loads no image library: the check costs the lesson's run alone.
 #include "../support/run.hpp"
 #include "../support/skip.hpp"
-#include "compare.hpp"
 #include "json.hpp"
 
-#include <OpenImageIO/imagebufalgo.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include FT_SFNT_NAMES_H
@@ -84,11 +86,33 @@ Render render(const std::string& name, const std::string& lesson, const std::str
   return r;
 }
 
-std::string describe(const hg::Difference& d) {
-  std::ostringstream text;
-  text << "max " << d.max << " at pixel (" << d.max_x << ", " << d.max_y << ") channel "
-       << d.max_channel << ", " << d.over << " pixel(s) over the limit, mean " << d.mean;
-  return text.str();
+bool same_bytes(const fs::path& a, const fs::path& b) {
+  return hg::test::slurp(a) == hg::test::slurp(b);
+}
+
+// homogen-compare's verdict on `a` against `b` within `limits` (exit 0 within, 1 beyond,
+// 3 unreadable) and its account, "max ... at pixel (x, y) channel c, N pixel(s) over it,
+// mean ..."; it writes `diff` and `side_by_side` where they differ beyond the limits.
+struct Verdict {
+  int exit_code;
+  std::string said;
+};
+Verdict compare(const fs::path& a, const fs::path& b, const Limits& limits,
+                const std::vector<std::string>& outputs = {}) {
+  const auto number = [](double x) {
+    std::ostringstream text;
+    text.precision(17);
+    text << x;
+    return text.str();
+  };
+  std::vector<std::string> command = {HOMOGEN_COMPARE, "--max", number(limits.max), "--mean",
+                                      number(limits.mean)};
+  command.insert(command.end(), outputs.begin(), outputs.end());
+  command.insert(command.end(), {a.string(), b.string()});
+  const hg::test::Run r = hg::test::run(command);
+  std::string said = r.exit_code <= 1 ? r.out : r.err;  // the measurement, or why none
+  while (!said.empty() && said.back() == '\n') said.pop_back();
+  return {r.exit_code, said};
 }
 
 // Debian's fonts-dejavu-core and FreeType: what a captioned golden's text is drawn with,
@@ -135,36 +159,29 @@ int update(const std::string& name, const std::string& lesson, const std::string
     }
     renders.push_back(std::move(r));
   }
-  const OIIO::ImageBuf fresh = hg::read_image(renders[0].image);
+  const fs::path& fresh = renders[0].image;
   for (size_t i = 1; i < renders.size(); ++i) {
-    const hg::Difference d = hg::compare(hg::read_image(renders[i].image), fresh, limits.max);
-    if (!hg::within(d, limits.max, limits.mean)) {
-      std::cerr << "refused: " << name << ": " << renders[i].image << " and "
-                << renders[0].image << " disagree beyond the limits: " << describe(d) << "\n";
+    if (same_bytes(renders[i].image, fresh)) continue;
+    const Verdict v = compare(renders[i].image, fresh, limits);
+    if (v.exit_code != 0) {
+      std::cerr << "refused: " << name << ": " << renders[i].image << " and " << fresh
+                << " disagree beyond the limits: " << v.said << "\n";
       return 1;
     }
   }
   if (fs::exists(golden)) {
-    const OIIO::ImageBuf old = hg::read_image(golden);
-    if (!hg::same_shape(old, fresh)) {
-      std::cout << name << ": changed size or channels\n";
-    } else if (const hg::Difference d = hg::compare(fresh, old, 0); d.max == 0) {
+    if (same_bytes(golden, fresh)) {
       std::cout << name << ": unchanged\n";  // its file and record stay as they are
       return 0;
-    } else {
-      const int w = fresh.spec().width, h = fresh.spec().height;
-      OIIO::ImageBuf side(OIIO::ImageSpec(3 * w, h, 3, OIIO::TypeDesc::UINT8));
-      OIIO::ImageBufAlgo::paste(side, 0, 0, 0, 0, old);
-      OIIO::ImageBufAlgo::paste(side, w, 0, 0, 0, fresh);
-      hg::Image difference = hg::difference_image(fresh, old);
-      OIIO::ImageBufAlgo::paste(side, 2 * w, 0, 0, 0,
-                                OIIO::ImageBuf(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8),
-                                               difference.pixels.data()));
-      const fs::path shown = work_dir / (name + ".update.png");
-      side.write(shown.string());
-      std::cout << name << ": changed: " << describe(d) << "; old | new | diff: " << shown
-                << "\n";
     }
+    const fs::path shown = work_dir / (name + ".update.png");
+    const Verdict v =
+        compare(golden, fresh, Limits{0, 0, ""}, {"--side-by-side", shown.string()});
+    if (v.exit_code == 0) {
+      std::cout << name << ": unchanged pixels\n";  // another encoding of the same picture
+      return 0;
+    }
+    std::cout << name << ": changed: " << v.said << "; old | new | diff: " << shown << "\n";
   } else {
     std::cout << name << ": new\n";
   }
@@ -231,28 +248,17 @@ int main(int argc, char** argv) {
               << " (make one with: cmake --build --preset debug --target update-goldens)\n";
     return 1;
   }
-  OIIO::ImageBuf expected, got;
-  try {
-    expected = hg::read_image(golden), got = hg::read_image(run.image);
-  } catch (const std::runtime_error& e) {
-    std::cerr << "FAIL: " << e.what() << "\n";
-    return 1;
-  }
-  if (!hg::same_shape(got, expected)) {
-    std::cerr << "FAIL: " << run.image << " and " << golden << " differ in size or channels\n";
-    return 1;
-  }
   const Limits limits = limits_of(info);
-  const hg::Difference d = hg::compare(got, expected, limits.max);
-  // As Magnum's CompareImage: where the worst pixel is, and how many are over the limit.
-  std::cout << name << " on " << backend << ": " << describe(d) << " (limits max " << limits.max
-            << ", mean " << limits.mean << ": " << limits.reason << ")\n";
-  if (hg::within(d, limits.max, limits.mean)) return 0;
+  if (same_bytes(run.image, golden)) {
+    std::cout << name << " on " << backend << ": the golden's bytes, so its pixels (limits max "
+              << limits.max << ", mean " << limits.mean << ": " << limits.reason << ")\n";
+    return 0;
+  }
   const fs::path diff = work_dir / (name + "." + backend + ".diff.png");
-  hg::Image difference = hg::difference_image(got, expected);
-  OIIO::ImageBuf(OIIO::ImageSpec(difference.width, difference.height, 3, OIIO::TypeDesc::UINT8),
-                 difference.pixels.data())
-      .write(diff.string());
+  const Verdict v = compare(run.image, golden, limits, {"--diff", diff.string()});
+  // As Magnum's CompareImage: where the worst pixel is, and how many are over the limit.
+  std::cout << name << " on " << backend << ": " << v.said << " (" << limits.reason << ")\n";
+  if (v.exit_code == 0) return 0;
   std::cerr << "FAIL: " << name << " differs from " << golden << "\n  golden " << info << ":\n"
             << hg::test::slurp(info) << "  this run: made with " << run.made_with
             << "\n  actual: " << run.image << "\n  diff:   " << diff << "\n";

@@ -61,7 +61,7 @@ if(NOT rc EQUAL 0)
 endif()
 execute_process(COMMAND ${GOLDEN} right ${LESSON} egl-device ${WORK}/goldens ${WORK}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT out MATCHES " 576 pixel\\(s\\) over the limit")
+if(NOT rc EQUAL 1 OR NOT out MATCHES " 576 pixel\\(s\\) over it")
   message(FATAL_ERROR "one level on 1% of the pixels should fail, 576 pixels over: exit "
                       "${rc}: ${out}${err}")
 endif()

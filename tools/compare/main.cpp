@@ -1,6 +1,6 @@
 // homogen-compare: the golden tests' image comparison (common/compare.hpp) as a program, so
 // a course or another project can check a lesson's picture in its own CI.
-//   homogen-compare [--max N] [--mean X] [--diff OUT.png] A.png B.png
+//   homogen-compare [--max N] [--mean X] [--diff OUT.png] [--side-by-side OUT.png] A.png B.png
 // Exit: 0 within both limits, 1 the images differ, 2 bad usage, 3 a file cannot be read
 // (missing, not a PNG, truncated) or written (README, "Checking a picture in another CI").
 #include "cli.hpp"      // hg::parse_number
@@ -8,6 +8,7 @@
 #include "error.hpp"    // hg::UsageError, hg::OutputError
 #include "output.hpp"   // hg::Outputs: the diff image written whole or not at all
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -21,7 +22,8 @@ constexpr const char* program = "homogen-compare";
 
 void print_help() {
   std::cout
-      << "usage: homogen-compare [--max N] [--mean X] [--diff OUT.png] A.png B.png\n"
+      << "usage: homogen-compare [--max N] [--mean X] [--diff OUT.png] "
+         "[--side-by-side OUT.png] A.png B.png\n"
       << "Compares two PNG images channel by channel, values in [0, 1], as homogen's\n"
       << "golden tests do; prints the largest difference, where it is, how many\n"
       << "pixels are over --max, and the mean. It reads PNG only: another format\n"
@@ -31,6 +33,8 @@ void print_help() {
       << "  --mean X        largest mean |A - B|, in [0, 1] (default " << hg::golden_mean
       << ")\n"
       << "  --diff OUT.png  when they differ, write |A - B| x 4 there (whole or not at all)\n"
+      << "  --side-by-side OUT.png\n"
+      << "                  when they differ, write A | B | |A - B| x 4 there, side by side\n"
       << "  --help          print this help\n"
       << "Exit: 0 within both limits, 1 they differ (in size, channels or pixels),\n"
       << "2 bad usage, 3 a file cannot be read (missing, not a PNG, truncated) or written.\n";
@@ -38,7 +42,7 @@ void print_help() {
 
 struct Options {
   double max = hg::golden_max, mean = hg::golden_mean;
-  std::optional<fs::path> diff;
+  std::optional<fs::path> diff, side_by_side;
   std::vector<fs::path> images;  // A and B
 };
 
@@ -53,12 +57,13 @@ Options parse(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
-    if (arg == "--max" || arg == "--mean" || arg == "--diff") {
+    if (arg == "--max" || arg == "--mean" || arg == "--diff" || arg == "--side-by-side") {
       if (!has_value) throw hg::UsageError(arg + " needs a value");
       const std::string value = argv[++i];
       if (arg == "--max") o.max = hg::parse_number(value, arg, {0, 1});
       if (arg == "--mean") o.mean = hg::parse_number(value, arg, {0, 1});
       if (arg == "--diff") o.diff = value;
+      if (arg == "--side-by-side") o.side_by_side = value;
     } else if (arg.size() > 1 && arg[0] == '-') {
       throw hg::UsageError("unknown option " + arg + " (see --help)");
     } else {
@@ -66,13 +71,18 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.images.size() != 2) throw hg::UsageError("needs two images, A.png B.png (see --help)");
-  if (o.diff) {
-    if (o.diff->extension() != ".png")
-      throw hg::UsageError("--diff: \"" + o.diff->string() + "\" must end in .png");
+  for (const auto& [option, output] :
+       {std::pair{"--diff", o.diff}, {"--side-by-side", o.side_by_side}}) {
+    if (!output) continue;
+    const std::string name = option;
+    if (output->extension() != ".png")
+      throw hg::UsageError(name + ": \"" + output->string() + "\" must end in .png");
     for (const fs::path& image : o.images)
-      if (same_file(*o.diff, image))
-        throw hg::UsageError("--diff: \"" + o.diff->string() + "\" is one of the images");
+      if (same_file(*output, image))
+        throw hg::UsageError(name + ": \"" + output->string() + "\" is one of the images");
   }
+  if (o.diff && o.side_by_side && same_file(*o.diff, *o.side_by_side))
+    throw hg::UsageError("--diff and --side-by-side name the same file");
   return o;
 }
 
@@ -91,9 +101,10 @@ int main(int argc, char** argv) {
       throw hg::OutputError(e.what());  // exit 3: a file cannot be read
     }
     std::optional<hg::Outputs> outputs;  // checked before any work, like a lesson's
-    if (o.diff)
-      outputs.emplace(
-          hg::OutputPlan{.files = {{"--diff", *o.diff}}, .frames = {}, .may_create = {}});
+    hg::OutputPlan plan;
+    if (o.diff) plan.files.push_back({"--diff", *o.diff});
+    if (o.side_by_side) plan.files.push_back({"--side-by-side", *o.side_by_side});
+    if (!plan.files.empty()) outputs.emplace(plan);
     if (!hg::same_shape(a, b)) {
       const auto shape = [](const OIIO::ImageBuf& image) {
         const OIIO::ImageSpec& s = image.spec();
@@ -110,7 +121,17 @@ int main(int argc, char** argv) {
               << " pixel(s) over it, mean " << d.mean << " (limit " << o.mean << ")\n";
     if (hg::within(d, o.max, o.mean)) return 0;
     if (outputs) {
-      outputs->write_png(*o.diff, hg::difference_image(a, b));
+      const hg::Image difference = hg::difference_image(a, b);
+      if (o.diff) outputs->write_png(*o.diff, difference);
+      if (o.side_by_side) {
+        const hg::Image parts[] = {hg::to_image(a), hg::to_image(b), difference};
+        const int w = difference.width, h = difference.height;
+        hg::Image side(3 * w, h);
+        for (int y = 0; y < h; ++y)
+          for (int p = 0; p < 3; ++p)
+            std::copy(parts[p].at(0, y), parts[p].at(0, y) + 3 * w, side.at(p * w, y));
+        outputs->write_png(*o.side_by_side, side);
+      }
       outputs->commit();
     }
     std::cerr << program << ": " << o.images[0].string() << " and " << o.images[1].string()
