@@ -16,6 +16,9 @@ packages="$packages libimagequant-dev libgif-dev"
 # A PNG's chunks and CRCs are checked with zlib before OpenImageIO decodes it (libpng
 # would print errors of its own).
 packages="$packages zlib1g-dev"
+# --live: a window through GLFW (X11), its controls through Dear ImGui (which needs stb);
+# its tests run under Xvfb and press keys with xdotool.
+packages="$packages libglfw3-dev libimgui-dev libstb-dev xvfb xauth xdotool"
 # MP4 videos (--anim mp4): FFmpeg's libraries; Debian's libavcodec encodes with libx264.
 packages="$packages libavformat-dev libavcodec-dev libswscale-dev libavutil-dev"
 # The fuzz preset (CI): clang-14 builds the libFuzzer targets; libclang-rt-14-dev holds

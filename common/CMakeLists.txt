@@ -18,7 +18,8 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
 add_library(homogen_common STATIC
   camera.cpp captions.cpp cli.cpp context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp encoders.cpp
   frame.cpp frame_writer.cpp gl.cpp json.cpp layout.cpp lesson.cpp mesh.cpp meshes.cpp offscreen.cpp output.cpp
-  png_check.cpp program.cpp renderer.cpp signals.cpp stamp.cpp view.cpp ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp)
+  live.cpp png_check.cpp program.cpp renderer.cpp signals.cpp stamp.cpp view.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp)
 target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(homogen_common
   PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>)
@@ -28,7 +29,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(homogen_common
   PUBLIC homogen_math nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::EGL PkgConfig::ZLIB Freetype::Freetype Threads::Threads ${CMAKE_DL_LIBS}
-          homogen_warnings)
+          PkgConfig::IMGUI PkgConfig::GLFW homogen_warnings)
 if(OSMESA_FOUND)
   # Its header only: libOSMesa is opened when the backend is tried (context_osmesa.cpp).
   target_compile_definitions(homogen_common PRIVATE HOMOGEN_HAVE_OSMESA)

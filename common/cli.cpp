@@ -169,47 +169,86 @@ std::string parse_choice(std::string_view text, std::string_view option,
 CommandLine::CommandLine(std::string program, std::string summary)
     : program_(std::move(program)), summary_(std::move(summary)) {}
 
-void CommandLine::add(const char* name, const char* metavar, std::string help,
-                      std::function<void(std::string_view)> assign, bool is_flag) {
+std::string exact_text(double x) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, x).ptr;
+  return std::string(text, end);
+}
+
+namespace {
+
+std::string exact_list(const double* x, size_t count) {
+  std::string text;
+  for (size_t i = 0; i < count; ++i) text += (i ? "," : "") + exact_text(x[i]);
+  return text;
+}
+
+}  // namespace
+
+CommandLine::Binding& CommandLine::add(const char* name, const char* metavar, std::string help,
+                                       std::function<void(std::string_view)> assign,
+                                       bool is_flag) {
   bindings_.push_back(std::make_unique<Binding>(
       Binding{name, is_flag ? "" : metavar, std::move(help), std::move(assign), std::nullopt}));
+  Binding& binding = *bindings_.back();
+  // A text option keeps what was given last: its parser's variable is the lesson's own.
+  binding.current = [&binding] { return binding.given.value_or(""); };
+  return binding;
+}
+
+void CommandLine::controlled(Binding& binding, Control control, Range range,
+                             std::function<std::string()> current) {
+  binding.control = control;
+  binding.range = range;
+  binding.current = std::move(current);
+  binding.default_text = binding.current();
 }
 
 void CommandLine::option(const char* name, const char* metavar, const char* help, double& value,
                          Range range) {
-  add(name, metavar,
-      std::string(help) + " (default " + number_text(value) + ", range " + range_text(range) +
-          ")",
-      [&value, name, range](std::string_view text) {
-        value = parse_number(text, name, range);
-      });
+  controlled(add(name, metavar,
+                 std::string(help) + " (default " + number_text(value) + ", range " +
+                     range_text(range) + ")",
+                 [&value, name, range](std::string_view text) {
+                   value = parse_number(text, name, range);
+                 }),
+             Control::number, range, [&value] { return exact_text(value); });
 }
 
 void CommandLine::option(const char* name, const char* metavar, const char* help, int& value,
                          Range range) {
-  add(name, metavar,
-      std::string(help) + " (default " + std::to_string(value) + ", range " +
-          range_text(range) + ")",
-      [&value, name, range](std::string_view text) { value = parse_int(text, name, range); });
+  controlled(add(name, metavar,
+                 std::string(help) + " (default " + std::to_string(value) + ", range " +
+                     range_text(range) + ")",
+                 [&value, name, range](std::string_view text) {
+                   value = parse_int(text, name, range);
+                 }),
+             Control::integer, range, [&value] { return std::to_string(value); });
 }
 
 void CommandLine::option(const char* name, const char* metavar, const char* help,
                          glm::dvec3& value, Range range) {
-  add(name, metavar,
-      std::string(help) + " (default " + number_text(value.x) + "," + number_text(value.y) +
-          "," + number_text(value.z) + ", each in " + range_text(range) + ")",
-      [&value, name, range](std::string_view text) { value = parse_vec3(text, name, range); });
+  controlled(
+      add(name, metavar,
+          std::string(help) + " (default " + number_text(value.x) + "," + number_text(value.y) +
+              "," + number_text(value.z) + ", each in " + range_text(range) + ")",
+          [&value, name, range](std::string_view text) {
+            value = parse_vec3(text, name, range);
+          }),
+      Control::vector, range, [&value] { return exact_list(&value.x, 3); });
 }
 
 void CommandLine::option(const char* name, const char* metavar, const char* help,
                          std::vector<double>& value, Range range) {
   std::string defaults;
   for (double x : value) defaults += (defaults.empty() ? "" : ",") + number_text(x);
-  add(name, metavar,
-      std::string(help) + " (default " + defaults + ", each in " + range_text(range) + ")",
-      [&value, name, range](std::string_view text) {
-        value = parse_list(text, name, value.size(), range);
-      });
+  controlled(
+      add(name, metavar,
+          std::string(help) + " (default " + defaults + ", each in " + range_text(range) + ")",
+          [&value, name, range](std::string_view text) {
+            value = parse_list(text, name, value.size(), range);
+          }),
+      Control::list, range, [&value] { return exact_list(value.data(), value.size()); });
 }
 
 std::string direction_rule() {
@@ -218,13 +257,14 @@ std::string direction_rule() {
 
 void CommandLine::direction(const char* name, const char* help, glm::dvec3& value,
                             Range range) {
-  add(name, "X,Y,Z",
-      std::string(help) + " (default " + number_text(value.x) + "," + number_text(value.y) +
-          "," + number_text(value.z) + ", each in " + range_text(range) + "; " +
-          direction_rule() + ")",
-      [&value, name, range](std::string_view text) {
-        value = parse_direction(text, name, range);
-      });
+  controlled(add(name, "X,Y,Z",
+                 std::string(help) + " (default " + number_text(value.x) + "," +
+                     number_text(value.y) + "," + number_text(value.z) + ", each in " +
+                     range_text(range) + "; " + direction_rule() + ")",
+                 [&value, name, range](std::string_view text) {
+                   value = parse_direction(text, name, range);
+                 }),
+             Control::vector, range, [&value] { return exact_list(&value.x, 3); });
 }
 
 void CommandLine::direction(const char* name, const char* help,
@@ -241,10 +281,12 @@ void CommandLine::option(const char* name, const char* help, std::string& value,
                          std::vector<std::string> choices) {
   std::string metavar;
   for (const std::string& choice : choices) metavar += (metavar.empty() ? "" : "|") + choice;
-  add(name, metavar.c_str(), std::string(help) + " (default " + value + ")",
-      [&value, name, choices](std::string_view text) {
-        value = parse_choice(text, name, choices);
-      });
+  Binding& binding = add(name, metavar.c_str(), std::string(help) + " (default " + value + ")",
+                         [&value, name, choices](std::string_view text) {
+                           value = parse_choice(text, name, choices);
+                         });
+  binding.choices = choices;
+  controlled(binding, Control::choice, {0, 0}, [&value] { return value; });
 }
 
 void CommandLine::option(const char* name, const char* metavar, const char* help,
@@ -253,8 +295,17 @@ void CommandLine::option(const char* name, const char* metavar, const char* help
 }
 
 void CommandLine::flag(const char* name, const char* help, bool& value) {
-  add(
-      name, "", help, [&value](std::string_view) { value = true; }, true);
+  controlled(
+      add(
+          name, "", help, [&value](std::string_view text) { value = text != "off"; }, true),
+      Control::flag, {0, 0}, [&value] { return value ? "on" : ""; });
+}
+
+std::vector<CommandLine::Binding*> CommandLine::lesson_options() const {
+  std::vector<Binding*> options;
+  for (size_t i = bindings_.size() - lesson_count_; i < bindings_.size(); ++i)
+    options.push_back(bindings_[i].get());
+  return options;
 }
 
 CommandLine::Binding* CommandLine::find(std::string_view name) const {
@@ -344,6 +395,7 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   int device = -1;
   // The common options, declared like a lesson's own, then the lesson's after them.
   std::vector<std::unique_ptr<Binding>> lesson_bindings = std::move(bindings_);
+  lesson_count_ = lesson_bindings.size();
   bindings_.clear();
   add("--out", "FILE.png",
       "the still image; animations write STEM/frame_NNNN.png and the --anim files "
@@ -399,6 +451,19 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
   add("--lang", "en|hu", "caption language (default en)", [&common](std::string_view text) {
     common.lang = parse_choice(text, "--lang", {"en", "hu"});
   });
+  add("--progress", "P",
+      "a still at point P of the animation, 0 its start and 1 its end, as its frame would be "
+      "drawn (default: the still, the animation's end; range [0, 1])",
+      [&common](std::string_view text) {
+        common.progress = parse_number(text, "--progress", {0, 1});
+      });
+  const Binding& progress = *bindings_.back();
+  add(
+      "--live", "",
+      "the lesson in a window, its options as controls (needs a display); s saves the "
+      "picture and prints the command that renders it; ? lists the keys",
+      [&common](std::string_view) { common.live = true; }, true);
+  const Binding& live = *bindings_.back();
   add(
       "--help", "",
       "print this help and exit, whatever else is given: nothing is rendered or written",
@@ -512,6 +577,15 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
         throw UsageError(animation_only->name +
                          " is for an animation: give --frames N (N >= 2) too");
   if (!json.empty()) common.json = json;
+  if (progress.given && common.frames >= 2)
+    throw UsageError(
+        "--progress draws one frame of the animation as a still; --frames draws "
+        "them all: give one of them");
+  if (live.given)  // a window renders on request, and saves only what is asked
+    for (const char* still_only : {"--frames", "--json"})
+      if (find(still_only)->given)
+        throw UsageError(std::string("--live shows the lesson in a window; ") + still_only +
+                         " is for a run that writes files: give one of them");
   return common;
 }
 

@@ -77,7 +77,18 @@ struct CommonOptions {
   bool about = false;       // --about: the lesson's one line is printed, nothing rendered
   bool about_json = false;  // --about=json: the same as one JSON object
   std::optional<DiagnoseFormat> diagnose;  // --diagnose[=json]: probe GL, render nothing
+  std::optional<double> progress;          // --progress P: the still at P of the animation
+  bool live = false;                       // --live: the lesson in a window (live.hpp)
 };
+
+// What a live window shows for an option (live.hpp): a slider for a number in its range,
+// three fields for a vector, a list for a choice, a box for a flag, a text field read by
+// the option's own parser for the rest.
+enum class Control { number, integer, vector, list, choice, flag, text };
+
+// A value as the command line would take it back: the shortest text that reads as the
+// same double ("0.1", "1e-09").
+std::string exact_text(double x);
 
 class CommandLine {
  public:
@@ -114,7 +125,6 @@ class CommandLine {
   // given (for a check() that quotes it).
   std::optional<std::string> given(std::string_view name) const;
 
- private:
   struct Binding {
     std::string name;     // "--t"
     std::string metavar;  // "X,Y,Z"; a flag has none
@@ -123,12 +133,28 @@ class CommandLine {
     std::optional<std::string> given;              // the text after the option, if given
     int times = 0;                                 // how often it was given
     bool is_flag() const { return metavar.empty(); }
+    // For a live window's controls: the kind, the range or choices, and the value now as
+    // the command line would give it ("" for a flag that is off, or a text option at its
+    // default); its text before any was given.
+    Control control = Control::text;
+    Range range = {0, 0};
+    std::vector<std::string> choices;
+    std::function<std::string()> current;
+    std::string default_text;
   };
+  // The lesson's own options, in the order declared (after parse).
+  std::vector<Binding*> lesson_options() const;
+
+ private:
   Binding* find(std::string_view name) const;
   const Binding* nearest(std::string_view typed) const;  // a likely typo's option, or none
   void print_help() const;
-  void add(const char* name, const char* metavar, std::string help,
-           std::function<void(std::string_view)> assign, bool is_flag = false);
+  Binding& add(const char* name, const char* metavar, std::string help,
+               std::function<void(std::string_view)> assign, bool is_flag = false);
+  // Sets a binding's control and what reads its value now (and its default, from that).
+  static void controlled(Binding& binding, Control control, Range range,
+                         std::function<std::string()> current);
+  size_t lesson_count_ = 0;  // the first bindings after parse are the lesson's
 
   std::string program_, summary_;
   std::vector<std::unique_ptr<Binding>> bindings_;

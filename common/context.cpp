@@ -141,6 +141,11 @@ struct EglContext : ContextBackend {
     return made;
   }
 
+  void make_current() override {
+    if (!eglMakeCurrent(display, surface, surface, context))
+      fail_egl(backend, "eglMakeCurrent");
+  }
+
   ~EglContext() override {
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
@@ -274,6 +279,7 @@ GLContext::GLContext(Backend backend, std::optional<int> device) {
 }
 
 GLContext::~GLContext() = default;
+void GLContext::make_current() { impl_->make_current(); }
 GLContext::GLContext(GLContext&&) noexcept = default;
 GLContext& GLContext::operator=(GLContext&&) noexcept = default;
 

@@ -42,6 +42,7 @@ class GLContext {
   const std::string& backend_name() const;  // "egl-device", "egl-surfaceless", "osmesa"
   std::string gl_renderer() const;          // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, ...)"
   std::string gl_version() const;           // GL_VERSION
+  void make_current();  // this context again on this thread, after another one (--live)
 
  private:
   std::unique_ptr<ContextBackend> impl_;

@@ -9,6 +9,7 @@ namespace hg {
 struct ContextBackend {
   explicit ContextBackend(std::string name) : backend(std::move(name)) {}
   virtual ~ContextBackend() = default;
+  virtual void make_current() = 0;  // again, after another context was (a live window's)
   std::string backend;
 };
 

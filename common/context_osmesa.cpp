@@ -82,6 +82,11 @@ struct OsmesaContext : ContextBackend {
     }
   }
 
+  void make_current() override {
+    if (!osmesa().make_current(context, pixel.data(), GL_UNSIGNED_BYTE, 1, 1))
+      throw ContextError("osmesa: OSMesaMakeCurrent failed");
+  }
+
   ~OsmesaContext() override { osmesa().destroy_context(context); }
 };
 

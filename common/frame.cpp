@@ -8,8 +8,10 @@ Frame::Frame(const CommonOptions& common, int frame, bool animation, Renderer& r
       View(canvas),
       options(common),
       index(frame),
-      animated(animation),
-      progress(animated ? double(frame) / (common.frames - 1) : 1.0),
+      animated(animation || common.progress.has_value()),
+      progress(common.progress ? *common.progress
+               : animation     ? double(frame) / (common.frames - 1)
+                               : 1.0),
       renderer_(renderer) {}
 
 const Mesh& Frame::mesh(Mesh built) {

@@ -22,9 +22,10 @@ struct FrameCanvas {  // constructed before the View that draws into it
 class Frame : private detail::FrameCanvas, public View {
  public:
   const CommonOptions& options;
-  const int index;        // frame number
-  const bool animated;    // --frames >= 2
-  const double progress;  // how far the animation is, k/(N−1) from 0 to 1; 1 for a still
+  const int index;      // frame number
+  const bool animated;  // --frames >= 2, or a still at --progress
+  const double
+      progress;  // how far the animation is, k/(N−1) from 0 to 1; a still: 1, or --progress
 
   // `animation`: the run writes an animation (the output plan has a frames folder).
   Frame(const CommonOptions& options, int index, bool animation, Renderer& renderer);

@@ -44,6 +44,30 @@ Caption caption(const LessonInfo& info, const Frame& frame) {
           frame.panel(), frame.labels()};
 }
 
+}  // namespace
+
+Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, bool animated,
+                   Renderer& renderer, Offscreen& target,
+                   const std::function<void(Frame&)>& draw) {
+  Frame frame(options, k, animated, renderer);
+  draw(frame);
+  target.bind();
+  frame.render();
+  Drawn drawn{target.read_rgb(), {}};
+  json::Value text = json::Value::array();  // where each piece of text ended up
+  if (!options.plain)
+    for (const TextBox& box : draw_caption(drawn.image, caption(info, frame)))
+      text.push_back(json::Value::object(
+          {{"kind", box.kind},
+           {"text", box.text},
+           {"box", json::Value::array({box.x, box.y, box.width, box.height})}}));
+  drawn.numbers = frame.to_json();
+  drawn.numbers["text"] = std::move(text);
+  return drawn;
+}
+
+namespace {
+
 // Renders every frame into the outputs, each as soon as it is drawn; returns the frames'
 // JSON.
 json::Value render_frames(const LessonInfo& info, const CommonOptions& options, int samples,
@@ -63,26 +87,12 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
   }
   json::Value frames = json::Value::array();
   for (int k = 0; k < options.frames; ++k) {
-    Frame frame(options, k, animated, renderer);
-    draw(frame);
-
-    target.bind();
-    frame.render();
-    Image image = target.read_rgb();
-    json::Value text = json::Value::array();  // where each piece of text ended up
-    if (!options.plain)
-      for (const TextBox& box : draw_caption(image, caption(info, frame)))
-        text.push_back(json::Value::object(
-            {{"kind", box.kind},
-             {"text", box.text},
-             {"box", json::Value::array({box.x, box.y, box.width, box.height})}}));
+    Drawn drawn = draw_picture(info, options, k, animated, renderer, target, draw);
     if (writer)
-      writer->add(k, std::move(image));
+      writer->add(k, std::move(drawn.image));
     else if (options.picture)
-      outputs.write_png(options.out, image);
-    json::Value numbers = frame.to_json();
-    numbers["text"] = std::move(text);
-    frames.push_back(std::move(numbers));
+      outputs.write_png(options.out, drawn.image);
+    frames.push_back(std::move(drawn.numbers));
   }
   if (writer) writer->finish();
   return frames;
@@ -118,6 +128,7 @@ Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std:
 
 int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) {
   signals::install(info_.id.c_str());
+  invoked_as_ = argc > 0 && argv[0] ? argv[0] : info_.id;
   const auto fail = [this](Exit code, const char* what) {  // one line, then the exit code
     std::cerr << info_.id << ": " << one_line(what) << "\n";
     return int(code);
@@ -140,6 +151,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     }
     if (options.diagnose) return diagnose(info_.id, *options.diagnose);  // renders nothing
     for (const auto& rule : checks_) rule();
+    if (options.live) return live(options, draw);  // live.cpp
 
     // Every output is checked and reserved before any work: a bad path fails fast and
     // touches nothing; a failure later removes what was reserved.

@@ -6,7 +6,10 @@
 
 #include "cli.hpp"
 #include "frame.hpp"
+#include "image.hpp"
+#include "json.hpp"
 #include "meshes.hpp"
+#include "offscreen.hpp"
 #include "palette.hpp"
 #include "text.hpp"
 
@@ -23,6 +26,17 @@ struct LessonInfo {
   std::string summary;  // one line for --help
 };
 
+// One frame k drawn, read back and captioned: the picture and its numbers, with the box
+// of each piece of text (the --json frame). A still or a live window's picture as an
+// animation's frame.
+struct Drawn {
+  Image image;
+  json::Value numbers;
+};
+Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, bool animated,
+                   Renderer& renderer, Offscreen& target,
+                   const std::function<void(Frame&)>& draw);
+
 // A lesson is its command line (option() and flag() bind the lesson's own options to
 // variables holding their defaults) plus run().
 class Lesson : public CommandLine {
@@ -38,8 +52,12 @@ class Lesson : public CommandLine {
   int run(int argc, char** argv, const std::function<void(Frame&)>& draw);
 
  private:
+  // --live: the lesson in a window, its options as controls (live.cpp).
+  int live(const CommonOptions& options, const std::function<void(Frame&)>& draw);
+
   LessonInfo info_;
   std::vector<std::function<void()>> checks_;
+  std::string invoked_as_;  // argv[0], for the command a live window prints
 };
 
 }  // namespace hg
