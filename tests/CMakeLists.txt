@@ -86,6 +86,15 @@ add_test(NAME lessons.reliability.full_disk COMMAND lesson_tests
 set_tests_properties(lessons.reliability lessons.reliability.full_disk PROPERTIES
   LABELS "lessons;gl;reliability")
 
+# The live window (--live) under a private Xvfb, keys pressed through xdotool, the close
+# button through close_window (WM_DELETE_WINDOW).
+find_package(X11 REQUIRED)
+add_executable(close_window live/close_window.cpp)
+target_link_libraries(close_window PRIVATE X11::X11)
+add_test(NAME live COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/live/live.sh ${PROJECT_BINARY_DIR}/lessons
+  $<TARGET_FILE:close_window> ${PROJECT_BINARY_DIR}/live_test)
+set_tests_properties(live PROPERTIES LABELS "live;gl")
+
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)
 target_link_libraries(golden PRIVATE homogen_common Freetype::Freetype homogen_warnings)

@@ -1,0 +1,114 @@
+#!/bin/sh
+# The live window as a lecturer meets it, under a private Xvfb with real key presses
+# (xdotool): its title; nothing drawn while idle; `s` saves a PNG that is byte for byte
+# the headless still of the command it prints; `l` and a step of the progress change the
+# picture; Escape and the close button (WM_DELETE_WINDOW) exit 0 and leave no temporary;
+# no display is exit 5, --live with --frames or --json exit 2, nothing written.
+#   live.sh LESSON_DIR CLOSE_WINDOW WORK
+set -eu
+lessons=$1 close_window=$2 work=$3
+lesson=$lessons/01_translation
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+rm -rf "$work"
+mkdir -p "$work/out"
+cd "$work"
+
+# Without a display: exit 5 and one line naming DISPLAY; nothing written.
+rc=0
+env -u DISPLAY -u WAYLAND_DISPLAY "$lesson" --live >stdout.txt 2>stderr.txt || rc=$?
+[ $rc -eq 5 ] || fail "--live without a display: exit $rc, expected 5"
+[ "$(wc -l <stderr.txt)" -eq 1 ] && grep -q "needs a display: DISPLAY" stderr.txt ||
+  fail "--live without a display should say so in one line: $(cat stderr.txt)"
+for extra in "--frames 3" "--json x.json"; do
+  rc=0
+  "$lesson" --live $extra >stdout.txt 2>stderr.txt || rc=$?
+  [ $rc -eq 2 ] || fail "--live $extra: exit $rc, expected 2"
+done
+[ -z "$(ls -A out)" ] && [ ! -e x.json ] || fail "a refused --live wrote: $(ls -A . out)"
+
+# A private X server.
+n=80
+while [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ]; do n=$((n + 1)); done
+Xvfb :$n -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb=$!
+app=""
+trap 'kill $app $xvfb 2>/dev/null || true' EXIT
+export DISPLAY=:$n
+i=0
+while [ ! -e /tmp/.X11-unix/X$n ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+
+# start ARGS...: the lesson live, its window id in $wid, its pid in $app.
+start() {
+  "$lesson" --live "$@" >stdout.txt 2>stderr.txt &
+  app=$!
+  wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^01_translation" | head -n 1) ||
+    fail "no window appeared: $(cat stderr.txt)"
+}
+# finish: the lesson's exit code in $rc once it ends (at most 10 s, else it is killed).
+finish() {
+  i=0
+  while kill -0 $app 2>/dev/null && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+  kill $app 2>/dev/null || true
+  rc=0
+  wait $app || rc=$?
+  app=""
+}
+# save N: presses s and waits for the Nth "saved" line; sets $saved and $command.
+save() {
+  xdotool key --window "$wid" s
+  i=0
+  while [ "$(grep -c '^saved ' stdout.txt)" -lt "$1" ] && [ $i -lt 100 ]; do
+    sleep 0.1
+    i=$((i + 1))
+  done
+  saved=$(sed -n 's/^saved //p' stdout.txt | sed -n "${1}p")
+  command=$(sed -n 's/^  the same picture: //p' stdout.txt | sed -n "${1}p")
+  [ -n "$saved" ] && [ -f "$saved" ] || fail "s saved nothing: $(cat stdout.txt stderr.txt)"
+}
+# same_as_still N: the headless still of the Nth printed command has the saved bytes.
+same_as_still() {
+  eval "$command --out still-$1.png" || fail "the printed command failed: $command"
+  cmp -s "$saved" "still-$1.png" || fail "$saved is not the still of: $command"
+}
+ticks() { awk '{print $14 + $15}' /proc/$app/stat; }
+
+start --t 1,0.5,0
+[ "$(xdotool getwindowname "$wid")" = "01_translation — Translation" ] ||
+  fail "the title is \"$(xdotool getwindowname "$wid")\""
+sleep 1
+before=$(ticks)
+sleep 2
+idle=$(($(ticks) - before))
+[ $idle -le 10 ] || fail "idle for 2 s, the window used $idle clock ticks of CPU (at most 10)"
+
+save 1
+same_as_still 1
+case "$command" in *"--t 1,0.5,0"*) ;; *) fail "the command lacks --t 1,0.5,0: $command" ;; esac
+first=$saved
+xdotool key --window "$wid" l
+save 2
+same_as_still 2
+case "$command" in *"--lang hu"*) ;; *) fail "after l the command lacks --lang hu: $command" ;; esac
+cmp -s "$first" "$saved" && fail "l changed nothing in the picture"
+xdotool key --window "$wid" Left
+save 3
+same_as_still 3
+case "$command" in *"--progress 0.98"*) ;; *) fail "after Left no --progress: $command" ;; esac
+cmp -s "$first" "$saved" && fail "a step of the progress changed nothing in the picture"
+[ "$saved" = out/01_translation-live-3.png ] || fail "the third save is $saved"
+
+xdotool key --window "$wid" Escape
+finish
+[ "$rc" -eq 0 ] || fail "Escape: exit $rc, expected 0: $(cat stderr.txt)"
+
+# The close button: the window manager's WM_DELETE_WINDOW.
+start
+"$close_window" "$wid"
+finish
+[ "$rc" -eq 0 ] || fail "WM_DELETE_WINDOW: exit $rc, expected 0: $(cat stderr.txt)"
+leftover=$(ls -A out | grep -v '^01_translation-live-[123]\.png$' || true)
+[ -z "$leftover" ] || fail "left behind in out/: $leftover"
+echo "live: title, idle ($idle ticks in 2 s), three saves equal to their stills, Escape and close"
