@@ -112,6 +112,7 @@ std::vector<fs::path> sibling_lessons() {
   for (const auto& item : fs::directory_iterator(self.parent_path(), error)) {
     const std::string name = item.path().filename().string();
     if (name.size() > 3 && std::isdigit(name[0]) && std::isdigit(name[1]) && name[2] == '_' &&
+        name.find('.') == std::string::npos && item.is_regular_file(error) &&
         access(item.path().c_str(), X_OK) == 0)
       lessons.push_back(item.path());
   }
@@ -148,6 +149,15 @@ constexpr const char* keys_help =
     "PageDown / PageUp  the next or previous lesson\n"
     "+ / -  larger or smaller controls\n"
     "? or F1  these keys;  q or Escape  quit";
+constexpr const char* keys_help_hu =
+    "s  a kép mentése (és a parancs, amely ugyanezt rajzolja)\n"
+    "l  a feliratok nyelve: English / magyar\n"
+    "h  a vezérlők elrejtése vagy megjelenítése\n"
+    "Szóköz  az animáció lejátszása vagy megállítása;  Bal / Jobb  léptetés\n"
+    "f  teljes képernyő\n"
+    "PageDown / PageUp  a következő vagy az előző lecke\n"
+    "+ / -  nagyobb vagy kisebb vezérlők\n"
+    "? vagy F1  ezek a billentyűk;  q vagy Escape  kilépés";
 
 }  // namespace
 
@@ -239,6 +249,10 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
   using Clock = std::chrono::steady_clock;
   Clock::time_point last_frame = Clock::now();
   std::map<const Binding*, std::string> edits;  // text fields being typed in
+  // For bench (HOMOGEN_LIVE_STATS set): how long each picture took while playing, and
+  // how many pictures and window frames were drawn in all.
+  std::vector<double> playing_ms;
+  long pictures = 0, window_frames = 0;
 
   // Applies `text` to an option; a refusal (its parser, or a check of the options
   // together) puts the option back and is shown.
@@ -417,15 +431,17 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
     int width = 0, height = 0;
     glfwGetFramebufferSize(window, &width, &height);
     if (controls) {
-      // Bottom left: the title and formula stay in sight above it.
-      ImGui::SetNextWindowPos(ImVec2(8 * ui_scale, float(height) - 8 * ui_scale),
-                              ImGuiCond_FirstUseEver, ImVec2(0, 1));
+      // Anchored bottom right, over the panel's foot, however its size changes: the title,
+      // the formula and the scene stay in sight.
+      ImGui::SetNextWindowPos(ImVec2(float(width) - 8 * ui_scale, float(height) - 8 * ui_scale),
+                              ImGuiCond_Always, ImVec2(1, 1));
       ImGui::Begin(info_.id.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+      const bool hu = options.lang == "hu";
       float shown = float(progress.value_or(1.0));
-      if (ImGui::SliderFloat("progress", &shown, 0.0f, 1.0f, "%.3f"))
+      if (ImGui::SliderFloat(hu ? "haladás" : "progress", &shown, 0.0f, 1.0f, "%.3f"))
         progress = shown, playing = false, dirty = true;
       ImGui::SameLine();
-      if (ImGui::Button(playing ? "pause" : "play")) {
+      if (ImGui::Button(playing ? (hu ? "szünet" : "pause") : (hu ? "lejátszás" : "play"))) {
         playing = !playing;
         last_frame = Clock::now();
         if (playing && !progress) progress = 0.0;
@@ -502,14 +518,16 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
         ImGui::PopID();
       }
       if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
-      ImGui::TextDisabled("? keys   s save   h hide");
+      ImGui::TextDisabled(hu ? "? billentyűk   s mentés   h elrejtés"
+                             : "? keys   s save   h hide");
       ImGui::End();
     }
     if (show_keys) {
       ImGui::SetNextWindowPos(ImVec2(width * 0.5f, height * 0.5f), ImGuiCond_Always,
                               ImVec2(0.5f, 0.5f));
-      ImGui::Begin("keys", &show_keys, ImGuiWindowFlags_AlwaysAutoResize);
-      ImGui::TextUnformatted(keys_help);
+      ImGui::Begin(options.lang == "hu" ? "billentyűk###keys" : "keys###keys", &show_keys,
+                   ImGuiWindowFlags_AlwaysAutoResize);
+      ImGui::TextUnformatted(options.lang == "hu" ? keys_help_hu : keys_help);
       ImGui::End();
     }
 
@@ -523,8 +541,13 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       try {
         if (!target || target->width() != size.x || target->height() != size.y)
           target.emplace(size.x, size.y, samples);
+        const Clock::time_point start = Clock::now();
         picture = draw_picture(info_, options, 0, progress.has_value(), renderer, *target, draw)
                       .image;
+        ++pictures;
+        if (playing)
+          playing_ms.push_back(
+              std::chrono::duration<double, std::milli>(Clock::now() - start).count());
       } catch (const std::exception& failed) {
         error = one_line(failed.what());
       }
@@ -551,8 +574,21 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       gl.Clear(gl_color_buffer_bit);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       glfwSwapBuffers(window);
+      ++window_frames;
       --events.frames_to_draw;
     }
+  }
+  if (std::getenv("HOMOGEN_LIVE_STATS")) {
+    std::sort(playing_ms.begin(), playing_ms.end());
+    const auto at = [&playing_ms](double share) {
+      return playing_ms.empty() ? 0.0
+                                : playing_ms[size_t(share * double(playing_ms.size() - 1))];
+    };
+    std::fprintf(
+        stderr,
+        "live: %ld pictures, %ld window frames; playing, %zu pictures: median %.1f ms, "
+        "95th percentile %.1f ms\n",
+        pictures, window_frames, playing_ms.size(), at(0.5), at(0.95));
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

@@ -40,12 +40,15 @@ export DISPLAY=:$n
 i=0
 while [ ! -e /tmp/.X11-unix/X$n ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
 
-# start ARGS...: the lesson live, its window id in $wid, its pid in $app.
+# start LESSON ARGS...: the lesson live, its window id in $wid, its pid in $app.
 start() {
-  "$lesson" --live "$@" >stdout.txt 2>stderr.txt &
+  program=$1
+  shift
+  "$program" --live "$@" >stdout.txt 2>stderr.txt &
   app=$!
-  wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^01_translation" | head -n 1) ||
-    fail "no window appeared: $(cat stderr.txt)"
+  wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$(basename "$program") " |
+    head -n 1) || true
+  [ -n "$wid" ] || fail "$(basename "$program"): no window appeared: $(cat stderr.txt)"
 }
 # finish: the lesson's exit code in $rc once it ends (at most 10 s, else it is killed).
 finish() {
@@ -75,7 +78,7 @@ same_as_still() {
 }
 ticks() { awk '{print $14 + $15}' /proc/$app/stat; }
 
-start --t 1,0.5,0
+start "$lesson" --t 1,0.5,0
 [ "$(xdotool getwindowname "$wid")" = "01_translation — Translation" ] ||
   fail "the title is \"$(xdotool getwindowname "$wid")\""
 sleep 1
@@ -105,10 +108,24 @@ finish
 [ "$rc" -eq 0 ] || fail "Escape: exit $rc, expected 0: $(cat stderr.txt)"
 
 # The close button: the window manager's WM_DELETE_WINDOW.
-start
+start "$lesson"
 "$close_window" "$wid"
 finish
 [ "$rc" -eq 0 ] || fail "WM_DELETE_WINDOW: exit $rc, expected 0: $(cat stderr.txt)"
 leftover=$(ls -A out | grep -v '^01_translation-live-[123]\.png$' || true)
 [ -z "$leftover" ] || fail "left behind in out/: $leftover"
-echo "live: title, idle ($idle ticks in 2 s), three saves equal to their stills, Escape and close"
+# Every lesson opens live and quits on q.
+count=0
+for program in "$lessons"/[0-9][0-9]_*; do
+  case "$program" in *.*) continue ;; esac
+  [ -f "$program" ] && [ -x "$program" ] || continue
+  start "$program"
+  sleep 0.5
+  xdotool key --window "$wid" q
+  finish
+  [ "$rc" -eq 0 ] || fail "$(basename "$program") --live, q: exit $rc: $(cat stderr.txt)"
+  count=$((count + 1))
+done
+[ $count -eq 15 ] || fail "$count lessons opened live, not 15"
+
+echo "live: 15 lessons open; title, idle ($idle ticks in 2 s), three saves equal to their stills, Escape and close"
