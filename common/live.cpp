@@ -176,8 +176,7 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
   const int samples =
       given.samples_given ? given.samples : std::min(given.samples, max_samples());
   Renderer renderer;
-  std::optional<Offscreen> target;
-  preload_encoders();  // for `s`
+  std::optional<Offscreen> target;  // the encoders load at the first `s` (encoders.hpp)
 
   unsetenv("EGL_PLATFORM");  // "device" would make GLFW's window fail (GLFW error 65542)
   glfwSetErrorCallback(on_glfw_error);

@@ -58,6 +58,12 @@ finish() {
   rc=0
   wait $app || rc=$?
   app=""
+  # Until the server has seen the window go: the next run's search must not find it.
+  i=0
+  while xdotool getwindowname "$wid" >/dev/null 2>&1 && [ $i -lt 50 ]; do
+    sleep 0.1
+    i=$((i + 1))
+  done
 }
 # save N: presses s and waits for the Nth "saved" line; sets $saved and $command.
 save() {
@@ -81,8 +87,16 @@ ticks() { awk '{print $14 + $15}' /proc/$app/stat; }
 start "$lesson" --t 1,0.5,0
 [ "$(xdotool getwindowname "$wid")" = "01_translation — Translation" ] ||
   fail "the title is \"$(xdotool getwindowname "$wid")\""
-sleep 1
+# Settled: the first picture drawn (however loaded the machine), no CPU for half a second.
+i=0
 before=$(ticks)
+while [ $i -lt 40 ]; do
+  sleep 0.5
+  now=$(ticks)
+  [ "$now" -eq "$before" ] && break
+  before=$now
+  i=$((i + 1))
+done
 sleep 2
 idle=$(($(ticks) - before))
 [ $idle -le 10 ] || fail "idle for 2 s, the window used $idle clock ticks of CPU (at most 10)"
@@ -103,7 +117,8 @@ case "$command" in *"--progress 0.98"*) ;; *) fail "after Left no --progress: $c
 cmp -s "$first" "$saved" && fail "a step of the progress changed nothing in the picture"
 [ "$saved" = out/01_translation-live-3.png ] || fail "the third save is $saved"
 
-xdotool key --window "$wid" Escape
+# (xdotool sends the key's release to a window that is gone by then: its error is no fault.)
+xdotool key --window "$wid" Escape 2>/dev/null || true
 finish
 [ "$rc" -eq 0 ] || fail "Escape: exit $rc, expected 0: $(cat stderr.txt)"
 
@@ -120,8 +135,7 @@ for program in "$lessons"/[0-9][0-9]_*; do
   case "$program" in *.*) continue ;; esac
   [ -f "$program" ] && [ -x "$program" ] || continue
   start "$program"
-  sleep 0.5
-  xdotool key --window "$wid" q
+  xdotool key --window "$wid" q 2>/dev/null || true
   finish
   [ "$rc" -eq 0 ] || fail "$(basename "$program") --live, q: exit $rc: $(cat stderr.txt)"
   count=$((count + 1))

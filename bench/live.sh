@@ -1,0 +1,44 @@
+#!/bin/sh
+# bench/live.sh LESSON_DIR [LESSON ...]: the live window's cost, under a private Xvfb.
+# For each lesson (default 01_translation and 12_slerp) at 1280x720 with 4x MSAA: the CPU
+# share while idle (3 s), then playing for 5 s (Space): the CPU share, the pictures drawn
+# per second, and each picture's time (draw, readback, captions, upload), median and 95th
+# percentile, as the window reports them (HOMOGEN_LIVE_STATS). docs/performance.md has
+# the figures.
+set -eu
+dir=$1
+shift
+[ $# -gt 0 ] || set -- 01_translation 12_slerp
+n=70
+while [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ]; do n=$((n + 1)); done
+Xvfb :$n -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb=$!
+app=""
+trap 'kill $app $xvfb 2>/dev/null || true' EXIT
+export DISPLAY=:$n
+i=0
+while [ ! -e /tmp/.X11-unix/X$n ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+hz=$(getconf CLK_TCK)
+ticks() { awk '{print $14 + $15}' /proc/$app/stat; }
+err=$(mktemp)
+for lesson in "$@"; do
+  HOMOGEN_LIVE_STATS=1 "$dir/$lesson" --live --size 1280x720 --samples 4 >/dev/null 2>"$err" &
+  app=$!
+  wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$lesson " | head -n 1)
+  sleep 1
+  t0=$(ticks)
+  sleep 3
+  t1=$(ticks)
+  xdotool key --window "$wid" space
+  sleep 5
+  t2=$(ticks)
+  xdotool key --window "$wid" q
+  wait $app || true
+  app=""
+  stats=$(grep '^live:' "$err")
+  pictures=$(echo "$stats" | sed -n 's/.*playing, \([0-9]*\) pictures.*/\1/p')
+  echo "$lesson: idle $(awk -v t=$((t1 - t0)) -v hz=$hz 'BEGIN {printf "%.1f", 100 * t / hz / 3}')% of a core;" \
+    "playing $(awk -v t=$((t2 - t1)) -v hz=$hz 'BEGIN {printf "%.0f", 100 * t / hz / 5}')% of a core," \
+    "$(awk -v p="$pictures" 'BEGIN {printf "%.1f", p / 5}') pictures/s; ${stats#live: }"
+done
+rm -f "$err"
