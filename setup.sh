@@ -18,7 +18,8 @@ packages="$packages libimagequant-dev libgif-dev"
 packages="$packages zlib1g-dev"
 # --live: a window through GLFW (X11), its controls through Dear ImGui (which needs stb);
 # its tests run under Xvfb and press keys with xdotool.
-packages="$packages libglfw3-dev libimgui-dev libstb-dev xvfb xauth xdotool"
+# (libx11-dev: the test's close_window, a window manager's close request.)
+packages="$packages libglfw3-dev libimgui-dev libstb-dev xvfb xauth xdotool libx11-dev"
 # MP4 videos (--anim mp4): FFmpeg's libraries; Debian's libavcodec encodes with libx264.
 packages="$packages libavformat-dev libavcodec-dev libswscale-dev libavutil-dev"
 # The fuzz preset (CI): clang-14 builds the libFuzzer targets; libclang-rt-14-dev holds

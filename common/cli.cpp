@@ -464,6 +464,13 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
       "picture and prints the command that renders it; ? lists the keys",
       [&common](std::string_view) { common.live = true; }, true);
   const Binding& live = *bindings_.back();
+  add("--ui-scale", "S",
+      "with --live: the size of the controls' text and widgets, 1 = 15-pixel text (default "
+      "1.25, range [0.75, 3]; + and - change it in the window)",
+      [&common](std::string_view text) {
+        common.ui_scale = parse_number(text, "--ui-scale", {0.75, 3});
+      });
+  const Binding& ui_scale = *bindings_.back();
   add(
       "--help", "",
       "print this help and exit, whatever else is given: nothing is rendered or written",
@@ -581,6 +588,8 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
     throw UsageError(
         "--progress draws one frame of the animation as a still; --frames draws "
         "them all: give one of them");
+  if (ui_scale.given && !live.given)
+    throw UsageError("--ui-scale is for the window of --live: give --live too");
   if (live.given)  // a window renders on request, and saves only what is asked
     for (const char* still_only : {"--frames", "--json"})
       if (find(still_only)->given)

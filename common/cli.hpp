@@ -78,7 +78,8 @@ struct CommonOptions {
   bool about_json = false;  // --about=json: the same as one JSON object
   std::optional<DiagnoseFormat> diagnose;  // --diagnose[=json]: probe GL, render nothing
   std::optional<double> progress;          // --progress P: the still at P of the animation
-  bool live = false;                       // --live: the lesson in a window (live.hpp)
+  bool live = false;                       // --live: the lesson in a window (live.cpp)
+  double ui_scale = 1.25;                  // --ui-scale: its controls' size
 };
 
 // What a live window shows for an option (live.hpp): a slider for a number in its range,

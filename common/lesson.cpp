@@ -48,15 +48,17 @@ Caption caption(const LessonInfo& info, const Frame& frame) {
 
 Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, bool animated,
                    Renderer& renderer, Offscreen& target,
-                   const std::function<void(Frame&)>& draw) {
+                   const std::function<void(Frame&)>& draw, bool panel) {
   Frame frame(options, k, animated, renderer);
   draw(frame);
   target.bind();
   frame.render();
   Drawn drawn{target.read_rgb(), {}};
   json::Value text = json::Value::array();  // where each piece of text ended up
+  Caption text_of_frame = caption(info, frame);
+  if (!panel) text_of_frame.panel.clear();
   if (!options.plain)
-    for (const TextBox& box : draw_caption(drawn.image, caption(info, frame)))
+    for (const TextBox& box : draw_caption(drawn.image, text_of_frame))
       text.push_back(json::Value::object(
           {{"kind", box.kind},
            {"text", box.text},

@@ -142,6 +142,7 @@ void set_ui_scale(float scale) {
 
 constexpr const char* keys_help =
     "s  save the picture (and print the command that renders it)\n"
+    "p  predict, then show: the start, without the panel, until p again\n"
     "l  caption language: English / magyar\n"
     "h  hide or show the controls\n"
     "Space  play or pause the animation;  Left / Right  step it\n"
@@ -151,6 +152,7 @@ constexpr const char* keys_help =
     "? or F1  these keys;  q or Escape  quit";
 constexpr const char* keys_help_hu =
     "s  a kép mentése (és a parancs, amely ugyanezt rajzolja)\n"
+    "p  előbb tippelj, aztán nézd: a kezdet, a panel nélkül, amíg újra p\n"
     "l  a feliratok nyelve: English / magyar\n"
     "h  a vezérlők elrejtése vagy megjelenítése\n"
     "Szóköz  az animáció lejátszása vagy megállítása;  Bal / Jobb  léptetés\n"
@@ -232,13 +234,16 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the user's folder
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  float ui_scale = 1.25f;
+  float ui_scale = float(given.ui_scale);
   set_ui_scale(ui_scale);
 
   // The state the controls change: the lesson's options (through their bindings), the
   // caption language, --plain and the progress (none: the still's own picture).
   std::optional<double> progress = options.progress;
   bool playing = false, controls = true, show_keys = false, full_screen = false;
+  // "Predict, then show": the animation's start without the panel, so that the class
+  // guesses what the lesson's matrix will do before it is shown.
+  bool predicting = false;
   int windowed[4] = {0, 0, options.width, options.height};
   std::string error;  // a control's refused value, shown while the last picture stays
   bool dirty = true;  // the picture must be drawn again
@@ -348,7 +353,18 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       switch (key) {
         case GLFW_KEY_ESCAPE:
         case GLFW_KEY_Q: glfwSetWindowShouldClose(window, 1); break;
-        case GLFW_KEY_S: save(); break;
+        case GLFW_KEY_S:
+          if (predicting)  // the hidden panel has no headless command
+            error = options.lang == "hu" ? "előbb p: a tipp képe nem menthető"
+                                         : "p first: a prediction's picture is not saved";
+          else
+            save();
+          break;
+        case GLFW_KEY_P:
+          predicting = !predicting;
+          playing = false;
+          dirty = true;
+          break;
         case GLFW_KEY_L:
           options.lang = options.lang == "en" ? "hu" : "en";
           glfwSetWindowTitle(window, (info_.id + " — " + info_.title.in(options.lang)).c_str());
@@ -516,6 +532,10 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
                             option->help.c_str());
         ImGui::PopID();
       }
+      if (predicting)
+        ImGui::TextColored(
+            ImVec4(0.85f, 0.45f, 0.05f, 1), "%s",
+            hu ? "Mi fog történni? (p: megmutatja)" : "What will happen? (p shows it)");
       if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
       ImGui::TextDisabled(hu ? "? billentyűk   s mentés   h elrejtés"
                              : "? keys   s save   h hide");
@@ -536,12 +556,14 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
     if (width > 0 && height > 0 &&
         (dirty || size.x != picture.width || size.y != picture.height)) {
       context.make_current();
-      options.width = size.x, options.height = size.y, options.progress = progress;
+      options.width = size.x, options.height = size.y;
+      options.progress = predicting ? std::optional<double>(0.0) : progress;
       try {
         if (!target || target->width() != size.x || target->height() != size.y)
           target.emplace(size.x, size.y, samples);
         const Clock::time_point start = Clock::now();
-        picture = draw_picture(info_, options, 0, progress.has_value(), renderer, *target, draw)
+        picture = draw_picture(info_, options, 0, options.progress.has_value(), renderer,
+                               *target, draw, !predicting)
                       .image;
         ++pictures;
         if (playing)

@@ -3,6 +3,7 @@
 # (xdotool): its title; nothing drawn while idle; `s` saves a PNG that is byte for byte
 # the headless still of the command it prints; `l` and a step of the progress change the
 # picture; Escape and the close button (WM_DELETE_WINDOW) exit 0 and leave no temporary;
+# PageDown and PageUp wrap between the last lesson and the first; every lesson opens live;
 # no display is exit 5, --live with --frames or --json exit 2, nothing written.
 #   live.sh LESSON_DIR CLOSE_WINDOW WORK
 set -eu
@@ -116,6 +117,12 @@ same_as_still 3
 case "$command" in *"--progress 0.98"*) ;; *) fail "after Left no --progress: $command" ;; esac
 cmp -s "$first" "$saved" && fail "a step of the progress changed nothing in the picture"
 [ "$saved" = out/01_translation-live-3.png ] || fail "the third save is $saved"
+# Predicting (p), the picture hides the panel and has no headless command: s saves nothing.
+xdotool key --window "$wid" p
+xdotool key --window "$wid" s
+sleep 1
+[ "$(grep -c '^saved ' stdout.txt)" -eq 3 ] || fail "s while predicting saved a picture"
+xdotool key --window "$wid" p
 
 # (xdotool sends the key's release to a window that is gone by then: its error is no fault.)
 xdotool key --window "$wid" Escape 2>/dev/null || true
@@ -129,6 +136,20 @@ finish
 [ "$rc" -eq 0 ] || fail "WM_DELETE_WINDOW: exit $rc, expected 0: $(cat stderr.txt)"
 leftover=$(ls -A out | grep -v '^01_translation-live-[123]\.png$' || true)
 [ -z "$leftover" ] || fail "left behind in out/: $leftover"
+# PageDown on the last lesson opens the first in its place (the same process, exec'd);
+# PageUp goes back.
+start "$lessons/14_skinning"
+xdotool key --window "$wid" Next
+wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^00_pipeline " | head -n 1) ||
+  fail "PageDown on 14_skinning opened no 00_pipeline: $(cat stderr.txt)"
+kill -0 $app 2>/dev/null || fail "PageDown: the lesson ended instead of opening the next"
+xdotool key --window "$wid" Prior
+wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^14_skinning " | head -n 1) ||
+  fail "PageUp on 00_pipeline opened no 14_skinning: $(cat stderr.txt)"
+xdotool key --window "$wid" q 2>/dev/null || true
+finish
+[ "$rc" -eq 0 ] || fail "after PageDown and PageUp, q: exit $rc: $(cat stderr.txt)"
+
 # Every lesson opens live and quits on q.
 count=0
 for program in "$lessons"/[0-9][0-9]_*; do
@@ -142,4 +163,4 @@ for program in "$lessons"/[0-9][0-9]_*; do
 done
 [ $count -eq 15 ] || fail "$count lessons opened live, not 15"
 
-echo "live: 15 lessons open; title, idle ($idle ticks in 2 s), three saves equal to their stills, Escape and close"
+echo "live: 15 lessons open; PageDown and PageUp wrap; title, idle ($idle ticks in 2 s), three saves equal to their stills, Escape and close"
