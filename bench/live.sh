@@ -9,17 +9,8 @@ set -eu
 dir=$1
 shift
 [ $# -gt 0 ] || set -- 01_translation 12_slerp
-n=70
-while [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ]; do n=$((n + 1)); done
-Xvfb :$n -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-app=""
-trap 'kill $app $xvfb 2>/dev/null || true' EXIT
-export DISPLAY=:$n
-i=0
-while [ ! -e /tmp/.X11-unix/X$n ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+. "$(dirname "$0")/../tests/live/xvfb.sh"
 hz=$(getconf CLK_TCK)
-ticks() { awk '{print $14 + $15}' /proc/$app/stat; }
 err=$(mktemp)
 for lesson in "$@"; do
   HOMOGEN_LIVE_STATS=1 "$dir/$lesson" --live --size 1280x720 --samples 4 >/dev/null 2>"$err" &

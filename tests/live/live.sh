@@ -8,6 +8,7 @@
 #   live.sh LESSON_DIR CLOSE_WINDOW WORK
 set -eu
 lessons=$1 close_window=$2 work=$3
+here=$(cd "$(dirname "$0")" && pwd)
 lesson=$lessons/01_translation
 fail() {
   echo "FAIL: $*" >&2
@@ -30,16 +31,8 @@ for extra in "--frames 3" "--json x.json"; do
 done
 [ -z "$(ls -A out)" ] && [ ! -e x.json ] || fail "a refused --live wrote: $(ls -A . out)"
 
-# A private X server.
-n=80
-while [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ]; do n=$((n + 1)); done
-Xvfb :$n -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-app=""
-trap 'kill $app $xvfb 2>/dev/null || true' EXIT
-export DISPLAY=:$n
-i=0
-while [ ! -e /tmp/.X11-unix/X$n ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+# A private X server (DISPLAY, ticks).
+. "$here/xvfb.sh"
 
 # start LESSON ARGS...: the lesson live, its window id in $wid, its pid in $app.
 start() {
@@ -83,7 +76,6 @@ same_as_still() {
   eval "$command --out still-$1.png" || fail "the printed command failed: $command"
   cmp -s "$saved" "still-$1.png" || fail "$saved is not the still of: $command"
 }
-ticks() { awk '{print $14 + $15}' /proc/$app/stat; }
 
 start "$lesson" --t 1,0.5,0
 [ "$(xdotool getwindowname "$wid")" = "01_translation — Translation" ] ||
