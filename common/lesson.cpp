@@ -76,6 +76,9 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
                           const OutputPlan& plan, Outputs& outputs,
                           const std::function<void(Frame&)>& draw) {
   Offscreen target(options.width, options.height, samples);
+  // Once the target is made (a size or sample count it refuses needs no encoder), while
+  // the first frame is drawn (encoders.hpp).
+  if (options.picture) preload_encoders();
   Renderer renderer;
   const bool animated = options.frames >= 2;
   std::vector<Outputs::Animation> animations;
@@ -161,7 +164,6 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     Outputs outputs(plan);
 
     GLContext context(options.backend, options.device);
-    if (options.picture) preload_encoders();  // while the first frame is drawn (encoders.hpp)
     const int samples =
         options.samples_given ? options.samples : std::min(options.samples, max_samples());
     json::Value frames = render_frames(info_, options, samples, plan, outputs, draw);

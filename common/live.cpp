@@ -542,8 +542,8 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       ImGui::End();
     }
     if (show_keys) {
-      ImGui::SetNextWindowPos(ImVec2(width * 0.5f, height * 0.5f), ImGuiCond_Always,
-                              ImVec2(0.5f, 0.5f));
+      ImGui::SetNextWindowPos(ImVec2(float(width) * 0.5f, float(height) * 0.5f),
+                              ImGuiCond_Always, ImVec2(0.5f, 0.5f));
       ImGui::Begin(options.lang == "hu" ? "billentyűk###keys" : "keys###keys", &show_keys,
                    ImGuiWindowFlags_AlwaysAutoResize);
       ImGui::TextUnformatted(options.lang == "hu" ? keys_help_hu : keys_help);

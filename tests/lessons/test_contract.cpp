@@ -4,6 +4,9 @@
 
 #include "context.hpp"
 
+#include <cstdlib>
+#include <cstring>
+
 using namespace hg::test;
 
 namespace {
@@ -351,7 +354,11 @@ TEST_CASE("common contract: words load no image library; a render loads the enco
     CHECK(loaded.find("file=") != std::string::npos);  // the loader did report
     for (const char* heavy : {"libOpenImageIO", "libavcodec", "homogen-encoders"})
       CHECK_MESSAGE(loaded.find(heavy) == std::string::npos, heavy << " was loaded");
-    if (words[0] != "--diagnose")  // which probes GL, so loads Mesa's driver and its LLVM
+    // --diagnose probes GL, so loads Mesa's driver and its LLVM; so does every run under
+    // the asan preset, which preloads the driver (tests/sanitizers/lsan.supp says why).
+    const char* preload = std::getenv("LD_PRELOAD");
+    const bool driver_preloaded = preload && std::strstr(preload, "swrast_dri");
+    if (words[0] != "--diagnose" && !driver_preloaded)
       CHECK(loaded.find("libLLVM") == std::string::npos);
   }
   const std::string loaded = libraries_loaded({"--plain", "--size", "64x64"}, dir);
