@@ -3,8 +3,9 @@
 // The encoders need OpenImageIO (PNG) and FFmpeg (MP4), whose shared libraries pull in
 // about 260 more: loaded with the program, they took most of a lesson's start-up, also
 // for --help. So they live in homogen-encoders.so, which the lesson opens with dlopen on
-// a thread of its own once it knows it will write an image (preload_encoders), while the
-// GL context is made and the first frame drawn; the first encode waits for it.
+// a thread of its own once its context and render target are made (preload_encoders),
+// while the first frame is drawn; the first encode waits for it. Earlier, the context's
+// own dlopens would wait for it (glibc's loader lock; docs/HEADLESS.md).
 //
 // The module lies at ../lib/homogen/homogen-encoders.so from the program's own folder:
 // in the build tree as where it is installed, so a lesson moved with its module runs.
