@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <tuple>
 
 namespace hg {
 
@@ -41,7 +42,17 @@ std::u32string decode_utf8(const std::string& text) {
   return out;
 }
 
-// The FreeType faces, loaded once per process.
+// A glyph as FreeType renders it (hinted, 8-bit coverage), kept: hinting runs TrueType's
+// bytecode, the largest share of a caption's time when every frame draws the same text.
+struct Glyph {
+  bool found = false;  // FT_Load_Char succeeded
+  long advance = 0;    // 26.6 fixed point
+  int left = 0, top = 0;
+  unsigned rows = 0, width = 0;
+  std::vector<unsigned char> coverage;  // rows × width
+};
+
+// The FreeType faces, loaded once per process, and the glyphs drawn so far.
 class Fonts {
  public:
   Fonts() {
@@ -58,10 +69,29 @@ class Fonts {
     FT_Set_Pixel_Sizes(face, 0, FT_UInt(pixels));
     return face;
   }
+  const Glyph& glyph(const std::string& path, int pixels, char32_t c) {
+    const auto key = std::make_tuple(path, pixels, c);
+    if (const auto found = glyphs_.find(key); found != glyphs_.end()) return found->second;
+    FT_Face f = face(path, pixels);
+    Glyph g;
+    g.found = !FT_Load_Char(f, c, FT_LOAD_RENDER);
+    if (g.found) {
+      const FT_GlyphSlot slot = f->glyph;
+      g.advance = slot->advance.x;
+      g.left = slot->bitmap_left, g.top = slot->bitmap_top;
+      g.rows = slot->bitmap.rows, g.width = slot->bitmap.width;
+      for (unsigned row = 0; row < g.rows; ++row) {
+        const unsigned char* line = slot->bitmap.buffer + row * unsigned(slot->bitmap.pitch);
+        g.coverage.insert(g.coverage.end(), line, line + g.width);
+      }
+    }
+    return glyphs_.emplace(key, std::move(g)).first->second;
+  }
 
  private:
   FT_Library library_ = nullptr;
   std::map<std::string, FT_Face> faces_;
+  std::map<std::tuple<std::string, int, char32_t>, Glyph> glyphs_;
 };
 
 Fonts& fonts() {
@@ -90,10 +120,9 @@ struct Painter {
 
   // Pen advance of `s` in pixels, to right-align numbers.
   int width(const std::string& s, const std::string& font, double size) {
-    FT_Face face = fonts().face(font, px(size));
     long advance = 0;
     for (char32_t c : decode_utf8(s))
-      if (!FT_Load_Char(face, c, FT_LOAD_DEFAULT)) advance += face->glyph->advance.x;
+      if (const Glyph& g = fonts().glyph(font, px(size), c); g.found) advance += g.advance;
     return int(advance >> 6);
   }
 
@@ -101,23 +130,22 @@ struct Painter {
   void text(int x, int y, const std::string& s, const std::string& font, double size,
             glm::vec3 colour, bool right_aligned = false) {
     if (right_aligned) x -= width(s, font, size);
-    FT_Face face = fonts().face(font, px(size));
     long pen = long(x) << 6;  // 26.6 fixed point
     for (char32_t c : decode_utf8(s)) {
-      if (FT_Load_Char(face, c, FT_LOAD_RENDER)) continue;
-      const FT_GlyphSlot g = face->glyph;
-      const int left = int(pen >> 6) + g->bitmap_left, top = y - g->bitmap_top;
-      for (unsigned row = 0; row < g->bitmap.rows; ++row)
-        for (unsigned col = 0; col < g->bitmap.width; ++col) {
+      const Glyph& g = fonts().glyph(font, px(size), c);
+      if (!g.found) continue;
+      const int left = int(pen >> 6) + g.left, top = y - g.top;
+      for (unsigned row = 0; row < g.rows; ++row)
+        for (unsigned col = 0; col < g.width; ++col) {
           const int px_x = left + int(col), px_y = top + int(row);
           if (px_x < 0 || px_y < 0 || px_x >= image.width || px_y >= image.height) continue;
-          const float a = g->bitmap.buffer[row * unsigned(g->bitmap.pitch) + col] / 255.0f;
+          const float a = g.coverage[row * g.width + col] / 255.0f;
           unsigned char* p = image.at(px_x, px_y);
           for (int ch = 0; ch < 3; ++ch)
             p[ch] = static_cast<unsigned char>(
                 std::lround(p[ch] * (1 - a) + 255.0f * colour[ch] * a));
         }
-      pen += g->advance.x;
+      pen += g.advance;
     }
   }
 

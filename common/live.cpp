@@ -224,7 +224,7 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       window, [](GLFWwindow* w, int, int) { events_of(w)->frames_to_draw = 3; });
   glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { events_of(w)->frames_to_draw = 3; });
   glfwMakeContextCurrent(window);
-  glfwSwapInterval(1);
+  glfwSwapInterval(1);  // no tearing on a real display; the loop paces itself too
   const WindowGL gl;
   unsigned texture = 0;
   gl.GenTextures(1, &texture);
@@ -255,7 +255,7 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
   std::map<const Binding*, std::string> edits;  // text fields being typed in
   // For bench (HOMOGEN_LIVE_STATS set): how long each picture took while playing, and
   // how many pictures and window frames were drawn in all.
-  std::vector<double> playing_ms;
+  std::vector<double> playing_ms, frame_ms;  // the picture; the whole window frame
   long pictures = 0, window_frames = 0;
 
   // Applies `text` to an option; a refusal (its parser, or a check of the options
@@ -337,6 +337,7 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       glfwWaitEvents();
     }
     if (glfwWindowShouldClose(window)) break;
+    const Clock::time_point frame_start = Clock::now();  // after the wait
     if (playing) {
       const Clock::time_point now = Clock::now();
       const double step = std::chrono::duration<double>(now - last_frame).count() / length;
@@ -596,20 +597,24 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       glfwSwapBuffers(window);
       ++window_frames;
+      if (playing)
+        frame_ms.push_back(
+            std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count());
       --events.frames_to_draw;
     }
   }
   if (std::getenv("HOMOGEN_LIVE_STATS")) {
-    std::sort(playing_ms.begin(), playing_ms.end());
-    const auto at = [&playing_ms](double share) {
-      return playing_ms.empty() ? 0.0
-                                : playing_ms[size_t(share * double(playing_ms.size() - 1))];
+    const auto at = [](std::vector<double> ms, double share) {
+      std::sort(ms.begin(), ms.end());
+      return ms.empty() ? 0.0 : ms[size_t(share * double(ms.size() - 1))];
     };
     std::fprintf(
         stderr,
         "live: %ld pictures, %ld window frames; playing, %zu pictures: median %.1f ms, "
-        "95th percentile %.1f ms\n",
-        pictures, window_frames, playing_ms.size(), at(0.5), at(0.95));
+        "95th percentile %.1f ms; %zu window frames: median %.1f ms, 95th percentile "
+        "%.1f ms\n",
+        pictures, window_frames, playing_ms.size(), at(playing_ms, 0.5), at(playing_ms, 0.95),
+        frame_ms.size(), at(frame_ms, 0.5), at(frame_ms, 0.95));
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

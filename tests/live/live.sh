@@ -123,7 +123,8 @@ finish
 
 # The close button: the window manager's WM_DELETE_WINDOW.
 start "$lesson"
-"$close_window" "$wid"
+"$close_window" "$wid" ||
+  fail "close_window $wid: the lesson $(kill -0 $app 2>/dev/null && echo runs || echo ended): $(cat stderr.txt)"
 finish
 [ "$rc" -eq 0 ] || fail "WM_DELETE_WINDOW: exit $rc, expected 0: $(cat stderr.txt)"
 leftover=$(ls -A out | grep -v '^01_translation-live-[123]\.png$' || true)
@@ -131,11 +132,11 @@ leftover=$(ls -A out | grep -v '^01_translation-live-[123]\.png$' || true)
 # PageDown on the last lesson opens the first in its place (the same process, exec'd);
 # PageUp goes back.
 start "$lessons/14_skinning"
-xdotool key --window "$wid" Next
+xdotool key --window "$wid" Next 2>/dev/null || true  # a release to the window gone
 wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^00_pipeline " | head -n 1) ||
   fail "PageDown on 14_skinning opened no 00_pipeline: $(cat stderr.txt)"
 kill -0 $app 2>/dev/null || fail "PageDown: the lesson ended instead of opening the next"
-xdotool key --window "$wid" Prior
+xdotool key --window "$wid" Prior 2>/dev/null || true  # a release to the window gone
 wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^14_skinning " | head -n 1) ||
   fail "PageUp on 00_pipeline opened no 14_skinning: $(cat stderr.txt)"
 xdotool key --window "$wid" q 2>/dev/null || true
