@@ -8,6 +8,7 @@
 #include <future>
 #include <mutex>
 #include <string>
+#include <thread>
 
 namespace hg {
 
@@ -39,18 +40,38 @@ Loaded load() {
   return {entry(), {}};
 }
 
+// The thread that opens the module, joined once it has: a thread still ending at exit
+// races LeakSanitizer's stop of the world (its tracer crashed so once, at the end of
+// an animation under the asan preset).
+struct Loader {
+  std::promise<Loaded> promise;
+  std::shared_future<Loaded> result = promise.get_future().share();
+  std::thread thread;
+  std::once_flag joined;
+  ~Loader() {  // a run that ends before its first encode: wait for the dlopen to finish
+    if (thread.joinable()) thread.join();
+  }
+};
+Loader& loader() {
+  static Loader instance;
+  return instance;
+}
 std::once_flag started;
-std::shared_future<Loaded> loading;
 
 }  // namespace
 
 void preload_encoders() {
-  std::call_once(started, [] { loading = std::async(std::launch::async, load).share(); });
+  std::call_once(started, [] {
+    Loader& l = loader();
+    l.thread = std::thread([&l] { l.promise.set_value(load()); });
+  });
 }
 
 const Encoders& encoders() {
   preload_encoders();
-  const Loaded& loaded = loading.get();
+  Loader& l = loader();
+  std::call_once(l.joined, [&l] { l.thread.join(); });
+  const Loaded& loaded = l.result.get();
   if (!loaded.encoders) throw ResourceError(loaded.error);
   return *loaded.encoders;
 }
