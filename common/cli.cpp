@@ -188,9 +188,11 @@ std::string exact_list(const double* x, size_t count) {
 CommandLine::Binding& CommandLine::add(const char* name, const char* metavar, std::string help,
                                        std::function<void(std::string_view)> assign,
                                        bool is_flag) {
-  bindings_.push_back(std::make_unique<Binding>(
-      Binding{name, is_flag ? "" : metavar, std::move(help), std::move(assign), std::nullopt}));
-  Binding& binding = *bindings_.back();
+  Binding& binding = *bindings_.emplace_back(std::make_unique<Binding>());
+  binding.name = name;
+  binding.metavar = is_flag ? "" : metavar;
+  binding.help = std::move(help);
+  binding.assign = std::move(assign);
   // A text option keeps what was given last: its parser's variable is the lesson's own.
   binding.current = [&binding] { return binding.given.value_or(""); };
   return binding;

@@ -54,6 +54,11 @@ std::string captions_smallest() {
          " when taller than wide";
 }
 
+glm::ivec2 captions_size(int width, int height) {
+  const double grow = std::max(1.0, smallest_scale / scale_of(width, height));
+  return {int(std::ceil(width * grow)), int(std::ceil(height * grow))};
+}
+
 std::optional<std::string> captions_refused(int width, int height) {
   if (scale_of(width, height) >= smallest_scale) return std::nullopt;
   return "--size " + std::to_string(width) + "x" + std::to_string(height) +

@@ -70,4 +70,8 @@ std::string captions_smallest();
 // ..."), or nothing where they can. --plain needs no layout and takes any size.
 std::optional<std::string> captions_refused(int width, int height);
 
+// width x height, or where captions_refused it, the smallest size of that shape that
+// captions serve (a live window this small shows that picture scaled down).
+glm::ivec2 captions_size(int width, int height);
+
 }  // namespace hg

@@ -94,16 +94,6 @@ Events* events_of(GLFWwindow* window) {
   return static_cast<Events*>(glfwGetWindowUserPointer(window));
 }
 
-// The sizes captions need (layout.hpp): a smaller window shows a picture rendered at the
-// smallest size they serve, with the window's shape, scaled down.
-glm::ivec2 picture_size(int width, int height, bool plain) {
-  if (plain || !captions_refused(width, height)) return {width, height};
-  const bool tall = height > width;
-  const double grow =
-      tall ? std::max(420.0 / width, 640.0 / height) : std::max(640.0 / width, 360.0 / height);
-  return {int(std::ceil(width * grow)), int(std::ceil(height * grow))};
-}
-
 // The lessons beside this one, in order: NN_name programs in the same folder.
 std::vector<fs::path> sibling_lessons() {
   std::error_code error;
@@ -552,8 +542,8 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
     }
 
     // The picture, drawn again only when something changed it.
-    const glm::ivec2 size =
-        picture_size(std::max(width, 16), std::max(height, 16), options.plain);
+    const glm::ivec2 drawn_in = {std::max(width, 16), std::max(height, 16)};
+    const glm::ivec2 size = options.plain ? drawn_in : captions_size(drawn_in.x, drawn_in.y);
     if (width > 0 && height > 0 &&
         (dirty || size.x != picture.width || size.y != picture.height)) {
       context.make_current();
