@@ -30,7 +30,7 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO Imath)
 # OSMesa left Mesa in 25.1: the backend is built only where the library is found.
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
-# --live (common/live.cpp): a window through GLFW (X11 build), its controls through Dear
+# --live (common/lesson/live.cpp): a window through GLFW (X11 build), its controls through Dear
 # ImGui (Debian's static libimgui with its GLFW and OpenGL 3 backends; it needs stb).
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -13,16 +13,16 @@
 //    MSAA resolve + readback, captions, PNG, GIF, MP4, each stage on one thread.
 // docs/performance.md has the figures and how they were taken. Wall-clock timing is
 // fine here; the lessons themselves never read a clock.
-#include "captions.hpp"
-#include "cli.hpp"
-#include "context.hpp"
-#include "error.hpp"
-#include "gl.hpp"
-#include "meshes.hpp"
-#include "offscreen.hpp"
-#include "output.hpp"
-#include "renderer.hpp"
-#include "slides.hpp"
+#include "base/error.hpp"
+#include "draw/captions.hpp"
+#include "draw/meshes.hpp"
+#include "draw/renderer.hpp"
+#include "gl/context.hpp"
+#include "gl/gl.hpp"
+#include "gl/offscreen.hpp"
+#include "io/output.hpp"
+#include "lesson/cli.hpp"
+#include "math/slides.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

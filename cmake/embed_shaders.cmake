@@ -3,7 +3,7 @@
 #   cmake -DOUTPUT=shaders.cpp -DSHADERS=a.vert|a.frag -P embed_shaders.cmake
 string(REPLACE "|" ";" SHADERS "${SHADERS}")
 set(text "// Generated from shaders/ by cmake/embed_shaders.cmake: do not edit.\n")
-string(APPEND text "#include \"shaders.hpp\"\n\nnamespace hg {\n\n")
+string(APPEND text "#include \"gl/shaders.hpp\"\n\nnamespace hg {\n\n")
 string(APPEND text "const std::vector<EmbeddedShader>& embedded_shaders() {\n")
 string(APPEND text "  static const std::vector<EmbeddedShader> shaders = {\n")
 foreach(shader IN LISTS SHADERS)

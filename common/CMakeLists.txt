@@ -1,12 +1,47 @@
-# homogen_common: the one shared library of the lessons (context, GL, target, images,
-# captions, command line, meshes, shader programs, cameras, renderer, outputs).
-# homogen_math: the slides' formulas, no GL. The encoders: a module of their own, below.
-add_library(homogen_math STATIC slides.cpp)
-target_include_directories(homogen_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(homogen_math PUBLIC glm::glm PRIVATE homogen_warnings)
+# common/: the one shared code of the lessons, in layers, bottom up:
+#   base/    errors, bilingual text, images in memory, the sink an encoder writes into
+#   math/    the slides' formulas, no GL
+#   io/      JSON, the output transaction, frames, PNG checks, signals; the encoders
+#   gl/      GL loading, headless contexts, the offscreen target, programs, --diagnose
+#   draw/    palette, cameras, layout, meshes, the renderer, captions, views
+#   lesson/  the command line, the frame, the lesson, the live window
+# Each layer is a target that links only the layers below it, and sees only their
+# headers: its include root holds its own folder and nothing else (build/layers/LAYER/),
+# so an #include "lesson/..." in draw/ does not compile (tests/layers.cmake tries one).
 
-# Every shader of shaders/, built in (shaders.hpp).
+# homogen_layer(LAYER [SOURCES...] LINKS lower layers... [PRIVATE libraries...]):
+# the target homogen_LAYER of common/LAYER/.
+function(homogen_layer layer)
+  cmake_parse_arguments(PARSE_ARGV 1 layer "" "" "SOURCES;LINKS;PRIVATE")
+  set(root ${PROJECT_BINARY_DIR}/layers/${layer})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${layer} ${root}/${layer} SYMBOLIC)
+  list(TRANSFORM layer_SOURCES PREPEND ${layer}/ REGEX "^[^/]+$")
+  if(layer_SOURCES)
+    add_library(homogen_${layer} STATIC ${layer_SOURCES})
+    target_include_directories(homogen_${layer} PUBLIC ${root})
+    target_link_libraries(homogen_${layer} PUBLIC ${layer_LINKS}
+                          PRIVATE ${layer_PRIVATE} homogen_warnings)
+  else()
+    add_library(homogen_${layer} INTERFACE)
+    target_include_directories(homogen_${layer} INTERFACE ${root})
+    target_link_libraries(homogen_${layer} INTERFACE ${layer_LINKS})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY HOMOGEN_LAYERS ${layer})
+endfunction()
+
+homogen_layer(base)
+homogen_layer(math SOURCES slides.cpp LINKS homogen_base glm::glm)
+target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
+
+find_package(Threads REQUIRED)
+homogen_layer(io
+  SOURCES encoders.cpp frame_writer.cpp json.cpp output.cpp png_check.cpp signals.cpp
+          stamp.cpp
+  LINKS homogen_math nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
+
+# Every shader of shaders/, built in (gl/shaders.hpp).
 file(GLOB shaders CONFIGURE_DEPENDS ${HOMOGEN_SHADER_DIR}/*.vert ${HOMOGEN_SHADER_DIR}/*.frag)
 list(JOIN shaders "|" shader_list)  # a command line cannot hold ";"
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
@@ -15,38 +50,41 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
   DEPENDS ${shaders} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Building the shaders into the lessons" VERBATIM)
 
-add_library(homogen_common STATIC
-  camera.cpp captions.cpp cli.cpp context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp encoders.cpp
-  frame.cpp frame_writer.cpp gl.cpp json.cpp layout.cpp lesson.cpp mesh.cpp meshes.cpp offscreen.cpp output.cpp
-  live.cpp png_check.cpp program.cpp renderer.cpp signals.cpp stamp.cpp view.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp)
-target_include_directories(homogen_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(homogen_common
-  PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>)
-# EGL is linked; GL itself never is: every GL function comes from the backend (gl.hpp).
-# OpenImageIO and FFmpeg are not linked either: the encoders are a module (encoders.hpp).
-find_package(Threads REQUIRED)
-target_link_libraries(homogen_common
-  PUBLIC homogen_math nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::EGL PkgConfig::ZLIB Freetype::Freetype Threads::Threads ${CMAKE_DL_LIBS}
-          PkgConfig::IMGUI PkgConfig::GLFW homogen_warnings)
+# EGL is linked; GL itself never is: every GL function comes from the backend (gl/gl.hpp).
+homogen_layer(gl
+  SOURCES context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp gl.cpp offscreen.cpp
+          program.cpp ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
+  LINKS homogen_io
+  PRIVATE PkgConfig::EGL ${CMAKE_DL_LIBS})
+target_compile_definitions(homogen_gl PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>)
 if(OSMESA_FOUND)
-  # Its header only: libOSMesa is opened when the backend is tried (context_osmesa.cpp).
-  target_compile_definitions(homogen_common PRIVATE HOMOGEN_HAVE_OSMESA)
-  target_include_directories(homogen_common PRIVATE ${OSMESA_INCLUDE_DIRS})
+  # Its header only: libOSMesa is opened when the backend is tried (gl/context_osmesa.cpp).
+  target_compile_definitions(homogen_gl PRIVATE HOMOGEN_HAVE_OSMESA)
+  target_include_directories(homogen_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
 endif()
+
+homogen_layer(draw
+  SOURCES camera.cpp captions.cpp layout.cpp mesh.cpp meshes.cpp renderer.cpp view.cpp
+  LINKS homogen_gl
+  PRIVATE Freetype::Freetype)
+
+# OpenImageIO and FFmpeg are not linked: the encoders are a module (io/encoders.hpp).
+homogen_layer(lesson
+  SOURCES cli.cpp frame.cpp lesson.cpp live.cpp
+  LINKS homogen_draw
+  PRIVATE PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
 
 # The encoders, on OpenImageIO (PNG), giflib with libimagequant (GIF) and FFmpeg (MP4):
 # homogen_encoding for the tests of the encoders themselves, and the module
-# homogen-encoders.so that a lesson opens (encoders.hpp), at ../lib/homogen/ from the
+# homogen-encoders.so that a lesson opens (io/encoders.hpp), at ../lib/homogen/ from the
 # lessons' folder here as where they are installed.
-add_library(homogen_encoding STATIC gif.cpp png.cpp video.cpp)
+add_library(homogen_encoding STATIC io/gif.cpp io/png.cpp io/video.cpp)
 set_target_properties(homogen_encoding PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_include_directories(homogen_encoding PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(homogen_encoding
+target_link_libraries(homogen_encoding PUBLIC homogen_base
   PRIVATE PkgConfig::OIIO GIF::GIF PkgConfig::IMAGEQUANT PkgConfig::FFMPEG homogen_warnings)
-add_library(homogen-encoders MODULE encoders_module.cpp)
+target_include_directories(homogen_encoding PUBLIC ${PROJECT_BINARY_DIR}/layers/io)
+add_library(homogen-encoders MODULE io/encoders_module.cpp)
 set_target_properties(homogen-encoders PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/homogen)
 target_link_libraries(homogen-encoders PRIVATE homogen_encoding homogen_warnings)
@@ -54,5 +92,5 @@ install(TARGETS homogen-encoders LIBRARY DESTINATION lib/homogen)
 add_dependencies(programs homogen-encoders)
 
 # Two images compared as the golden tests do (homogen-compare, tests/golden), on OpenImageIO.
-add_library(homogen_compare STATIC compare.cpp)
-target_link_libraries(homogen_compare PUBLIC homogen_common PkgConfig::OIIO PRIVATE homogen_warnings)
+add_library(homogen_compare STATIC io/compare.cpp)
+target_link_libraries(homogen_compare PUBLIC homogen_io PkgConfig::OIIO PRIVATE homogen_warnings)

@@ -21,7 +21,7 @@ set(HOMOGEN_LESSONS
 # One lesson: lessons/NN_name/main.cpp -> executable NN_name (rendered by homogen_renders).
 function(homogen_add_lesson name)
   add_executable(${name} ${name}/main.cpp)
-  target_link_libraries(${name} PRIVATE homogen_common homogen_warnings)
+  target_link_libraries(${name} PRIVATE homogen_lesson homogen_warnings)
   add_dependencies(${name} homogen-encoders)  # opened at run time (encoders.hpp)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lessons)
   homogen_install(${name})  # into bin/: shaders and fonts need no files beside it, the
@@ -135,7 +135,7 @@ endforeach()
 # (OpenImageIO's headers): compiled once, by the first lesson, for all of them.
 list(GET HOMOGEN_LESSONS 0 first_lesson)
 target_precompile_headers(${first_lesson} PRIVATE
-  ${PROJECT_SOURCE_DIR}/common/lesson.hpp ${PROJECT_SOURCE_DIR}/common/slides.hpp)
+  ${PROJECT_SOURCE_DIR}/common/lesson/lesson.hpp ${PROJECT_SOURCE_DIR}/common/math/slides.hpp)
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   if(NOT lesson STREQUAL first_lesson)
     target_precompile_headers(${lesson} REUSE_FROM ${first_lesson})

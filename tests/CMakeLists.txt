@@ -6,7 +6,7 @@ add_subdirectory(math)
 add_executable(unit_tests unit/main.cpp unit/test_captions.cpp unit/test_cli.cpp unit/test_json.cpp
   unit/test_output.cpp unit/test_readback.cpp unit/test_soak.cpp unit/test_uploads.cpp
   unit/test_views.cpp unit/test_fuzz_findings.cpp unit/test_gif.cpp unit/test_video.cpp)
-target_link_libraries(unit_tests PRIVATE homogen_common homogen_encoding doctest::doctest GIF::GIF
+target_link_libraries(unit_tests PRIVATE homogen_lesson homogen_encoding doctest::doctest GIF::GIF
   PkgConfig::FFMPEG PkgConfig::OIIO homogen_warnings)
 add_dependencies(unit_tests homogen-encoders)
 add_test(NAME unit COMMAND unit_tests)
@@ -24,7 +24,7 @@ endforeach()
 add_executable(lesson_tests ${lesson_test_sources})
 # No OpenImageIO: giflib counts a GIF's frames, libpng reads pixels (support/png.hpp).
 find_package(PNG REQUIRED)
-target_link_libraries(lesson_tests PRIVATE homogen_common doctest::doctest PkgConfig::FFMPEG
+target_link_libraries(lesson_tests PRIVATE homogen_lesson doctest::doctest PkgConfig::FFMPEG
   GIF::GIF PNG::PNG homogen_warnings)
 target_compile_definitions(lesson_tests PRIVATE
   HOMOGEN_LESSON_DIR="${PROJECT_BINARY_DIR}/lessons"
@@ -32,7 +32,7 @@ target_compile_definitions(lesson_tests PRIVATE
 add_dependencies(lesson_tests ${HOMOGEN_LESSONS})
 # The headers every lesson test reads, compiled once (main.cpp defines doctest's main
 # before including it, so it is left out).
-target_precompile_headers(lesson_tests PRIVATE support/lesson.hpp ${PROJECT_SOURCE_DIR}/common/slides.hpp)
+target_precompile_headers(lesson_tests PRIVATE support/lesson.hpp ${PROJECT_SOURCE_DIR}/common/math/slides.hpp)
 set_source_files_properties(lessons/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # One CTest entry per lesson for the contract and for its own cases, so they run in
 # parallel; HOMOGEN_LESSON narrows the contract's loop over the lessons to one.
@@ -97,7 +97,7 @@ set_tests_properties(live PROPERTIES LABELS "live;gl")
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)
-target_link_libraries(golden PRIVATE homogen_common Freetype::Freetype homogen_warnings)
+target_link_libraries(golden PRIVATE homogen_lesson Freetype::Freetype homogen_warnings)
 target_compile_definitions(golden PRIVATE HOMOGEN_COMPARE="$<TARGET_FILE:homogen-compare>")
 add_dependencies(golden homogen-compare)
 set(golden_backends egl-device egl-surfaceless)
@@ -170,7 +170,7 @@ add_custom_target(update-goldens ${golden_updates} DEPENDS golden ${HOMOGEN_LESS
 # decodes, every anchor exists, every render is shown, the first screen is not blank.
 find_program(CHROMIUM chromium)  # setup.sh installs it; a missing one fails the test
 add_executable(browser_tests gallery/browser.cpp)
-target_link_libraries(browser_tests PRIVATE homogen_common doctest::doctest GIF::GIF PkgConfig::FFMPEG
+target_link_libraries(browser_tests PRIVATE homogen_lesson doctest::doctest GIF::GIF PkgConfig::FFMPEG
   PkgConfig::OIIO homogen_warnings)
 target_compile_definitions(browser_tests PRIVATE
   HOMOGEN_GALLERY_TEST_DIR="${PROJECT_BINARY_DIR}/gallery_test"
@@ -200,6 +200,18 @@ find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
 add_test(NAME format COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
   -DCLANG_FORMAT=${CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/format.cmake)
 set_tests_properties(format PROPERTIES LABELS docs)
+
+# common/'s layers: no file includes a layer above its own, and the build rejects one that
+# does (up.cpp, a draw/ file including lesson/; built by the test, never by `all`).
+foreach(probe up down)
+  add_library(layers_${probe} OBJECT EXCLUDE_FROM_ALL layers/${probe}.cpp)
+  target_link_libraries(layers_${probe} PRIVATE homogen_draw homogen_warnings)
+endforeach()
+get_property(layers GLOBAL PROPERTY HOMOGEN_LAYERS)
+list(JOIN layers "," layers)
+add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+  -DBUILD=${PROJECT_BINARY_DIR} -DLAYERS=${layers} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+set_tests_properties(layers PROPERTIES LABELS docs)
 
 # homogen-compare's verdicts and exit codes, on two goldens, a truncated copy of one and
 # copies in other formats (made by convert_image).

@@ -8,7 +8,7 @@
 # - a link `[erratum N](...)` names an erratum that SLIDE_ERRATA.md does not have;
 # - a command `build/default/lessons/NN_name ...` names a lesson not in the list or an
 #   option that lesson does not declare (lesson.option, .flag or .direction in its
-#   main.cpp, or a common option of common/cli.cpp), read from the sources so that no
+#   main.cpp, or a common option of common/lesson/cli.cpp), read from the sources so that no
 #   lesson has to run.
 cmake_minimum_required(VERSION 3.25)  # IN_LIST; list(GET) keeps empty lines
 file(READ ${GUIDE} guide)
@@ -98,7 +98,7 @@ foreach(link IN LISTS links)
 endforeach()
 
 # The commands to try: each option must be one its lesson has.
-file(READ ${SOURCE}/common/cli.cpp cli)
+file(READ ${SOURCE}/common/lesson/cli.cpp cli)
 string(REGEX MATCHALL "\"--[a-z-]+\", \"" common_options "${cli}")
 string(REGEX REPLACE "\"(--[a-z-]+)\", \"" "\\1" common_options "${common_options}")
 string(REGEX MATCHALL "\nbuild/default/lessons/[^\n]*" commands "${guide}")

@@ -71,7 +71,7 @@ endif()
 run(/ ${bin}/homogen-compare ${PREFIX}/cwd/out/02_rotation.png
     ${PREFIX}/cwd/out/02_rotation.png)
 
-# The encoders are a module at ../lib/homogen/ from bin/ (common/encoders.hpp): the prefix
+# The encoders are a module at ../lib/homogen/ from bin/ (common/io/encoders.hpp): the prefix
 # moves as a whole, and an animation (GIF and MP4) renders from the moved one.
 if(NOT EXISTS ${PREFIX}/lib/homogen/homogen-encoders.so)
   message(FATAL_ERROR "cmake --install put no homogen-encoders.so into ${PREFIX}/lib/homogen")

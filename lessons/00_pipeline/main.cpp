@@ -26,8 +26,8 @@
 // Errata: P is the slide's frustum matrix P_p with signed planes n = −N, f = −F and last
 // row (0, 0, −1, 0) (errata 4 and 5): w = −z_e > 0 in front of the camera; the printed
 // last row (0, 0, 1, 0) gives w < 0 and every vertex clipped.
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::point, direction, homogeneous_divide, P_p, viewport, T, Ry
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"  // slide::point, direction, homogeneous_divide, P_p, viewport, T, Ry
 
 #include <cmath>
 #include <cstdio>  // std::snprintf: the pixel label

@@ -9,8 +9,8 @@
 // from 0 to --t, so the cube travels along the arrow while the matrix panel counts.
 // Left out on purpose: rotation and scaling (lessons 02 and 03); the inverse is only
 // printed, as T(-t), to be checked against the panel.
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::T, the slide's matrix built row by row
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::T, the slide's matrix built row by row
 
 int main(int argc, char** argv) {
   glm::dvec3 t{2.0, 1.0, -1.5};  // translation vector t, scene units

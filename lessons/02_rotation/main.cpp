@@ -21,8 +21,8 @@
 // in place about the axis through p. The animation runs φ from 0 to --phi.
 // Left out on purpose: rotation about an arbitrary axis (lesson 10), Euler angles (08).
 // No erratum applies; the slide's trace is of the 3×3, which the panel prints.
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::Rx, Ry, Rz, T, inverse, det4, trace, upper3x3
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::Rx, Ry, Rz, T, inverse, det4, trace, upper3x3
 
 #include <cmath>
 #include <string>

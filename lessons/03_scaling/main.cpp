@@ -21,9 +21,9 @@
 // (1, 1, 1) to --s; a negative factor passes through 0, where the F is flat (S singular).
 // Left out on purpose: scaling about a point other than the origin (T S T⁻¹, lesson 05)
 // and normals under scaling (lesson 06).
-#include "error.hpp"   // hg::UsageError: a zero scale factor names its option
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::S, S_w, scale_along, orthonormal_basis, det4
+#include "base/error.hpp"     // hg::UsageError: a zero scale factor names its option
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::S, S_w, scale_along, orthonormal_basis, det4
 
 #include <cmath>
 #include <optional>

@@ -16,8 +16,8 @@
 // to the given values. The short axes stand beside the deck, never through it.
 // Left out on purpose: shearing about a plane other than j = 0 (that is T H T^-1, a
 // composition, lesson 05) and removing shear from a matrix (lesson 09).
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::H, slide::shear_pair, slide::det4
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::H, slide::shear_pair, slide::det4
 
 #include <algorithm>
 #include <cmath>

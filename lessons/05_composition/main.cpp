@@ -15,9 +15,9 @@
 // rotations about the same axis commuting, Ry(φ) Ry(30°) = Ry(30°) Ry(φ), beside T R ≠ R T.
 // Left out on purpose: rotation about a point (lesson 02, X = T(p) Rz(φ) T(−p)) and
 // taking a product apart again (lesson 09).
-#include "error.hpp"   // hg::UsageError: a bad --order names its option
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::T, Rx, Ry, Rz, S, max_abs_diff
+#include "base/error.hpp"     // hg::UsageError: a bad --order names its option
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::T, Rx, Ry, Rz, S, max_abs_diff
 
 #include <algorithm>
 #include <array>

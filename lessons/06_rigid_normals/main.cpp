@@ -21,9 +21,9 @@
 // adj(M̄)ᵀ n as red arrows over the sphere, pointing in; N uses adj(M̄)ᵀ · sign(det M̄).
 // Left out on purpose: normals under a singular M (a flattened sphere has none), and the
 // other inverses of the slide (LU, Gauss elimination).
-#include "error.hpp"   // hg::UsageError: a factor too small for N to exist
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::rigid_inverse, inverse_adjoint, normal_matrix, adjoint
+#include "base/error.hpp"     // hg::UsageError: a factor too small for N to exist
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::rigid_inverse, inverse_adjoint, normal_matrix, adjoint
 
 #include <cmath>
 #include <string>

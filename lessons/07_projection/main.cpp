@@ -19,9 +19,9 @@
 // --convergence, seen from above. Animation: the view widens, fovy from fovy/3 to --fovy
 // (with --frustum the near rectangle from 1/3 to full size).
 // Left out on purpose: clipping itself, the viewport and depth-range step, the simple P_O.
-#include "error.hpp"   // hg::UsageError: option combinations the parser cannot see
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::P_o, P_p, P_p_gl, P_p_printed, fov, stereo_frustum, S, T
+#include "base/error.hpp"     // hg::UsageError: option combinations the parser cannot see
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::P_o, P_p, P_p_gl, P_p_printed, fov, stereo_frustum, S, T
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::lookAt for the cameras
 

@@ -19,8 +19,8 @@
 // Animation (p stays --p): the first half turns h from 0 to --h (inner ring), the second
 // half r from 0 to --r (outer ring); with --p 0 the nose's way turns a corner between them.
 // Left out on purpose: other Euler orders, interpolating Euler angles (lesson 12 slerp).
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::E, slide::Rz, slide::Rx, slide::extract_euler
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::E, slide::Rz, slide::Rx, slide::extract_euler
 
 #include <algorithm>
 #include <cmath>

@@ -29,8 +29,8 @@
 // by slerp from the identity); "M, at once" stays; a still shows the steps done.
 // Left out on purpose: the polar decomposition and singular value decomposition (an
 // exact split for any shear), and projections (their last row is not 0 0 0 1).
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::translation_of, scale_of, rotation_without_shear, is_reflection
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"  // slide::translation_of, scale_of, rotation_without_shear, is_reflection
 
 #include <array>
 #include <cmath>

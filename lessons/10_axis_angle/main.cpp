@@ -23,8 +23,8 @@
 // The animation runs α from 0 to --phi; stages 0 and 1 do not depend on α.
 // Left out on purpose: the quaternion of the same rotation (lesson 11) and turning one
 // vector onto another (lesson 13).
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::orthonormal_basis, Rx, R_goldman
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::orthonormal_basis, Rx, R_goldman
 
 #include <array>
 #include <cstdio>

@@ -21,8 +21,8 @@
 // applies both, and equals slide::to_matrix (any length) for this unit q.
 // Left out on purpose: products of two rotations (c = r q, shown by lesson 12's keys),
 // matrix → quaternion (slides.hpp has both methods), exp, log and powers.
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::Quat, quat_from_axis_angle, inverse, to_matrix_unit
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::Quat, quat_from_axis_angle, inverse, to_matrix_unit
 
 #include <algorithm>
 #include <cmath>

@@ -18,9 +18,9 @@
 // --keys: squad left, slerp on every segment right, whose path turns sharply at each key.
 // Left out on purpose: the algebraic form (r q⁻¹)^t q (equal to slerp; slides.hpp tests
 // it) and camera orientations, whose tilting up vector the slide only mentions.
-#include "error.hpp"   // hg::UsageError: a bad key names its option
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::slerp, squad, squad_control, align_signs, E(h, p, r)
+#include "base/error.hpp"     // hg::UsageError: a bad key names its option
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::slerp, squad, squad_control, align_signs, E(h, p, r)
 
 #include <algorithm>
 #include <cmath>

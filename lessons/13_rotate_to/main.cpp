@@ -24,8 +24,8 @@
 //     q = (u, 0), a half turn, and R = 2uuᵀ − I.
 // Left out on purpose: which of the many rotations taking s to t this one is (the one
 // about s × t, the shortest arc); an up vector kept fixed (a camera's look-at).
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::rotation_between, R_between, to_matrix_unit, pow_q
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::rotation_between, R_between, to_matrix_unit, pow_q
 
 #include <cmath>
 #include <cstdio>

@@ -14,8 +14,8 @@
 // animation runs from the bind pose (t = 0: u = p) to --bend, --twist.
 // Left out on purpose: more than two bones, a moving shoulder (B_0 = M_0 = I), dual
 // quaternion skinning (the cure for the candy wrapper) and weight painting.
-#include "lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "slides.hpp"  // slide::T, Rz, Rx, inverse, Bone, blend_matrix
+#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"    // slide::T, Rz, Rx, inverse, Bone, blend_matrix
 
 #include <algorithm>
 #include <array>

@@ -6,7 +6,7 @@ set(HOMOGEN_FUZZ_SECONDS 20 CACHE STRING "How long each bounded fuzz run lasts, 
 # homogen_fuzzer(NAME): NAME.cpp as a fuzzer, and its bounded run.
 function(homogen_fuzzer name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE homogen_common homogen_warnings)
+  target_link_libraries(${name} PRIVATE homogen_lesson homogen_warnings)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/${name}.run)
   file(MAKE_DIRECTORY ${work}/corpus ${work}/artifacts)

@@ -1,4 +1,4 @@
-// libFuzzer target: the command line every lesson speaks (common/cli.hpp).
+// libFuzzer target: the command line every lesson speaks (common/lesson/cli.hpp).
 //
 // The input is an argv after the program name: one argument per line, or per NUL byte
 // when the input holds one, so that an argument can also carry a newline. The options
@@ -7,8 +7,8 @@
 // clean parse or an hg::UsageError: another exception, a crash, a hang, a value outside
 // its range, or an error message of more than one line (docs/LESSON_CONTRACT.md: "the
 // error is one line on stderr").
-#include "cli.hpp"    // hg::CommandLine, hg::parse_*: what is fuzzed
-#include "error.hpp"  // hg::UsageError: the only error the parser may throw
+#include "base/error.hpp"  // hg::UsageError: the only error the parser may throw
+#include "lesson/cli.hpp"  // hg::CommandLine, hg::parse_*: what is fuzzed
 
 #include <cstdint>
 #include <cstdio>

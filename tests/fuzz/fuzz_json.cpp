@@ -1,10 +1,10 @@
-// libFuzzer target: the JSON reader and writer (common/json.hpp over nlohmann/json).
+// libFuzzer target: the JSON reader and writer (common/io/json.hpp over nlohmann/json).
 //
 // Any input: hg::json::parse either returns a value or throws std::runtime_error (its
 // documented error); another exception or a crash is a finding. Whatever parses is
 // written back: dump, parse, dump must give the same text again (a fixed point), at the
 // lessons' indent and on one line.
-#include "json.hpp"  // hg::json::parse, dump: what is fuzzed
+#include "io/json.hpp"  // hg::json::parse, dump: what is fuzzed
 
 #include <cstdint>
 #include <cstdio>

@@ -6,7 +6,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "../support/run.hpp"
 #include "../support/video.hpp"
-#include "json.hpp"
+#include "io/json.hpp"
 
 #include <OpenImageIO/imagebuf.h>
 #include <doctest/doctest.h>

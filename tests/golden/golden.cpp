@@ -21,7 +21,7 @@
 // So this program loads no image library: the check costs the lesson's run alone.
 #include "../support/run.hpp"
 #include "../support/skip.hpp"
-#include "json.hpp"
+#include "io/json.hpp"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H

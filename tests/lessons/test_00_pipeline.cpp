@@ -1,7 +1,7 @@
 // 00_pipeline: one vertex through M, V, P, the divide and the viewport, checked against the
 // slide's formulas and GLM (lookAt, perspective, project); p_window is where p is drawn.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::lookAt, perspective, project
 #include "../support/png.hpp"

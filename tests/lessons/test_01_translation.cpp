@@ -1,6 +1,6 @@
 // 01_translation: the JSON's T is the slide's T(t), in the still and along the animation.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 using namespace hg::test;
 

@@ -2,7 +2,7 @@
 // R⁻¹ = Rᵀ, |R| = 1 and tr = 1 + 2 cos φ of the 3×3; X = T(p) R T(−p) keeps p fixed and is
 // R when p is the origin; φ runs from 0 to --phi along the animation.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::rotate, glm::translate: the references
 

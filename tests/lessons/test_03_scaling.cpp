@@ -3,7 +3,7 @@
 // the uniform S and diag(1, 1, 1, 1/s) agree only after the divide (erratum 19), and
 // F S(s) Fᵀ stretches along f^x; s runs from (1, 1, 1) to --s along the animation.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::scale, glm::rotate: the references
 

@@ -1,7 +1,7 @@
 // 04_shear: the JSON's H is the slide's H_ij(s) (or H'(s, t) with --t), |H| = 1, the deck
 // is drawn with H and its ghost with the identity, s runs from 0 along the animation.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <sstream>
 

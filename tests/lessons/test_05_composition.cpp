@@ -2,7 +2,7 @@
 // product in that order (right to left, checked against GLM), T R ≠ R T while rotations
 // about one axis commute (erratum 2), and the animation applies one factor after another.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::translate, rotate, scale: the reference
 

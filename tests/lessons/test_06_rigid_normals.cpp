@@ -3,7 +3,7 @@
 // transformed tangent), N_wrong is M̄, a mirror flips adj(M̄)ᵀ n (erratum 20), and the
 // animation squashes the sphere from S(1, 1, 1).
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::translate, rotate, scale: the reference
 

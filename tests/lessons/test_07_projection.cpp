@@ -1,7 +1,7 @@
 // 07_projection: the JSON's P_o, P_p (drawn) and P_p_printed are the slide's matrices (with
 // errata 4-5), every panel is drawn with its own P, and the animation widens the view.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -1,7 +1,7 @@
 // 08_gimbal_lock: E, the extracted angles and the ring matrices in the JSON are the
 // slide's (slides.hpp), the lock branch at p = ±90°, the animation's two halves.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <cmath>
 

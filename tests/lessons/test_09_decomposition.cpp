@@ -2,7 +2,7 @@
 // H are what the slide's method recovers (the last column, Gram–Schmidt, the rest's
 // diagonal), they multiply back to M, and a reflection shows as det < 0.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::translate, rotate, scale: the reference
 

@@ -2,7 +2,7 @@
 // X = Mᵀ Rx(α) M and Goldman's R are the slide's, equal glm::rotate, and grow with the
 // animation; a zero axis or an angle out of range exits 2.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::rotate, the independent reference
 

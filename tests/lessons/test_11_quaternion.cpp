@@ -2,7 +2,7 @@
 // its inverse, q p q⁻¹ and M^q, checked against slides.hpp and GLM; −q turns alike, q⁻¹
 // turns back, φ grows over the animation; a zero axis and a too large angle exit 2.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>  // glm::rotate(M, φ, u): Goldman's matrix

@@ -1,7 +1,7 @@
 // 12_slerp: the JSON's q0, q1, q and M_naive are the slide's quaternions, slerp, squad and
 // the naive interpolations, for the options and along the animation; bad keys exit 2.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtc/constants.hpp>
 

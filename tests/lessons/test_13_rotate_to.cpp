@@ -2,7 +2,7 @@
 // checked against slides.hpp, GLM's glm::rotation and the identities R s = t, RᵀR = I,
 // det R = 1, R = M^q; near-opposite and opposite s, t; bad vectors exit 2.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <glm/gtx/quaternion.hpp>  // glm::rotation, glm::mat4_cast
 

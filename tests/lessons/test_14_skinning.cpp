@@ -1,7 +1,7 @@
 // 14_skinning: the bones in the JSON are the slide's B_i(t), M_i⁻¹; the GPU skin puts the
 // forearm where Σ w_i B_i M_i⁻¹ says; linear blending collapses under a 180° twist.
 #include "../support/lesson.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include "../support/png.hpp"
 

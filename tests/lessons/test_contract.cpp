@@ -2,7 +2,7 @@
 // one-line errors and untouched files. Run for each lesson of the list.
 #include "../support/lesson.hpp"
 
-#include "context.hpp"
+#include "gl/context.hpp"
 
 #include <cstdlib>
 #include <cstring>
@@ -116,7 +116,7 @@ TEST_CASE("common contract: bad common options exit 2 with one line and touch no
 
 TEST_CASE(
     "common contract: a size too small for captions exits 2 with one line; --plain takes it") {
-  // Captions need 640x360, or 420x640 taller than wide (common/layout.hpp): 64x64 and
+  // Captions need 640x360, or 420x640 taller than wide (common/draw/layout.hpp): 64x64 and
   // 16x4096 have no legible layout. Checked before any GL work, so no file is touched.
   for (const char* size : {"64x64", "16x4096", "639x360", "419x640"}) {
     TempDir dir;

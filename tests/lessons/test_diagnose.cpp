@@ -4,8 +4,8 @@
 // and exit 0 when a backend works, 5 when none does.
 #include "../support/lesson.hpp"
 
-#include "context.hpp"
-#include "diagnose.hpp"
+#include "gl/context.hpp"
+#include "gl/diagnose.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>

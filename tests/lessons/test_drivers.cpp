@@ -2,8 +2,8 @@
 // fails, crashes or lacks a feature. Each failure must still be one line and exit 5.
 #include "../support/lesson.hpp"
 
-#include "context.hpp"
-#include "gl.hpp"
+#include "gl/context.hpp"
+#include "gl/gl.hpp"
 
 using namespace hg::test;
 

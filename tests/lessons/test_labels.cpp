@@ -4,7 +4,7 @@
 // same at every shape of image ("sizes: ..."), and the panel's entries are the matrices'.
 #include "../support/lesson.hpp"
 #include "../support/panel.hpp"  // boxes, entries_after, captioned
-#include "captions.hpp"          // hg::TextBox, hg::format_entry
+#include "draw/captions.hpp"     // hg::TextBox, hg::format_entry
 
 #include <cmath>
 #include <memory>
@@ -34,7 +34,7 @@ std::vector<std::string> text_faults(const hg::json::Value& frame, int width, in
 
 TEST_CASE("labels: no two pieces of text overlap, and no label enters the caption band") {
   const int width = 640, height = 360;
-  const int band = int(std::lround(110.0 * height / 720));  // common/layout.cpp
+  const int band = int(std::lround(110.0 * height / 720));  // common/draw/layout.cpp
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
       {"00_pipeline", {"--lang", "hu"}},
       {"00_pipeline", {"--point", "-1,-1,1", "--frames", "5"}},
@@ -124,7 +124,7 @@ TEST_CASE("labels: tiny and huge panel entries are printed as themselves, side b
 TEST_CASE(
     "sizes: every lesson, tall, small and 4K, keeps its text in the image, unoverlapped") {
   // A tall image puts the panel below the picture; 640x360 is the smallest size captions
-  // take (common/layout.hpp); 3840x2160 is 4K. --samples 0: the text is what is checked.
+  // take (common/draw/layout.hpp); 3840x2160 is 4K. --samples 0: the text is what is checked.
   struct Render {
     std::string lesson;
     int width, height;

@@ -9,7 +9,7 @@
 #include "../support/close.hpp"
 #include "../support/lesson.hpp"
 #include "../support/panel.hpp"  // entries_after, matrix_labels, line_starting, captioned
-#include "captions.hpp"          // hg::format_entry, format_point, format_degrees, …
+#include "draw/captions.hpp"     // hg::format_entry, format_point, format_degrees, …
 
 #include <glm/gtc/matrix_access.hpp>     // glm::row
 #include <glm/gtc/matrix_transform.hpp>  // glm::frustum: the reference for "= glm::frustum"

@@ -1,4 +1,4 @@
-# math_tests: the slides' formulas (common/slides.hpp) checked without GL, one behaviour
+# math_tests: the slides' formulas (common/math/slides.hpp) checked without GL, one behaviour
 # per test case; the errata of docs/SLIDE_ERRATA.md each have a regression test.
 
 add_executable(math_tests

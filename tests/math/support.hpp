@@ -2,7 +2,7 @@
 #pragma once
 
 #include "../support/close.hpp"
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <numbers>
 #include <random>

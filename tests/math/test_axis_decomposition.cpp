@@ -1,7 +1,7 @@
 // test_axis_decomposition.cpp: Mátrix felbontás (decomposition) and Forgatás tetszőleges
 // tengely körül (rotation about an arbitrary axis: the basis method, Goldman's matrix).
 // Tolerance 1e-12 for identities on O(1) entries.
-#include "slides.hpp"
+#include "math/slides.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>

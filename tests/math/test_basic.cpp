@@ -1,7 +1,7 @@
 // test_basic.cpp: rows and entries, homogeneous coordinates, Eltolás (translation),
 // Forgatás (rotation), Skálázás (scaling), Nyírás (shear), Összefűzés (concatenation).
 // Tolerance 1e-12 for identities that hold exactly up to rounding of O(1) entries.
-#include "slides.hpp"
+#include "math/slides.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>

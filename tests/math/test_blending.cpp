@@ -1,6 +1,6 @@
 // test_blending.cpp: Vertex keveredés (vertex blending): u(t) = Σ w_i B_i(t) M_i⁻¹ p.
 // Tolerance 1e-12 for identities on O(1) entries.
-#include "slides.hpp"
+#include "math/slides.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>

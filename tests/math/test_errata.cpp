@@ -2,7 +2,7 @@
 // printed formula is computable it is written out here, inline, and shown to fail; the
 // corrected one (the library's) is shown to hold. Where the erratum corrects a claim in
 // words, the corrected claim is tested. Tolerance 1e-12 unless stated.
-#include "slides.hpp"
+#include "math/slides.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>

@@ -2,7 +2,7 @@
 // kinyerése (extracting h, p, r). Tolerance 1e-12 for identities; angles recovered from
 // a matrix are compared to 1e-9 (asin near ±1 amplifies rounding); near the gimbal lock
 // the contract is E(extracted) ≈ F to 1e-6.
-#include "slides.hpp"
+#include "math/slides.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>

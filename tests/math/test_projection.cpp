@@ -2,7 +2,7 @@
 // perspective P_p onto z = −d, the frustum matrix (signed planes and positive distances),
 // field of view, symmetric and stereo frusta, viewport and depth range.
 // Tolerance 1e-12 for identities on O(1) entries; 1e-10 where planes up to 100 enter.
-#include "slides.hpp"
+#include "math/slides.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>

@@ -2,7 +2,7 @@
 // slerp, squad and the rotation of one vector onto another, against GLM where GLM has
 // the same operation. Tolerance 1e-12 for identities on unit quaternions; looser ones
 // are explained where they are used.
-#include "slides.hpp"
+#include "math/slides.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>

@@ -2,7 +2,7 @@
 // (inverse: adjoint method, by parameters) and normálvektorok (the normal matrix).
 // Tolerances: 1e-12 for exact identities on O(1) entries; 1e-10 where a general inverse
 // of a random (moderately conditioned) matrix is involved.
-#include "slides.hpp"
+#include "math/slides.hpp"
 #include "support.hpp"
 
 #include <doctest/doctest.h>

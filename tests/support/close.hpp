@@ -3,7 +3,7 @@
 // CHECK(close(A, B, 1e-12)) shows the matrices when it fails.
 #pragma once
 
-#include "slides.hpp"
+#include "math/slides.hpp"
 
 #include <cstdio>
 #include <ostream>

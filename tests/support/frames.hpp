@@ -2,7 +2,7 @@
 // the frame given, and a sink that keeps the bytes in memory.
 #pragma once
 
-#include "image.hpp"
+#include "base/image.hpp"
 
 #include <algorithm>
 #include <cstdint>

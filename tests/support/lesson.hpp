@@ -2,7 +2,7 @@
 #pragma once
 
 #include "close.hpp"
-#include "json.hpp"
+#include "io/json.hpp"
 #include "run.hpp"
 #include "skip.hpp"
 #include "video.hpp"

@@ -2,7 +2,7 @@
 // every box, the panel's lines, and the 16 entries printed after a matrix's label.
 #pragma once
 
-#include "captions.hpp"  // hg::TextBox
+#include "draw/captions.hpp"  // hg::TextBox
 #include "lesson.hpp"
 
 #include <string>

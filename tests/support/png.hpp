@@ -3,7 +3,7 @@
 // libraries to the start of every lesson test.
 #pragma once
 
-#include "image.hpp"
+#include "base/image.hpp"
 
 #include <png.h>
 

@@ -1,6 +1,6 @@
 // Captions: panel number format, UTF-8 text (the Hungarian letters), captions in two languages.
-#include "captions.hpp"
-#include "text.hpp"
+#include "base/text.hpp"
+#include "draw/captions.hpp"
 
 #include <doctest/doctest.h>
 

@@ -1,6 +1,6 @@
 // The strict value parsers behind every lesson's command line (docs/LESSON_CONTRACT.md).
-#include "cli.hpp"
-#include "error.hpp"
+#include "base/error.hpp"
+#include "lesson/cli.hpp"
 
 #include <doctest/doctest.h>
 
@@ -146,7 +146,7 @@ TEST_CASE("cli: a lesson option keeps its default unless given") {
 }
 
 TEST_CASE("cli: a size too small for captions is a usage error, except with --plain") {
-  // Captions need 640x360 (common/layout.hpp); --plain may come before or after --size.
+  // Captions need 640x360 (common/draw/layout.hpp); --plain may come before or after --size.
   const auto parses = [](std::vector<const char*> argv) {
     hg::CommandLine cli("00_test", "test");
     argv.insert(argv.begin(), "00_test");

@@ -1,8 +1,8 @@
 // What the fuzzers of tests/fuzz found, one case per finding, with the input they found
 // (reduced by hand).
-#include "cli.hpp"    // hg::parse_number, hg::CommandLine: the command line
-#include "error.hpp"  // hg::UsageError
-#include "json.hpp"   // hg::json::parse
+#include "base/error.hpp"  // hg::UsageError
+#include "io/json.hpp"     // hg::json::parse
+#include "lesson/cli.hpp"  // hg::parse_number, hg::CommandLine: the command line
 
 #include <doctest/doctest.h>
 

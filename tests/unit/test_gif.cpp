@@ -1,6 +1,6 @@
 // The animated GIF: what a viewer composites from it (giflib decodes, the frames are laid
 // over each other as the format says) stays within 24 levels of each frame given.
-#include "gif.hpp"
+#include "io/gif.hpp"
 
 #include "../support/frames.hpp"
 

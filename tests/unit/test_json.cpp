@@ -1,5 +1,5 @@
 // The JSON the lessons write: slide-order matrices, exact numbers, strict parsing.
-#include "json.hpp"
+#include "io/json.hpp"
 
 #include <doctest/doctest.h>
 

@@ -2,10 +2,10 @@
 // place all together or not at all, and never removing a file homogen did not write.
 #include "../support/run.hpp"
 #include "../support/video.hpp"
-#include "error.hpp"
-#include "frame_writer.hpp"
-#include "output.hpp"
-#include "stamp.hpp"
+#include "base/error.hpp"
+#include "io/frame_writer.hpp"
+#include "io/output.hpp"
+#include "io/stamp.hpp"
 
 #include <doctest/doctest.h>
 

@@ -1,9 +1,9 @@
 // Readback orientation: image row 0 is the top of the picture on every backend; GL error
 // reports.
-#include "context.hpp"
-#include "error.hpp"
-#include "gl.hpp"
-#include "offscreen.hpp"
+#include "base/error.hpp"
+#include "gl/context.hpp"
+#include "gl/gl.hpp"
+#include "gl/offscreen.hpp"
 
 #include <doctest/doctest.h>
 

@@ -1,10 +1,10 @@
 // Soak: what a long run repeats (contexts made and destroyed, frames with meshes of their
 // own) must not pile up GL objects or memory.
-#include "context.hpp"
-#include "gl.hpp"
-#include "meshes.hpp"
-#include "offscreen.hpp"
-#include "renderer.hpp"
+#include "draw/meshes.hpp"
+#include "draw/renderer.hpp"
+#include "gl/context.hpp"
+#include "gl/gl.hpp"
+#include "gl/offscreen.hpp"
 
 #include <doctest/doctest.h>
 

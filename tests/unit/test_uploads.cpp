@@ -1,10 +1,10 @@
 // Uploads: a mesh carries its GPU copy, so a change must reach the GPU without the
 // renderer hashing vertices, and a mesh that outlives its renderer and context (as the
 // stock meshes, function-local statics, do) must be uploaded afresh by the next one.
-#include "context.hpp"
-#include "meshes.hpp"
-#include "offscreen.hpp"
-#include "renderer.hpp"
+#include "draw/meshes.hpp"
+#include "draw/renderer.hpp"
+#include "gl/context.hpp"
+#include "gl/offscreen.hpp"
 
 #include <doctest/doctest.h>
 

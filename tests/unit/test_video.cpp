@@ -1,6 +1,6 @@
 // The MP4 video: decoded by FFmpeg as a player would, every frame stays within 24 levels
 // of the frame given, at the frame rate given, and the bytes are the same every time.
-#include "video.hpp"
+#include "io/video.hpp"
 
 #include "../support/frames.hpp"
 #include "../support/video.hpp"

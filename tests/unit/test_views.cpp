@@ -1,7 +1,7 @@
 // Views: how a frame splits into columns and rows, and that every camera keeps its subject
 // below the caption band and the heading (and uses the whole image with --plain).
-#include "slides.hpp"
-#include "view.hpp"
+#include "draw/view.hpp"
+#include "math/slides.hpp"
 
 #include <doctest/doctest.h>
 

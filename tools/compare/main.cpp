@@ -1,12 +1,12 @@
-// homogen-compare: the golden tests' image comparison (common/compare.hpp) as a program, so
+// homogen-compare: the golden tests' image comparison (common/io/compare.hpp) as a program, so
 // a course or another project can check a lesson's picture in its own CI.
 //   homogen-compare [--max N] [--mean X] [--diff OUT.png] [--side-by-side OUT.png] A.png B.png
 // Exit: 0 within both limits, 1 the images differ, 2 bad usage, 3 a file cannot be read
 // (missing, not a PNG, truncated) or written (README, "Checking a picture in another CI").
-#include "cli.hpp"      // hg::parse_number
-#include "compare.hpp"  // hg::compare, hg::golden_max, hg::golden_mean
-#include "error.hpp"    // hg::UsageError, hg::OutputError
-#include "output.hpp"   // hg::Outputs: the diff image written whole or not at all
+#include "base/error.hpp"  // hg::UsageError, hg::OutputError
+#include "io/compare.hpp"  // hg::compare, hg::golden_max, hg::golden_mean
+#include "io/output.hpp"   // hg::Outputs: the diff image written whole or not at all
+#include "lesson/cli.hpp"  // hg::parse_number
 
 #include <algorithm>
 #include <iostream>

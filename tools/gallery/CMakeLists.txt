@@ -1,6 +1,6 @@
 # homogen_gallery: the gallery's pages over the renders of lessons/CMakeLists.txt.
 add_executable(homogen_gallery gallery.cpp)
-target_link_libraries(homogen_gallery PRIVATE homogen_common homogen_warnings)
+target_link_libraries(homogen_gallery PRIVATE homogen_lesson homogen_warnings)
 
 # homogen_gallery_pages(TARGET RENDERS): TARGET writes index.html, index.hu.html and
 # gallery.css beside the renders of homogen_renders(RENDERS ...), after all of them.

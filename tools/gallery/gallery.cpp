@@ -12,17 +12,17 @@
 // where present), and the variants with their options. Nothing is fetched from a network;
 // the arrow keys step between lessons, and the links under each lesson do the same.
 //
-// The three files are one transaction (common/output.hpp): all are written, or none
+// The three files are one transaction (common/io/output.hpp): all are written, or none
 // changes. Exit: 0 done; 2 a bad command line or manifest; 3 a page cannot be written;
 // 4 a lesson's --about=json fails, a picture is missing or cannot be read, or an
 // animation's MP4 and GIF are not of one run (the stamp of its frames folder, stamp.hpp).
-#include "error.hpp"
-#include "json.hpp"
-#include "output.hpp"
-#include "png_check.hpp"
-#include "signals.hpp"
-#include "stamp.hpp"
-#include "text.hpp"
+#include "base/error.hpp"
+#include "base/text.hpp"
+#include "io/json.hpp"
+#include "io/output.hpp"
+#include "io/png_check.hpp"
+#include "io/signals.hpp"
+#include "io/stamp.hpp"
 
 #include <sys/wait.h>
 #include <cctype>
@@ -127,7 +127,7 @@ std::string shell_line(const Value& words) {
   return line;
 }
 
-// `program --about=json` (common/lesson.cpp writes it): started at once, so that every
+// `program --about=json` (common/lesson/lesson.cpp writes it): started at once, so that every
 // lesson starts up at the same time, and read back by read().
 class About {
  public:

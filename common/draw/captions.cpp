@@ -1,0 +1,399 @@
+#include "draw/captions.hpp"
+
+#include "base/error.hpp"
+#include "draw/layout.hpp"
+#include "draw/palette.hpp"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <tuple>
+
+namespace hg {
+
+namespace {
+
+// fonts-dejavu-core: has the Hungarian letters (ő, ű) and a monospace face for numbers.
+constexpr const char* font_dir = "/usr/share/fonts/truetype/dejavu/";
+const std::string sans = std::string(font_dir) + "DejaVuSans.ttf";
+const std::string bold = std::string(font_dir) + "DejaVuSans-Bold.ttf";
+const std::string mono = std::string(font_dir) + "DejaVuSansMono.ttf";
+
+// Decodes UTF-8 (captions are Hungarian too: á, ő, ű, ⁻¹, −). OIIO 2.4's render_text
+// cannot be used for this: its UTF-8 decoder keeps only the last byte of a sequence, so
+// "á" comes out as "!". FreeType, which OIIO draws with, is called directly instead.
+std::u32string decode_utf8(const std::string& text) {
+  std::u32string out;
+  for (size_t i = 0; i < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    const int length = byte < 0x80 ? 1 : byte < 0xE0 ? 2 : byte < 0xF0 ? 3 : 4;
+    char32_t code = length == 1 ? byte : byte & (0x7F >> length);
+    for (int k = 1; k < length && i + size_t(k) < text.size(); ++k)
+      code = (code << 6) | (static_cast<unsigned char>(text[i + size_t(k)]) & 0x3F);
+    out += code;
+    i += size_t(length);
+  }
+  return out;
+}
+
+// A glyph as FreeType renders it (hinted, 8-bit coverage), kept: hinting runs TrueType's
+// bytecode, the largest share of a caption's time when every frame draws the same text.
+struct Glyph {
+  bool found = false;  // FT_Load_Char succeeded
+  long advance = 0;    // 26.6 fixed point
+  int left = 0, top = 0;
+  unsigned rows = 0, width = 0;
+  std::vector<unsigned char> coverage;  // rows × width
+};
+
+// The FreeType faces, loaded once per process, and the glyphs drawn so far.
+class Fonts {
+ public:
+  Fonts() {
+    if (FT_Init_FreeType(&library_)) throw ResourceError("cannot initialise FreeType");
+  }
+  ~Fonts() {
+    for (auto& [path, face] : faces_) FT_Done_Face(face);
+    FT_Done_FreeType(library_);
+  }
+  FT_Face face(const std::string& path, int pixels) {
+    FT_Face& face = faces_[path];
+    if (!face && FT_New_Face(library_, path.c_str(), 0, &face))
+      throw ResourceError("font " + path + " is missing (Debian package fonts-dejavu-core)");
+    FT_Set_Pixel_Sizes(face, 0, FT_UInt(pixels));
+    return face;
+  }
+  const Glyph& glyph(const std::string& path, int pixels, char32_t c) {
+    const auto key = std::make_tuple(path, pixels, c);
+    if (const auto found = glyphs_.find(key); found != glyphs_.end()) return found->second;
+    FT_Face f = face(path, pixels);
+    Glyph g;
+    g.found = !FT_Load_Char(f, c, FT_LOAD_RENDER);
+    if (g.found) {
+      const FT_GlyphSlot slot = f->glyph;
+      g.advance = slot->advance.x;
+      g.left = slot->bitmap_left, g.top = slot->bitmap_top;
+      g.rows = slot->bitmap.rows, g.width = slot->bitmap.width;
+      for (unsigned row = 0; row < g.rows; ++row) {
+        const unsigned char* line = slot->bitmap.buffer + row * unsigned(slot->bitmap.pitch);
+        g.coverage.insert(g.coverage.end(), line, line + g.width);
+      }
+    }
+    return glyphs_.emplace(key, std::move(g)).first->second;
+  }
+
+ private:
+  FT_Library library_ = nullptr;
+  std::map<std::string, FT_Face> faces_;
+  std::map<std::tuple<std::string, int, char32_t>, Glyph> glyphs_;
+};
+
+Fonts& fonts() {
+  static Fonts instance;
+  return instance;
+}
+
+struct Painter {
+  Image& image;
+  double scale;  // of the 1280x720 design (Layout::scale), 1 there
+
+  int px(double size) const { return int(std::lround(size * scale)); }
+
+  // How far the face reaches above its baseline, in pixels.
+  int ascender(const std::string& font, double size) {
+    return int(fonts().face(font, px(size))->size->metrics.ascender >> 6);
+  }
+
+  // The box of `s` drawn with its baseline at (x, y): ascender to descender of the face.
+  TextBox box_of(const std::string& kind, const std::string& s, int x, int y,
+                 const std::string& font, double size) {
+    const int above = ascender(font, size);
+    const int below = int(-fonts().face(font, px(size))->size->metrics.descender >> 6);
+    return {kind, s, x, y - above, width(s, font, size), above + below};
+  }
+
+  // Pen advance of `s` in pixels, to right-align numbers.
+  int width(const std::string& s, const std::string& font, double size) {
+    long advance = 0;
+    for (char32_t c : decode_utf8(s))
+      if (const Glyph& g = fonts().glyph(font, px(size), c); g.found) advance += g.advance;
+    return int(advance >> 6);
+  }
+
+  // Draws `s` with its baseline at row y, starting at column x (right-aligned: ending).
+  void text(int x, int y, const std::string& s, const std::string& font, double size,
+            glm::vec3 colour, bool right_aligned = false) {
+    if (right_aligned) x -= width(s, font, size);
+    long pen = long(x) << 6;  // 26.6 fixed point
+    for (char32_t c : decode_utf8(s)) {
+      const Glyph& g = fonts().glyph(font, px(size), c);
+      if (!g.found) continue;
+      const int left = int(pen >> 6) + g.left, top = y - g.top;
+      for (unsigned row = 0; row < g.rows; ++row)
+        for (unsigned col = 0; col < g.width; ++col) {
+          const int px_x = left + int(col), px_y = top + int(row);
+          if (px_x < 0 || px_y < 0 || px_x >= image.width || px_y >= image.height) continue;
+          const float a = g.coverage[row * g.width + col] / 255.0f;
+          unsigned char* p = image.at(px_x, px_y);
+          for (int ch = 0; ch < 3; ++ch)
+            p[ch] = static_cast<unsigned char>(
+                std::lround(p[ch] * (1 - a) + 255.0f * colour[ch] * a));
+        }
+      pen += g.advance;
+    }
+  }
+
+  void box(int x0, int y0, int x1, int y1, glm::vec3 colour) {
+    unsigned char rgb[3];
+    for (int ch = 0; ch < 3; ++ch)
+      rgb[ch] =
+          static_cast<unsigned char>(std::lround(std::clamp(colour[ch], 0.0f, 1.0f) * 255.0f));
+    for (int y = std::max(y0, 0); y < std::min(y1, image.height); ++y)
+      for (int x = std::max(x0, 0); x < std::min(x1, image.width); ++x)
+        std::copy(rgb, rgb + 3, image.at(x, y));
+  }
+
+  // "[ ... ]" brackets around a block of rows, drawn as thin bars.
+  void brackets(int x0, int x1, int top, int bottom, glm::vec3 colour) {
+    const int w = std::max(1, px(2)), tick = px(7);
+    box(x0, top, x0 + w, bottom, colour);
+    box(x0, top, x0 + tick, top + w, colour);
+    box(x0, bottom - w, x0 + tick, bottom, colour);
+    box(x1 - w, top, x1, bottom, colour);
+    box(x1 - tick, top, x1, top + w, colour);
+    box(x1 - tick, bottom - w, x1, bottom, colour);
+  }
+};
+
+}  // namespace
+
+std::string format_entry(double value, double noise) {
+  // Two decimals, fewer for large entries, so that every entry fits its panel column; an
+  // entry that would read 0.00 or need more than five digits is written 1.0e-09, 1.2e+05.
+  const double size = std::abs(value);
+  char text[32];
+  if (size < noise) value = 0;
+  if (value != 0 && (size < 0.005 || size >= 99999.5)) {
+    std::snprintf(text, sizeof text, "%.1e", value);
+    return text;
+  }
+  const int decimals = size >= 99.5 ? 0 : size >= 9.995 ? 1 : 2;
+  std::snprintf(text, sizeof text, "%.*f", decimals, value == 0 ? 0.0 : value);
+  return text;
+}
+
+std::string format_point(const glm::dvec3& p) {
+  return "(" + format_entry(p.x) + ", " + format_entry(p.y) + ", " + format_entry(p.z) + ")";
+}
+
+std::string format_vector(const glm::dvec4& v) {
+  return "(" + format_entry(v.x) + ", " + format_entry(v.y) + ", " + format_entry(v.z) + ", " +
+         format_entry(v.w) + ")";
+}
+
+std::string format_quat(const slide::Quat& q) {
+  return "[" + format_entry(q.v.x) + ", " + format_entry(q.v.y) + ", " + format_entry(q.v.z) +
+         ", " + format_entry(q.w) + "]";
+}
+
+std::string format_small(double x, int digits) {
+  if (x == 0) return "0";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*e", digits, x);
+  return text;
+}
+
+std::string format_degrees(double radians, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  const double steps = std::round(glm::degrees(radians) * scale);
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f°", decimals, steps == 0 ? 0.0 : steps / scale);
+  return text;
+}
+
+namespace {
+
+// Moves each label to the first free place near its point: where it is, a line below or
+// above, or ending at the point; then two lines away. "Free": inside the views' area, clear
+// of the caption band and of every box placed before it. A label with no free place stays
+// put.
+void place_labels(std::vector<TextBox>& placed, std::vector<TextBox> labels, Area views,
+                  int band, int line, int gap) {
+  const TextBox band_box{"band", "", 0, 0, views.right(), band};
+  for (TextBox& label : labels) {
+    const int left = -(label.width + gap);
+    const std::pair<int, int> moves[] = {
+        {0, 0},        {0, line},     {0, -line},     {left, 0},        {left, line},
+        {left, -line}, {0, 2 * line}, {0, -2 * line}, {left, 2 * line}, {left, -2 * line}};
+    for (const auto& [dx, dy] : moves) {
+      TextBox moved = label;
+      moved.x += dx, moved.y += dy;
+      const bool inside = moved.x >= views.x && moved.x + moved.width <= views.right() &&
+                          moved.y + moved.height <= views.bottom();
+      const bool free = inside && !moved.overlaps(band_box) &&
+                        std::none_of(placed.begin(), placed.end(), [&](const TextBox& other) {
+                          return moved.overlaps(other);
+                        });
+      if (free) {
+        label = moved;
+        break;
+      }
+    }
+    placed.push_back(label);
+  }
+}
+
+// The largest size from `size` down to `smallest` (in steps of 0.5 at 720p) at which `s`
+// is at most `room` pixels wide.
+double fitted(Painter& paint, const std::string& s, const std::string& font, double size,
+              double smallest, int room) {
+  while (size > smallest && paint.width(s, font, size) > room) size -= 0.5;
+  return size;
+}
+
+// A piece of panel text as it is drawn: its box (x the left end), baseline, font and size.
+struct PanelText {
+  TextBox box;
+  int baseline;
+  const std::string* font;
+  double size;
+  glm::vec3 colour;
+};
+
+// One panel item laid out: its line, a matrix's entries (row by row) and brackets.
+struct PanelPiece {
+  std::vector<PanelText> text;
+  bool brackets = false;
+  int left = 0, right = 0, top = 0, bottom = 0;  // of the brackets
+};
+
+struct PanelDrawing {
+  std::vector<PanelPiece> pieces;
+  bool fits = true;  // every piece lies inside the panel
+};
+
+// The panel's items top to bottom in `columns` equal columns of `panel` (the next column
+// when one is full), at the painter's scale.
+PanelDrawing lay_out_panel(Painter& paint, const std::vector<PanelItem>& items, Area panel,
+                           int columns) {
+  PanelDrawing drawing;
+  const int column_width = panel.width / columns;
+  const int line = paint.px(30);  // panel line height
+  int column = 0, y = panel.y + paint.px(48);
+  for (const PanelItem& item : items) {
+    // How far this item reaches below its first baseline: a line's descenders, or a
+    // matrix's four rows and brackets.
+    const int reach = item.is_matrix ? 5 * line - paint.px(20) : paint.px(6);
+    if (y + reach > panel.bottom() && y > panel.y + paint.px(48) && column + 1 < columns)
+      ++column, y = panel.y + paint.px(48);
+    const int left = panel.x + column * column_width + paint.px(22);
+    const int room = panel.x + (column + 1) * column_width - left - paint.px(10);
+    PanelPiece piece;
+    // A line too wide for its column is drawn smaller, down to 15.
+    const double size = fitted(paint, item.label, sans, 21, 15, room);
+    piece.text.push_back(
+        {paint.box_of("panel", item.label, left, y, sans, size), y, &sans, size, item.colour});
+    y += line;
+    if (item.is_matrix) {
+      const int top = y - paint.px(22), column_step = paint.px(84), gap = paint.px(8);
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+          // Right-aligned numbers: m_ij is row i, column j (GLM stores it at [j][i]); one
+          // wider than its column is drawn smaller.
+          const std::string entry = format_entry(item.matrix[j][i]);
+          const int right = left + paint.px(4) + (j + 1) * column_step;
+          const double entry_size = fitted(paint, entry, mono, 21, 8, column_step - gap);
+          TextBox box = paint.box_of("entry", entry, right, y, mono, entry_size);
+          box.x -= box.width;
+          piece.text.push_back({box, y, &mono, entry_size, color::text});
+        }
+        y += line;
+      }
+      piece.brackets = true;
+      piece.left = left, piece.right = left + paint.px(18) + 4 * column_step;
+      piece.top = top, piece.bottom = y - paint.px(20);
+      y += paint.px(22);
+    }
+    for (const PanelText& t : piece.text)
+      if (t.box.x + t.box.width > panel.right() || t.box.y + t.box.height > panel.bottom())
+        drawing.fits = false;
+    drawing.pieces.push_back(std::move(piece));
+  }
+  return drawing;
+}
+
+}  // namespace
+
+std::vector<TextBox> draw_caption(Image& image, const Caption& caption) {
+  const int width = image.width, height = image.height;
+  const Layout layout(width, height, false);
+  Painter paint{image, layout.scale()};
+  const Area panel = layout.panel();
+  // Labels, title and formula stay in the 3D views: left of the panel, or above it.
+  const Area views = layout.tall() ? Area{0, 0, width, panel.y - paint.px(8)}
+                                   : Area{0, 0, panel.x - paint.px(8), height};
+
+  // Fixed text first: title, formula (each drawn smaller where it is too wide for the
+  // views), headings; then the labels around them.
+  const int room = views.right() - layout.margin();
+  const double title_size = fitted(paint, caption.title, bold, 34, 24, room);
+  const double formula_size = fitted(paint, caption.formula, sans, 22, 15, room);
+  std::vector<TextBox> placed = {paint.box_of("title", caption.title, layout.margin(),
+                                              layout.title_baseline(), bold, title_size),
+                                 paint.box_of("formula", caption.formula, layout.margin(),
+                                              layout.formula_baseline(), sans, formula_size)};
+  std::vector<TextBox> labels;
+  std::vector<glm::vec3> colours;  // of placed[2...], in order
+  for (const Label& label : caption.labels)
+    if (label.heading) {
+      placed.push_back(paint.box_of("heading", label.text, int(label.pixel.x),
+                                    int(label.pixel.y), bold, 20));
+      colours.push_back(label.colour);
+    }
+  for (const Label& label : caption.labels)
+    if (!label.heading) {
+      TextBox box =
+          paint.box_of("label", label.text, int(label.pixel.x), int(label.pixel.y), bold, 20);
+      box.x = std::max(0, std::min(box.x, views.right() - box.width));  // off the panel
+      labels.push_back(box);
+      colours.push_back(label.colour);
+    }
+  place_labels(placed, labels, views, layout.band(), paint.px(24), paint.px(6));
+
+  paint.text(layout.margin(), layout.title_baseline(), caption.title, bold, title_size,
+             color::text);
+  paint.text(layout.margin(), layout.formula_baseline(), caption.formula, sans, formula_size,
+             color::muted);
+  const int ascender = paint.ascender(bold, 20);
+  for (size_t i = 2; i < placed.size(); ++i)
+    paint.text(placed[i].x, placed[i].y + ascender, placed[i].text, bold, 20, colours[i - 2]);
+
+  // The panel: one column on a wide image; on a tall one as many as the design's width
+  // fits across. A panel too long for its room is drawn smaller (5% at a time, down to
+  // half size) rather than past its edge.
+  const int columns = layout.tall() ? std::max(1, panel.width / layout.px(420)) : 1;
+  Painter panel_paint{image, layout.scale()};
+  PanelDrawing drawing = lay_out_panel(panel_paint, caption.panel, panel, columns);
+  while (!drawing.fits && panel_paint.scale > layout.scale() / 2) {
+    panel_paint.scale *= 0.95;
+    drawing = lay_out_panel(panel_paint, caption.panel, panel, columns);
+  }
+  paint.box(panel.x, panel.y, panel.right(), panel.bottom(), color::panel);
+  for (const PanelPiece& piece : drawing.pieces) {
+    for (const PanelText& t : piece.text) {
+      panel_paint.text(t.box.x, t.baseline, t.box.text, *t.font, t.size, t.colour);
+      placed.push_back(t.box);
+    }
+    if (piece.brackets)
+      panel_paint.brackets(piece.left, piece.right, piece.top, piece.bottom, color::text);
+  }
+  return placed;
+}
+
+}  // namespace hg
