@@ -1,7 +1,7 @@
 // A view: a part of the image with its own camera, heading and draws. A frame is one view
 // over the whole scene; a lesson that shows two things side by side asks it for columns,
 // rows or a grid and draws into each, e.g.
-//   auto [left, right] = f.columns<2>();
+//   auto [left, right] = frame.columns<2>();
 //   left.heading({"rigid", "merev"});
 //   left.fit(points);
 //   left.draw("skin", skin, M);

@@ -430,7 +430,7 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
         device = parse_int(text, "--device", {0, 15});
       });
   add("--frames", "N",
-      "1 = a still; N >= 2 = an animation, frame k at t = k/(N-1) "
+      "1 = a still; N >= 2 = an animation, frame k at progress k/(N-1) "
       "(default 1, range [1, 600])",
       [&common](std::string_view text) {
         common.frames = parse_int(text, "--frames", {1, 600});

@@ -51,7 +51,7 @@ json::Value Frame::to_json() const {
          {"aabb", json::Value::array({json::vec(d.aabb_min), json::vec(d.aabb_max)})}}));
   }
   return json::Value::object({{"index", index},
-                              {"t", progress},
+                              {"progress", progress},
                               {"objects", std::move(objects)},
                               {"values", values_}});
 }

@@ -50,7 +50,7 @@ class Frame : private detail::FrameCanvas, public View {
 
   // What the lesson does with the frame once its draw function returned.
   void render() const;          // lines, objects, ghosts, x-ray
-  json::Value to_json() const;  // index, t, objects, values
+  json::Value to_json() const;  // index, progress, objects, values
   const std::vector<PanelItem>& panel() const { return panel_; }
   const std::vector<Label>& labels() const { return canvas.labels; }
 

@@ -92,9 +92,9 @@ int main(int argc, char** argv) {
        .summary = "one vertex from object space to window coordinates"});
   lesson.option("--point", "X,Y,Z", "the vertex p in object space", p, {-1, 1});
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     // M: object → world. The animation turns the model once about y.
-    const double phi = (30 + 360 * f.progress) * deg;
+    const double phi = (30 + 360 * frame.progress) * deg;
     const glm::dvec3 t{1.4, 0.5, -1.2};                 // the cube stands on the ground
     const glm::dmat4 M = slide::T(t) * slide::Ry(phi);  // POI slide: modellező transzformáció
     // V: world → eye, "eltolás és elforgatás": the camera at e to the origin, then its
@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
     auto marker = [](glm::dvec3 at, double r) { return slide::T(at) * slide::S(r, r, r); };
     const glm::vec4 volume(hg::color::muted, 1);
 
-    std::vector<hg::View> views = f.grid(2, 3);
+    std::vector<hg::View> views = frame.grid(2, 3);
 
     hg::View& object = views[0];  // object space
     object.heading({"object space: p", "objektumtér: p"});
@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
     auto to_ndc = [&](glm::dvec3 c) {
       return shown_ndc(slide::homogeneous_divide(PVM * slide::point(c)));  // by its own w
     };
-    clip.draw("cube (clip space)", f.mesh(mapped(cube, to_clip)), glm::dmat4(1.0));
+    clip.draw("cube (clip space)", frame.mesh(mapped(cube, to_clip)), glm::dmat4(1.0));
     clip.arrow("ray q -> q/w", {0, 0, 0}, shown(q), hg::color::accent);  // the divide's ray
     clip.draw("p (clip space)", hg::mesh::sphere(), marker(shown(q), 0.08), hg::color::accent);
     clip.draw("p/w (clip space)", hg::mesh::sphere(), marker(shown(p_ndc), 0.07),
@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
             {.from = {0.8, 0.7, 1.6}, .fovy_degrees = 30});
     frame_axes(ndc, 1.35, "z");
     ndc.lines(hg::cube_edges(glm::dmat4(1.0)), volume);
-    ndc.draw("cube (NDC)", f.mesh(mapped(cube, to_ndc)), glm::dmat4(1.0));
+    ndc.draw("cube (NDC)", frame.mesh(mapped(cube, to_ndc)), glm::dmat4(1.0));
     const glm::dvec3 ndc_at = shown_ndc(p_ndc);
     ndc.draw("p (NDC)", hg::mesh::sphere(), marker(ndc_at, 0.08), hg::color::accent);
     ndc.label(ndc_at + glm::dvec3(0, 0.2, 0), "p", hg::color::accent);
@@ -232,33 +232,34 @@ int main(int argc, char** argv) {
     window.label(glm::dvec3(p_world) + glm::dvec3(0, 0.1, 0), px, hg::color::accent);
 
     // The panel: M and P (V in the JSON), then p at every stage.
-    f.matrix("M",
-             {"M = T(t) Ry(φ),  φ = " +
-              hg::format_degrees(std::fmod(phi, 2 * std::numbers::pi), 0) + ":"},
-             M);
-    f.value("V", hg::json::rows(V));
-    f.matrix("P", {"P = P_p, n = −N, f = −F:", "P = P_p, n = −N, f = −F:"}, P);
-    f.value("p_object", hg::json::vec(p));
-    f.value("p_world", hg::json::vec(glm::dvec3(p_world)));
-    f.value("p_eye", hg::json::vec(glm::dvec3(p_eye)));
-    f.value("p_clip", hg::json::vec(q));
-    f.value("p_ndc", hg::json::vec(glm::dvec3(p_ndc)));
-    f.value("p_window", hg::json::vec(p_window));
-    f.value("viewport", hg::json::Value::array({vp.x, vp.y, vp.width, vp.height}));
-    f.value("phi", phi / deg);
-    f.value("o_world", hg::json::vec(o_world));
-    f.value("x_world", hg::json::vec(x_world));
-    f.note("p = " + hg::format_vector(slide::point(p)));
-    f.note("M p = " + hg::format_vector(p_world));
-    f.note("V M p = " + hg::format_vector(p_eye));
-    f.note("q = P V M p = " + hg::format_vector(q));
-    f.note("q / q_w = " + hg::format_vector(p_ndc), inside ? hg::color::text : hg::color::x);
-    f.note(hg::Text{"window ", "ablak "} + px + ", z = " + hg::format_entry(p_window.z) +
-               (inside ? hg::Text() : hg::Text{": clipped", ": levágva"}),
-           inside ? hg::color::text : hg::color::x);
-    f.note({"point, w = 1: moves", "pont, w = 1: elmozdul"});
-    f.note("M (0,0,0,1) = " + hg::format_vector(o_world));
-    f.note({"direction, w = 0: only turns", "irány, w = 0: csak fordul"});
-    f.note("M (1,0,0,0) = " + hg::format_vector(x_world));
+    frame.matrix("M",
+                 {"M = T(t) Ry(φ),  φ = " +
+                  hg::format_degrees(std::fmod(phi, 2 * std::numbers::pi), 0) + ":"},
+                 M);
+    frame.value("V", hg::json::rows(V));
+    frame.matrix("P", {"P = P_p, n = −N, f = −F:", "P = P_p, n = −N, f = −F:"}, P);
+    frame.value("p_object", hg::json::vec(p));
+    frame.value("p_world", hg::json::vec(glm::dvec3(p_world)));
+    frame.value("p_eye", hg::json::vec(glm::dvec3(p_eye)));
+    frame.value("p_clip", hg::json::vec(q));
+    frame.value("p_ndc", hg::json::vec(glm::dvec3(p_ndc)));
+    frame.value("p_window", hg::json::vec(p_window));
+    frame.value("viewport", hg::json::Value::array({vp.x, vp.y, vp.width, vp.height}));
+    frame.value("phi", phi / deg);
+    frame.value("o_world", hg::json::vec(o_world));
+    frame.value("x_world", hg::json::vec(x_world));
+    frame.note("p = " + hg::format_vector(slide::point(p)));
+    frame.note("M p = " + hg::format_vector(p_world));
+    frame.note("V M p = " + hg::format_vector(p_eye));
+    frame.note("q = P V M p = " + hg::format_vector(q));
+    frame.note("q / q_w = " + hg::format_vector(p_ndc),
+               inside ? hg::color::text : hg::color::x);
+    frame.note(hg::Text{"window ", "ablak "} + px + ", z = " + hg::format_entry(p_window.z) +
+                   (inside ? hg::Text() : hg::Text{": clipped", ": levágva"}),
+               inside ? hg::color::text : hg::color::x);
+    frame.note({"point, w = 1: moves", "pont, w = 1: elmozdul"});
+    frame.note("M (0,0,0,1) = " + hg::format_vector(o_world));
+    frame.note({"direction, w = 0: only turns", "irány, w = 0: csak fordul"});
+    frame.note("M (1,0,0,0) = " + hg::format_vector(x_world));
   });
 }

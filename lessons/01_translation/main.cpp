@@ -21,9 +21,9 @@ int main(int argc, char** argv) {
                      .summary = "a cube moved by the translation matrix T(t)"});
   lesson.option("--t", "X,Y,Z", "translation vector t", t, {-4, 4});
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
-    const glm::dvec3 t_now = f.progress * t;  // the animation runs t from 0 to --t
-    const glm::dmat4 T = slide::T(t_now);     // POI slide: T(t)
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
+    const glm::dvec3 t_now = frame.progress * t;  // the animation runs t from 0 to --t
+    const glm::dmat4 T = slide::T(t_now);         // POI slide: T(t)
     // One corner of the cube, before and after: p' = T(t) p = p + t. It is the corner that
     // faces back along t, so its way to p′ stays outside the moved cube.
     const glm::dvec3 p = -0.5 * glm::sign(t) + 0.5 * (glm::dvec3(1) - glm::abs(glm::sign(t)));
@@ -36,22 +36,22 @@ int main(int argc, char** argv) {
     std::vector<glm::dvec3> seen = {{1.9, 0, 0}, {0, 1.9, 0}, {0, 0, 1.9}};
     for (const glm::dvec3& corner : hg::corners(glm::dvec3(-0.5), glm::dvec3(0.5)))
       seen.insert(seen.end(), {corner, corner + t});
-    f.fit(seen);
-    f.ground();
-    f.axes();
-    f.ghost("cube (object space)", hg::mesh::cube(), glm::dmat4(1.0));
-    f.draw("cube", hg::mesh::cube(), T);
-    f.arrow("t", p, p_moved, hg::color::accent);  // the corner's way: the vector t
-    f.label(p + 0.5 * t_now + glm::dvec3(0, 0.3, 0), "t", hg::color::accent);
-    f.label(p, "p");
-    f.label(p_moved, "p′");
+    frame.fit(seen);
+    frame.ground();
+    frame.axes();
+    frame.ghost("cube (object space)", hg::mesh::cube(), glm::dmat4(1.0));
+    frame.draw("cube", hg::mesh::cube(), T);
+    frame.arrow("t", p, p_moved, hg::color::accent);  // the corner's way: the vector t
+    frame.label(p + 0.5 * t_now + glm::dvec3(0, 0.3, 0), "t", hg::color::accent);
+    frame.label(p, "p");
+    frame.label(p_moved, "p′");
 
-    f.matrix("T", {"T(t) ="}, T);
-    f.matrix("T_inv", {"T(t)⁻¹ = T(−t) ="}, slide::T(-t_now));
-    f.note("p = " + hg::format_point(p));
-    f.note("p′ = T(t) p = " + hg::format_point(p_moved));
-    f.note({"a direction (w = 0) does not move:", "egy irány (w = 0) nem mozdul:"});
-    f.note("v = " + hg::format_vector(v));
-    f.note("T(t) v = " + hg::format_vector(v_moved));
+    frame.matrix("T", {"T(t) ="}, T);
+    frame.matrix("T_inv", {"T(t)⁻¹ = T(−t) ="}, slide::T(-t_now));
+    frame.note("p = " + hg::format_point(p));
+    frame.note("p′ = T(t) p = " + hg::format_point(p_moved));
+    frame.note({"a direction (w = 0) does not move:", "egy irány (w = 0) nem mozdul:"});
+    frame.note("v = " + hg::format_vector(v));
+    frame.note("T(t) v = " + hg::format_vector(v_moved));
   });
 }

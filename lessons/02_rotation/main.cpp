@@ -89,14 +89,14 @@ int main(int argc, char** argv) {
     return m;
   }();
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     const slide::Axis i = axis == "x"   ? slide::Axis::x
                           : axis == "y" ? slide::Axis::y
                                         : slide::Axis::z;
     const std::string R_name = std::string("R") + slide::name(i);  // "Rx", "Ry", "Rz"
     const double phi_end = glm::radians(phi_deg);
-    const double phi = f.progress * phi_end;  // the animation runs φ from 0 to --phi
-    const glm::dmat4 R = R_i(i, phi);         // POI slide: Rx(φ), Ry(φ), Rz(φ)
+    const double phi = frame.progress * phi_end;  // the animation runs φ from 0 to --phi
+    const glm::dmat4 R = R_i(i, phi);             // POI slide: Rx(φ), Ry(φ), Rz(φ)
     const glm::dmat4 X = slide::T(p) * R * slide::T(-p);  // POI slide: X = T(p) Rz(φ) T(−p)
     const glm::dmat4 R_inv = slide::inverse(R);           // slide: R⁻¹ = Rᵀ = R(−φ)
     const double det = slide::det4(R);                    // slide: |R| = 1
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
         if (view.plain()) continue;
         hg::Mesh path;
         path.add_path(small, 0.012f, colours[slide::index(a)]);
-        view.draw("", f.mesh(std::move(path)), glm::dmat4(1.0), hg::color::white);
+        view.draw("", frame.mesh(std::move(path)), glm::dmat4(1.0), hg::color::white);
         const glm::dvec3 end(small.back()), before(small[small.size() - 6]);
         view.draw("", cone, head_model(end, 0.09 * glm::normalize(end - before), 0.04),
                   colours[slide::index(a)]);
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
         hg::Mesh line;
         line.add_path({glm::vec3(c - axis_half * e), glm::vec3(c + axis_half * e)}, 0.018f,
                       colours[slide::index(i)]);
-        view.draw("axis through p" + which, f.mesh(std::move(line)), glm::dmat4(1.0),
+        view.draw("axis through p" + which, frame.mesh(std::move(line)), glm::dmat4(1.0),
                   hg::color::white);
         view.label(c, "p");
       }
@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
         hg::Mesh path;
         path.add_path(way, 0.02f, hg::color::accent);
         // Over the airplane (x-ray), so the arc shows where the airplane hides it.
-        view.on_top().draw("arc of φ" + which, f.mesh(std::move(path)), glm::dmat4(1.0),
+        view.on_top().draw("arc of φ" + which, frame.mesh(std::move(path)), glm::dmat4(1.0),
                            hg::color::white);
         const glm::dvec3 end(way.back()), before(way[way.size() - 2]);
         view.on_top().draw("", cone, head_model(end, 0.16 * glm::normalize(end - before), 0.07),
@@ -170,39 +170,40 @@ int main(int argc, char** argv) {
     };
 
     if (pivot) {
-      auto [left, right] = f.columns<2>();
+      auto [left, right] = frame.columns<2>();
       left.heading(
           R_name + hg::Text{"(φ) alone: about the origin", "(φ) egyedül: az origó körül"},
           hg::color::x);
       right.heading({"X: about the axis through p", "X: a p ponton átmenő tengely körül"});
       show(left, " (about the origin)", glm::dvec3(0), [&](double a) { return R_i(i, a); });
       show(right, "", p, [&](double a) { return slide::T(p) * R_i(i, a) * slide::T(-p); });
-      f.formula("X = T(p) " + R_name + "(φ) T(−p)");
+      frame.formula("X = T(p) " + R_name + "(φ) T(−p)");
     } else {
-      show(f, "", glm::dvec3(0), [&](double a) { return R_i(i, a); });
+      show(frame, "", glm::dvec3(0), [&](double a) { return R_i(i, a); });
     }
 
-    f.matrix("R", R_name + "(φ) =", R);
+    frame.matrix("R", R_name + "(φ) =", R);
     // With a pivot the panel has room for two matrices: R and X; R⁻¹ = Rᵀ is then a note.
     if (pivot) {
-      f.matrix("X", "X = T(p) " + R_name + "(φ) T(−p) =", X);
-      f.value("R_inv", hg::json::rows(R_inv));
-      f.note(R_name + "(φ)⁻¹ = " + R_name + "(φ)ᵀ = " + R_name + "(−φ)");
+      frame.matrix("X", "X = T(p) " + R_name + "(φ) T(−p) =", X);
+      frame.value("R_inv", hg::json::rows(R_inv));
+      frame.note(R_name + "(φ)⁻¹ = " + R_name + "(φ)ᵀ = " + R_name + "(−φ)");
     } else {
-      f.matrix("R_inv", R_name + "(φ)⁻¹ = " + R_name + "(φ)ᵀ = " + R_name + "(−φ) =", R_inv);
-      f.value("X", hg::json::rows(X));  // p = 0: X = R
+      frame.matrix("R_inv",
+                   R_name + "(φ)⁻¹ = " + R_name + "(φ)ᵀ = " + R_name + "(−φ) =", R_inv);
+      frame.value("X", hg::json::rows(X));  // p = 0: X = R
     }
-    f.value("det", det);
-    f.value("trace", trace);
-    f.value("phi", glm::degrees(phi));
-    f.note("φ = " + hg::format_degrees(phi, 1));
-    f.note("|R| = " + hg::format_entry(det));
-    f.note("tr (3×3) = 1 + 2 cos φ = " + hg::format_entry(trace));
-    f.note(hg::Text{"orange: the way of the ", "narancs: "} +
-               hg::Text{i == slide::Axis::z ? "wing tip" : "nose",
-                        i == slide::Axis::z ? "a szárnyvég útja" : "az orr útja"},
-           hg::color::accent);
-    f.note({"arcs: positive φ, right-hand rule", "ívek: pozitív φ, jobbkéz-szabály"},
-           hg::color::muted);
+    frame.value("det", det);
+    frame.value("trace", trace);
+    frame.value("phi", glm::degrees(phi));
+    frame.note("φ = " + hg::format_degrees(phi, 1));
+    frame.note("|R| = " + hg::format_entry(det));
+    frame.note("tr (3×3) = 1 + 2 cos φ = " + hg::format_entry(trace));
+    frame.note(hg::Text{"orange: the way of the ", "narancs: "} +
+                   hg::Text{i == slide::Axis::z ? "wing tip" : "nose",
+                            i == slide::Axis::z ? "a szárnyvég útja" : "az orr útja"},
+               hg::color::accent);
+    frame.note({"arcs: positive φ, right-hand rule", "ívek: pozitív φ, jobbkéz-szabály"},
+               hg::color::muted);
   });
 }

@@ -101,9 +101,9 @@ int main(int argc, char** argv) {
 
   const hg::Mesh F_letter = letter_f();
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     // The animation runs s from (1, 1, 1) to --s; a factor changing sign passes 0.
-    const glm::dvec3 s_now = glm::mix(glm::dvec3(1.0), s, f.progress);
+    const glm::dvec3 s_now = glm::mix(glm::dvec3(1.0), s, frame.progress);
     const glm::dmat4 S = slide::S(s_now);  // POI slide: S(s)
     glm::dmat3 F(1.0);                     // F's columns f^x, f^y, f^z
     if (u) {
@@ -123,49 +123,52 @@ int main(int argc, char** argv) {
       for (const glm::dvec3& corner : hg::corners(F_letter.aabb_min, F_letter.aabb_max))
         seen.push_back(slide::transform_point(M_k, corner));
     }
-    f.fit(seen, {.from = {2.4, 1.9, 5.2}, .fill = 0.85});
-    f.ground();
-    f.axes();
-    f.ghost("F (object space)", F_letter, glm::dmat4(1.0));
-    f.draw("F", F_letter, M, hg::color::white);
+    frame.fit(seen, {.from = {2.4, 1.9, 5.2}, .fill = 0.85});
+    frame.ground();
+    frame.axes();
+    frame.ghost("F (object space)", F_letter, glm::dmat4(1.0));
+    frame.draw("F", F_letter, M, hg::color::white);
     if (u) {  // the frame F S(s) Fᵀ scales along: f^x orange, f^y and f^z grey
       const char* names[3] = {"fˣ", "fʸ", "fᶻ"};
       for (int k = 0; k < 3; ++k) {
-        f.arrow(std::string("f") + "xyz"[k], glm::dvec3(0), 1.4 * F[k],
-                k == 0 ? hg::color::accent : hg::color::muted);
-        f.label(1.55 * F[k], names[k], k == 0 ? hg::color::accent : hg::color::muted);
+        frame.arrow(std::string("f") + "xyz"[k], glm::dvec3(0), 1.4 * F[k],
+                    k == 0 ? hg::color::accent : hg::color::muted);
+        frame.label(1.55 * F[k], names[k], k == 0 ? hg::color::accent : hg::color::muted);
       }
     }
 
-    f.matrix("S", "S(s) =", S);
+    frame.matrix("S", "S(s) =", S);
     if (u) {
-      f.matrix("F", "F = (fˣ fʸ fᶻ) =", slide::to_mat4(F));
-      f.matrix("F_S_Ft", "X = F S(s) Fᵀ =", M);
-      f.formula("X = F S(s) Fᵀ,   F = (fˣ fʸ fᶻ) orthonormal,   Fᵀ = F⁻¹");
+      frame.matrix("F", "F = (fˣ fʸ fᶻ) =", slide::to_mat4(F));
+      frame.matrix("F_S_Ft", "X = F S(s) Fᵀ =", M);
+      frame.formula("X = F S(s) Fᵀ,   F = (fˣ fʸ fᶻ) orthonormal,   Fᵀ = F⁻¹");
     }
-    f.value("det", det);
-    f.value("mirror", mirror);
-    f.value("s", hg::json::Value::array({s_now.x, s_now.y, s_now.z}));
-    f.note("s = " + hg::format_point(s_now));
+    frame.value("det", det);
+    frame.value("mirror", mirror);
+    frame.value("s", hg::json::Value::array({s_now.x, s_now.y, s_now.z}));
+    frame.note("s = " + hg::format_point(s_now));
     // det is a product of the options, never rounding error: 1e-27 prints as itself.
-    f.note("|S| = s_x s_y s_z = " + hg::format_entry(det, 0));
+    frame.note("|S| = s_x s_y s_z = " + hg::format_entry(det, 0));
     if (mirror) {
-      f.note({"det < 0: a mirror (1 or 3 negatives)", "det < 0: tükrözés (1 vagy 3 negatív)"},
-             hg::color::x);
-      f.note({"the winding of every triangle flips", "minden háromszög körüljárása megfordul"},
-             hg::color::x);
+      frame.note(
+          {"det < 0: a mirror (1 or 3 negatives)", "det < 0: tükrözés (1 vagy 3 negatív)"},
+          hg::color::x);
+      frame.note(
+          {"the winding of every triangle flips", "minden háromszög körüljárása megfordul"},
+          hg::color::x);
     } else if (negatives == 2) {  // erratum 1: S(s) = R_i(π) S(|s|), i the positive axis
       const int i = positive_axis(s_now);
       const glm::dmat4 R_pi = i == 0   ? slide::Rx(glm::pi<double>())
                               : i == 1 ? slide::Ry(glm::pi<double>())
                                        : slide::Rz(glm::pi<double>());
       const bool equal = slide::max_abs_diff(R_pi * slide::S(glm::abs(s_now)), S) < 1e-12;
-      f.note({"two negatives: no mirror, a rotation:", "két negatív: nem tükrözés, forgatás:"});
-      f.note(std::string("S(s) = R") + "xyz"[i] + "(π) S(|s|)" + (equal ? "" : " (?)"));
+      frame.note(
+          {"two negatives: no mirror, a rotation:", "két negatív: nem tükrözés, forgatás:"});
+      frame.note(std::string("S(s) = R") + "xyz"[i] + "(π) S(|s|)" + (equal ? "" : " (?)"));
     } else if (det == 0) {
-      f.note({"det = 0: flat, no inverse", "det = 0: lapos, nincs inverze"}, hg::color::x);
+      frame.note({"det = 0: flat, no inverse", "det = 0: lapos, nincs inverze"}, hg::color::x);
     } else {
-      f.note({"det > 0: no mirror", "det > 0: nem tükrözés"});
+      frame.note({"det > 0: no mirror", "det > 0: nem tükrözés"});
     }
     // Erratum 19: a uniform S(s) and diag(1, 1, 1, 1/s) move a point alike only after the
     // divide by w. Shown for a uniform s without a frame, with the F's top corner.
@@ -174,14 +177,14 @@ int main(int argc, char** argv) {
       const glm::dmat4 S_w = slide::S_w(k);  // POI slide: diag(1, 1, 1, 1/s)
       const glm::dvec4 p{1.5, 1.8, 0.7, 1.0};
       const glm::dvec4 q = S_w * p;
-      f.matrix("S_w", "diag(1, 1, 1, 1/s) =", S_w);
-      f.note("S(s) p = " + hg::format_vector(S * p));
-      f.note("diag(1,1,1,1/s) p = " + hg::format_vector(q));
-      f.note(hg::Text{"÷ w: ", "÷ w: "} + hg::format_vector(slide::homogeneous_divide(q)));
-      f.note({"same point, not the same matrix", "ugyanaz a pont, más mátrix"},
-             hg::color::accent);
+      frame.matrix("S_w", "diag(1, 1, 1, 1/s) =", S_w);
+      frame.note("S(s) p = " + hg::format_vector(S * p));
+      frame.note("diag(1,1,1,1/s) p = " + hg::format_vector(q));
+      frame.note(hg::Text{"÷ w: ", "÷ w: "} + hg::format_vector(slide::homogeneous_divide(q)));
+      frame.note({"same point, not the same matrix", "ugyanaz a pont, más mátrix"},
+                 hg::color::accent);
     }
-    f.note({"cream: front face, grey: back face", "krém: elülső lap, szürke: hátsó lap"},
-           hg::color::muted);
+    frame.note({"cream: front face, grey: back face", "krém: elülső lap, szürke: hátsó lap"},
+               hg::color::muted);
   });
 }

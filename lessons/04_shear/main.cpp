@@ -69,12 +69,13 @@ int main(int argc, char** argv) {
                 "H′_im(s, t) = H_ij(s) H_mj(t) (e.g. --shear xz: H′_xy = H_xz H_yz)",
                 t, {-3, 3});
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     const auto [i, j] = slide::shear_pair(shear);
     const slide::Axis m = static_cast<slide::Axis>(3 - index(i) - index(j));  // the third
     const std::string I(1, slide::name(i)), J(1, slide::name(j)), M(1, slide::name(m));
     const bool two = t != 0;  // H′(s, t): two coordinates sheared by the third
-    const double s_now = f.progress * s, t_now = f.progress * t;  // the animation runs from 0
+    const double s_now = frame.progress * s,
+                 t_now = frame.progress * t;  // the animation runs from 0
     // POI slide: H′_im(s, t) = H_ij(s) H_mj(t); H_mj(0) = I: without --t, H is H_ij(s).
     const glm::dmat4 H = slide::H(i, j, s_now) * slide::H(m, j, t_now);
     // slide: H_ij(s)⁻¹ = H_ij(−s), for each factor, in reverse order.
@@ -111,21 +112,21 @@ int main(int argc, char** argv) {
     const glm::dvec3 from =
         (from_above ? e_y + 0.45 * e_j : e_m + 0.45 * (glm::dvec3(1) - e_m) + 0.3 * e_y) +
         (two ? 0.8 : 0.0) * e_j;
-    f.fit(keep, {.from = from, .fill = 0.8});
+    frame.fit(keep, {.from = from, .fill = 0.8});
 
-    f.ground();
-    f.axes(axes);
-    const hg::Mesh& cards_along_j = f.mesh(deck(j, centre));
-    f.ghost("deck (object space)", cards_along_j, glm::dmat4(1.0));
-    f.draw("deck", cards_along_j, H, deck_colour);
+    frame.ground();
+    frame.axes(axes);
+    const hg::Mesh& cards_along_j = frame.mesh(deck(j, centre));
+    frame.ghost("deck (object space)", cards_along_j, glm::dmat4(1.0));
+    frame.draw("deck", cards_along_j, H, deck_colour);
     // The top card (j = 1) moves by s along i (and t along m): the arrow, just above it.
     const glm::dvec3 above = centre + 0.56 * e_j;
-    f.arrow("shift of the top card", above, above + shift, hg::color::accent);
+    frame.arrow("shift of the top card", above, above + shift, hg::color::accent);
 
     // Labels run right from their point. Each starts at its card's left end on the
     // screen, one just over the box and one just under it: the card that ends higher
     // takes the upper one. Rows and columns are normalised device coordinates, P V p.
-    const glm::dmat4 PV = f.camera.projection * f.camera.view;
+    const glm::dmat4 PV = frame.camera.projection * frame.camera.view;
     auto ndc = [&](glm::dvec3 p) { return slide::transform_point(PV, p); };
     double low = 1, high = -1;  // the box's rows (all of it is in view)
     for (const glm::dvec3& p : box)
@@ -139,29 +140,29 @@ int main(int argc, char** argv) {
     std::string kept = J + " = 0:  " + I + "′ = " + I;
     std::string moved = J + " = 1:  " + I + "′ = " + I + plus(s_now);
     if (two) kept += ",  " + M + "′ = " + M, moved += ",  " + M + "′ = " + M + plus(t_now);
-    f.label(at(fixed_card, top_higher ? low - 0.1 : high + 0.04), kept, hg::color::muted);
-    f.label(at(top_card, top_higher ? high + 0.04 : low - 0.1), moved, hg::color::accent);
+    frame.label(at(fixed_card, top_higher ? low - 0.1 : high + 0.04), kept, hg::color::muted);
+    frame.label(at(top_card, top_higher ? high + 0.04 : low - 0.1), moved, hg::color::accent);
 
     const std::string H_ij = "H_" + I + J, H_mj = "H_" + M + J, H_im = "H′_" + I + M;
     if (two) {
-      f.formula("H′_im(s, t) = H_ij(s) H_mj(t):   i′ = i + s·j,   m′ = m + t·j");
-      f.matrix("H", H_im + "(s, t) = " + H_ij + "(s) " + H_mj + "(t) =", H);
-      f.matrix("H_inv", H_im + "(s, t)⁻¹ = " + H_im + "(−s, −t) =", H_inv);
+      frame.formula("H′_im(s, t) = H_ij(s) H_mj(t):   i′ = i + s·j,   m′ = m + t·j");
+      frame.matrix("H", H_im + "(s, t) = " + H_ij + "(s) " + H_mj + "(t) =", H);
+      frame.matrix("H_inv", H_im + "(s, t)⁻¹ = " + H_im + "(−s, −t) =", H_inv);
     } else {
-      f.matrix("H", H_ij + "(s) =", H);
-      f.matrix("H_inv", H_ij + "(s)⁻¹ = " + H_ij + "(−s) =", H_inv);
+      frame.matrix("H", H_ij + "(s) =", H);
+      frame.matrix("H_inv", H_ij + "(s)⁻¹ = " + H_ij + "(−s) =", H_inv);
     }
     for (const slide::Axis a : {slide::Axis::x, slide::Axis::y, slide::Axis::z}) {
       const std::string A(1, slide::name(a));
       const bool changes = a == i || (a == m && two);
       const double by = a == i ? s_now : t_now;  // the slide's P′ = (p_x + s p_z, p_y, p_z)
-      f.note(A + "′ = " + A + (changes ? plus(by) + "·" + J : ""),
-             changes ? hg::color::accent : hg::color::muted);
+      frame.note(A + "′ = " + A + (changes ? plus(by) + "·" + J : ""),
+                 changes ? hg::color::accent : hg::color::muted);
     }
-    f.note("|H| = " + hg::format_entry(det));
-    f.note(hg::Text{"volume: 1.00 → ", "térfogat: 1.00 → "} + hg::format_entry(det));
-    f.value("det", det);
-    f.value("s", s_now);
-    f.value("t", t_now);
+    frame.note("|H| = " + hg::format_entry(det));
+    frame.note(hg::Text{"volume: 1.00 → ", "térfogat: 1.00 → "} + hg::format_entry(det));
+    frame.value("det", det);
+    frame.value("s", s_now);
+    frame.value("t", t_now);
   });
 }

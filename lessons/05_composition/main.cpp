@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
       throw hg::UsageError("--s: each factor must be non-zero");
   });
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     auto R_of = [&](double angle) {  // R(φ) about the chosen axis
       return axis == "x" ? slide::Rx(angle) : axis == "y" ? slide::Ry(angle) : slide::Rz(angle);
     };
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k < 3; ++k) M = factor(order[2 - k], std::clamp(steps - k, 0.0, 1.0)) * M;
       return M;
     };
-    const double steps = 3 * f.progress;  // the animation: S, R, T (or the given order)
+    const double steps = 3 * frame.progress;  // the animation: S, R, T (or the given order)
 
     // The airplane's nose is the traced point; the camera keeps both orders' every step.
     const glm::dvec3 nose{0, 0, -0.9};
@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k <= 12; ++k)
         for (const glm::dvec3& c : box)
           seen.push_back(slide::transform_point(product(order, 0.25 * k), c));
-    auto views = f.columns<2>();
+    auto views = frame.columns<2>();
     for (int v = 0; v < 2; ++v) {
       hg::View& view = views[v];
       const std::string& order = orders[v];
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
       path.push_back(glm::vec3(slide::transform_point(product(order, steps), nose)));
       hg::Mesh nose_path;
       nose_path.add_path(path, 0.025f, hg::color::accent);
-      view.draw("nose path" + which, f.mesh(std::move(nose_path)), glm::dmat4(1.0),
+      view.draw("nose path" + which, frame.mesh(std::move(nose_path)), glm::dmat4(1.0),
                 hg::color::white);
       view.label(nose, "p", hg::color::accent);
       // A ghost after each finished step but the last, labelled with the product so far.
@@ -138,25 +138,26 @@ int main(int argc, char** argv) {
       if (steps >= 3) view.label(slide::transform_point(M, {0, 0.45, 0.6}), spaced(order));
     }
 
-    f.value("T", hg::json::rows(T));
-    f.value("R", hg::json::rows(R));
-    f.value("S", hg::json::rows(S));
+    frame.value("T", hg::json::rows(T));
+    frame.value("R", hg::json::rows(R));
+    frame.value("S", hg::json::rows(S));
     for (const std::string& order : orders)
-      f.matrix(order, spaced(order) + " =", product(order, steps));
-    f.value("steps", steps);
-    f.note("t = " + hg::format_point(t) + ",  φ = " + hg::format_degrees(glm::radians(phi), 0) +
-           "  (R" + axis + ")");
-    f.note("s = " + hg::format_point(s));
+      frame.matrix(order, spaced(order) + " =", product(order, steps));
+    frame.value("steps", steps);
+    frame.note("t = " + hg::format_point(t) +
+               ",  φ = " + hg::format_degrees(glm::radians(phi), 0) + "  (R" + axis + ")");
+    frame.note("s = " + hg::format_point(s));
     // The slide's claim, T R ≠ R T, and erratum 2: about one axis, rotations commute.
     const double TR_RT = slide::max_abs_diff(T * R, R * T);
     const glm::dmat4 R_30 = R_of(glm::radians(30.0));
     const double R_R30 = slide::max_abs_diff(R * R_30, R_30 * R);
-    f.value("TR_RT_max_diff", TR_RT);
-    f.value("same_axis_max_diff", R_R30);
-    f.note("max |T R − R T| = " + hg::format_entry(TR_RT), hg::color::accent);
-    f.note("R" + axis + "(φ) R" + axis + "(30°) = R" + axis + "(30°) R" + axis + "(φ):");
-    f.note({"same axis: they commute (erratum 2)", "azonos tengely: felcserélhetők (2. hiba)"});
-    f.note(hg::Text{"max |difference| = ", "max |eltérés| = "} + hg::format_entry(R_R30),
-           hg::color::muted);
+    frame.value("TR_RT_max_diff", TR_RT);
+    frame.value("same_axis_max_diff", R_R30);
+    frame.note("max |T R − R T| = " + hg::format_entry(TR_RT), hg::color::accent);
+    frame.note("R" + axis + "(φ) R" + axis + "(30°) = R" + axis + "(30°) R" + axis + "(φ):");
+    frame.note(
+        {"same axis: they commute (erratum 2)", "azonos tengely: felcserélhetők (2. hiba)"});
+    frame.note(hg::Text{"max |difference| = ", "max |eltérés| = "} + hg::format_entry(R_R30),
+               hg::color::muted);
   });
 }

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
         throw hg::UsageError("--s: each factor must be at least 0.1 in size (N = (M⁻¹)ᵀ)");
   });
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     // The rigid-body transform and its two inverses.
     const glm::dmat4 R = slide::Ry(glm::radians(phi)), X = slide::T(t) * R;
     const glm::dmat4 X_inv_rigid = slide::rigid_inverse(X);  // POI slide: X⁻¹ = Rᵀ T(−t)
@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     };
     const auto [i, j] = slide::shear_pair(shear);
     auto M_at = [&](double u) { return X * S_at(u) * slide::H(i, j, u * h); };
-    const glm::dmat4 M = M_at(f.progress);
+    const glm::dmat4 M = M_at(frame.progress);
     const glm::dmat3 M_bar = slide::upper3x3(M);
     const glm::dmat3 N = slide::normal_matrix(M);  // POI slide: N = (M̄⁻¹)ᵀ
     const glm::dmat3 N_wrong = M_bar;              // what the left view does: n′ = M̄ n
@@ -94,11 +94,11 @@ int main(int argc, char** argv) {
                      p + length * glm::normalize(slide::normal_matrix(M_at(u)) * d)});
       }
 
-    auto [left, right] = f.columns<2>();
+    auto [left, right] = frame.columns<2>();
     left.heading({"n′ = M n: wrong", "n′ = M n: hibás"}, hg::color::x);
     right.heading({"n′ = (M⁻¹)ᵀ n: right", "n′ = (M⁻¹)ᵀ n: helyes"});
     // The lit shader with M̄ as its normal matrix: the same program, the wrong uniform.
-    const hg::Program& lit = f.program("lit.vert", "lit.frag");
+    const hg::Program& lit = frame.program("lit.vert", "lit.frag");
     const glm::mat3 wrong(N_wrong);
     for (hg::View* view : {&left, &right}) {
       view->fit(seen, {.from = from, .fovy_degrees = 28, .fill = 0.9});
@@ -117,30 +117,31 @@ int main(int argc, char** argv) {
                              hg::color::x);
     }
 
-    f.value("X", hg::json::rows(X));
-    f.matrix("X_inv_rigid", {"X⁻¹ = Rᵀ T(−t) ="}, X_inv_rigid);
-    f.value("X_inv", hg::json::rows(X_inv));
-    f.note(
+    frame.value("X", hg::json::rows(X));
+    frame.matrix("X_inv_rigid", {"X⁻¹ = Rᵀ T(−t) ="}, X_inv_rigid);
+    frame.value("X_inv", hg::json::rows(X_inv));
+    frame.note(
         hg::Text{"adjoint method: max |difference| = ", "adjungált módszer: max |eltérés| = "} +
         hg::format_entry(slide::max_abs_diff(X_inv, X_inv_rigid)));
-    f.matrix("M", "M = T(t) Ry(φ) S(s)" + (h != 0 ? " H_" + shear + "(h)" : "") + " =", M);
-    f.matrix("N", {"N = (M̄⁻¹)ᵀ, M̄ = 3×3 of M:", "N = (M̄⁻¹)ᵀ, M̄ = M 3×3-as része:"},
-             slide::to_mat4(N));
+    frame.matrix("M", "M = T(t) Ry(φ) S(s)" + (h != 0 ? " H_" + shear + "(h)" : "") + " =", M);
+    frame.matrix("N", {"N = (M̄⁻¹)ᵀ, M̄ = 3×3 of M:", "N = (M̄⁻¹)ᵀ, M̄ = M 3×3-as része:"},
+                 slide::to_mat4(N));
     // The panel frames N as a 4×4 (its 3×3 in the corner); the JSON gets its 3 rows.
     auto rows3 = [](const glm::dmat3& A) {
       hg::json::Value rows = hg::json::Value::array();
       for (const auto& row : slide::rows(A)) rows.push_back(row);
       return rows;
     };
-    f.value("N", rows3(N));
-    f.value("N_wrong", rows3(N_wrong));
-    f.value("det", det);
-    f.note("adj(M̄)ᵀ = det(M̄) N,  det M̄ = " + hg::format_entry(det));
+    frame.value("N", rows3(N));
+    frame.value("N_wrong", rows3(N_wrong));
+    frame.value("det", det);
+    frame.note("adj(M̄)ᵀ = det(M̄) N,  det M̄ = " + hg::format_entry(det));
     if (det < 0)
-      f.note({"det < 0: adj(M̄)ᵀ n points in (red)", "det < 0: adj(M̄)ᵀ n befelé mutat (piros)"},
-             hg::color::x);
-    f.note({"so: N = adj(M̄)ᵀ · sign(det M̄)  (erratum 20)",
-            "ezért: N = adj(M̄)ᵀ · sign(det M̄)  (20. hiba)"},
-           hg::color::muted);
+      frame.note(
+          {"det < 0: adj(M̄)ᵀ n points in (red)", "det < 0: adj(M̄)ᵀ n befelé mutat (piros)"},
+          hg::color::x);
+    frame.note({"so: N = adj(M̄)ᵀ · sign(det M̄)  (erratum 20)",
+                "ezért: N = adj(M̄)ᵀ · sign(det M̄)  (20. hiba)"},
+               hg::color::muted);
   });
 }

@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
       throw hg::UsageError("--frustum: --mode stereo builds its own asymmetric frusta");
   });
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     const bool symmetric = !frustum;
     const bool stereo = mode == "stereo";
 
@@ -104,9 +104,10 @@ int main(int argc, char** argv) {
     const glm::dvec3 eye{0, 7, 2}, middle{0, 0.4, -6};
     const glm::dmat4 V = glm::lookAt(eye, middle, {0, 1, 0});  // world → eye
     const double d = glm::length(middle - eye);                // distance of the scene's middle
-    const double widen = (1 + 2 * f.progress) / 3;  // the animation widens the view: 1/3 → 1
-    const double phi = widen * fovy * deg;          // φ of this frame, radians
-    const double aspect = 4.0 / 3.0;                // of the camera's screen, symmetric case
+    const double widen =
+        (1 + 2 * frame.progress) / 3;       // the animation widens the view: 1/3 → 1
+    const double phi = widen * fovy * deg;  // φ of this frame, radians
+    const double aspect = 4.0 / 3.0;        // of the camera's screen, symmetric case
     const slide::Frustum p = symmetric
                                  ? slide::frustum_from_fovy(phi, aspect, N)
                                  : slide::Frustum{widen * (*frustum)[0], widen * (*frustum)[1],
@@ -159,7 +160,7 @@ int main(int argc, char** argv) {
     // Views from outside on top (one per volume, or one for the stereo pair), the cameras'
     // own views below. One framing for every view from outside, so the volumes' sizes
     // compare; stereo is seen from above the eyes (their up axis, forward to the right).
-    auto [top, bottom] = f.rows<2>();
+    auto [top, bottom] = frame.rows<2>();
     std::vector<hg::View> outside = top.columns(stereo ? 1 : int(volumes.size()));
     std::vector<hg::View> through = bottom.columns(int(volumes.size()));
     std::vector<glm::dvec3> framing;
@@ -227,44 +228,49 @@ int main(int argc, char** argv) {
     }
 
     // The panel: the matrices drawn with, and where the slide's printed form differs.
-    f.value("fovy", (std::atan(p.t / N) - std::atan(p.b / N)) / deg);  // top to bottom plane
-    f.value("near", N);
-    f.value("far", F);
-    f.value("d", d);
-    f.value("frustum", hg::json::Value::array({p.l, p.r, p.b, p.t}));
+    frame.value("fovy",
+                (std::atan(p.t / N) - std::atan(p.b / N)) / deg);  // top to bottom plane
+    frame.value("near", N);
+    frame.value("far", F);
+    frame.value("d", d);
+    frame.value("frustum", hg::json::Value::array({p.l, p.r, p.b, p.t}));
     if (mode == "ortho") {  // the two factors of P_o, signed planes n = −N, f = −F
       const glm::dvec3 t{-(o.r + o.l) / 2, -(o.t + o.b) / 2, (N + F) / 2};  // −box centre
-      f.matrix("T", {"T(t), t = −box centre:", "T(t), t = −a doboz közepe:"}, slide::T(t));
-      f.matrix("S", {"S(s), s = 2/size:", "S(s), s = 2/méret:"},
-               slide::S(2 / (o.r - o.l), 2 / (o.t - o.b), 2 / (N - F)));
+      frame.matrix("T", {"T(t), t = −box centre:", "T(t), t = −a doboz közepe:"}, slide::T(t));
+      frame.matrix("S", {"S(s), s = 2/size:", "S(s), s = 2/méret:"},
+                   slide::S(2 / (o.r - o.l), 2 / (o.t - o.b), 2 / (N - F)));
     }
     if (mode == "ortho" || mode == "both")
-      f.matrix("P_o", {"P_o = S(s)T(t), n = −N, f = −F:"}, P_o);
+      frame.matrix("P_o", {"P_o = S(s)T(t), n = −N, f = −F:"}, P_o);
     if (mode == "ortho") {
-      f.note({"parallel lines stay parallel", "a párhuzamosság megmarad"});
-      f.note("= glm::ortho(l, r, b, t, N, F)");
+      frame.note({"parallel lines stay parallel", "a párhuzamosság megmarad"});
+      frame.note("= glm::ortho(l, r, b, t, N, F)");
     }
     if (mode == "perspective" || mode == "both") {
-      f.matrix("P_p",
-               {"P_p, drawn (= glm::frustum):", "P_p, ezzel rajzolunk (= glm::frustum):"}, P_p);
-      f.matrix("P_p_printed", {"P_p as printed = −P_p:", "P_p, ahogy a dián áll = −P_p:"},
-               P_printed);
-      f.note({"printed: w = z_eye < 0, all clipped", "a dián: w = z_szem < 0, mind levágva"},
-             hg::color::x);
+      frame.matrix("P_p",
+                   {"P_p, drawn (= glm::frustum):", "P_p, ezzel rajzolunk (= glm::frustum):"},
+                   P_p);
+      frame.matrix("P_p_printed", {"P_p as printed = −P_p:", "P_p, ahogy a dián áll = −P_p:"},
+                   P_printed);
+      frame.note(
+          {"printed: w = z_eye < 0, all clipped", "a dián: w = z_szem < 0, mind levágva"},
+          hg::color::x);
     }
     if (stereo) {
-      f.matrix("P_p_left", {"P_p left eye:", "P_p bal szem:"}, volumes[0].P);
-      f.matrix("P_p_right", {"P_p right eye:", "P_p jobb szem:"}, volumes[1].P);
-      f.note({"r ≠ −l: asymmetric, same screen", "r ≠ −l: aszimmetrikus, közös ernyő"});
-      f.note({"eye views: T(±E/2, 0, 0) V, left +", "szemek nézete: T(±E/2, 0, 0) V, bal +"});
+      frame.matrix("P_p_left", {"P_p left eye:", "P_p bal szem:"}, volumes[0].P);
+      frame.matrix("P_p_right", {"P_p right eye:", "P_p jobb szem:"}, volumes[1].P);
+      frame.note({"r ≠ −l: asymmetric, same screen", "r ≠ −l: aszimmetrikus, közös ernyő"});
+      frame.note(
+          {"eye views: T(±E/2, 0, 0) V, left +", "szemek nézete: T(±E/2, 0, 0) V, bal +"});
     }
     if (symmetric && mode != "ortho") {  // POI slide: φ = 2 arctan(w/(2d)), both ways
       const double w = k * (p.r - p.l), h = k * (p.t - p.b);  // the screen seen at d
-      f.note({"fields of view, φ = 2 arctan(w/(2d)):", "látószögek, φ = 2 arctan(w/(2d)):"});
-      f.note(
+      frame.note(
+          {"fields of view, φ = 2 arctan(w/(2d)):", "látószögek, φ = 2 arctan(w/(2d)):"});
+      frame.note(
           hg::Text{"  horizontal ", "  vízszintes "} + hg::format_degrees(slide::fov(w, d), 1) +
           hg::Text{", vertical ", ", függőleges "} + hg::format_degrees(slide::fov(h, d), 1));
     }
-    if (!symmetric) f.note({"r ≠ −l, t ≠ −b: asymmetric", "r ≠ −l, t ≠ −b: aszimmetrikus"});
+    if (!symmetric) frame.note({"r ≠ −l, t ≠ −b: asymmetric", "r ≠ −l, t ≠ −b: aszimmetrikus"});
   });
 }

@@ -109,10 +109,10 @@ int main(int argc, char** argv) {
   const glm::dvec3 nose{0, 0, -1.15};  // the cone's tip, just inside the inner ring
   const glm::dvec3 x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     // The animation turns h in its first half and r in its second; a still shows the end.
-    const double h_now = glm::radians(h * std::min(2 * f.progress, 1.0));
-    const double r_now = glm::radians(r * std::max(2 * f.progress - 1, 0.0));
+    const double h_now = glm::radians(h * std::min(2 * frame.progress, 1.0));
+    const double r_now = glm::radians(r * std::max(2 * frame.progress - 1, 0.0));
     const double p_now = glm::radians(p);
     const glm::dmat4 E = slide::E(h_now, p_now, r_now);  // POI slide: E = Rz(r) Rx(p) Ry(h)
     const slide::Euler found = slide::extract_euler(E);  // POI slide: h, p, r from f_ij
@@ -134,64 +134,68 @@ int main(int argc, char** argv) {
     if (r_now != 0) way.add_path(way_r, 0.05f, glm::vec3(1.0f));
 
     // From above the left front, so that no ring is seen edge-on in the still.
-    f.look_at({-3.4, 5.0, 7.6}, {0, 0, 0}, 33);
-    f.axes(2.4);
-    f.draw("outer ring r (about z)", ring_r, outer, hg::color::z);
-    f.draw("middle ring p (about x)", ring_p, middle, hg::color::x);
-    f.draw("inner ring h (about y)", ring_h, E, hg::color::y);
-    f.draw("airplane", hg::mesh::airplane(), E, hg::color::white);
+    frame.look_at({-3.4, 5.0, 7.6}, {0, 0, 0}, 33);
+    frame.axes(2.4);
+    frame.draw("outer ring r (about z)", ring_r, outer, hg::color::z);
+    frame.draw("middle ring p (about x)", ring_p, middle, hg::color::x);
+    frame.draw("inner ring h (about y)", ring_h, E, hg::color::y);
+    frame.draw("airplane", hg::mesh::airplane(), E, hg::color::white);
     // add_tube runs along +y; Rx(−90°) turns it onto the nose direction −z.
-    f.draw("nose cone", cone, E * slide::T(0, 0, -0.9) * slide::Rx(-glm::half_pi<double>()),
-           hg::color::x);
+    frame.draw("nose cone", cone, E * slide::T(0, 0, -0.9) * slide::Rx(-glm::half_pi<double>()),
+               hg::color::x);
     if (!way.vertices.empty())
-      f.draw("nose way", f.mesh(std::move(way)), glm::dmat4(1.0), hg::color::accent);
+      frame.draw("nose way", frame.mesh(std::move(way)), glm::dmat4(1.0), hg::color::accent);
     if (found.gimbal_lock)
-      f.draw("shared axis of h and r (world z)", world_z, glm::dmat4(1.0), hg::color::accent);
+      frame.draw("shared axis of h and r (world z)", world_z, glm::dmat4(1.0),
+                 hg::color::accent);
     // Each letter beyond its ring's pins (they end at r 2.25, p 1.85, h 1.55), clear of
     // the axis names, which f.axes puts at 1.1 times the arrows' length.
     std::vector<glm::dvec3> placed = {2.64 * x, 2.64 * y, 2.64 * z};
-    f.label(free_end(f.camera, 2.45 * z, placed), "r", hg::color::z);
-    f.label(free_end(f.camera, slide::transform_direction(middle, 2.05 * x), placed), "p",
-            hg::color::x);
-    f.label(free_end(f.camera, slide::transform_direction(E, 1.75 * y), placed), "h",
-            hg::color::y);
+    frame.label(free_end(frame.camera, 2.45 * z, placed), "r", hg::color::z);
+    frame.label(free_end(frame.camera, slide::transform_direction(middle, 2.05 * x), placed),
+                "p", hg::color::x);
+    frame.label(free_end(frame.camera, slide::transform_direction(E, 1.75 * y), placed), "h",
+                hg::color::y);
 
     // "r = 45.0°  ◀": an angle as the panel shows it, marked while the animation turns it.
     auto angle = [](const char* name, double value, bool turning) {
       return std::string(name) + " = " + hg::format_degrees(value, 1) + (turning ? "  ◀" : "");
     };
-    const bool turning_h = f.animated && f.progress <= 0.5;
-    const bool turning_r = f.animated && f.progress > 0.5;
-    f.note(hg::Text{"outer ring (z): ", "külső gyűrű (z): "} + angle("r", r_now, turning_r),
-           hg::color::z);
-    f.note(hg::Text{"middle ring (x): ", "középső gyűrű (x): "} + angle("p", p_now, false),
-           hg::color::x);
-    f.note(hg::Text{"inner ring (y): ", "belső gyűrű (y): "} + angle("h", h_now, turning_h),
-           hg::color::y);
-    f.note("");
-    f.matrix("E", {"E(h, p, r) ="}, E);
-    f.value("extracted", hg::json::Value::array({glm::degrees(found.h), glm::degrees(found.p),
-                                                 glm::degrees(found.r)}));
-    f.value("gimbal_lock", found.gimbal_lock);
-    f.note({"extracted from E:", "E-ből kinyerve:"});
-    f.note(angle("h", found.h, false) + "  " + angle("p", found.p, false) + "  " +
-           angle("r", found.r, false));
+    const bool turning_h = frame.animated && frame.progress <= 0.5;
+    const bool turning_r = frame.animated && frame.progress > 0.5;
+    frame.note(hg::Text{"outer ring (z): ", "külső gyűrű (z): "} + angle("r", r_now, turning_r),
+               hg::color::z);
+    frame.note(hg::Text{"middle ring (x): ", "középső gyűrű (x): "} + angle("p", p_now, false),
+               hg::color::x);
+    frame.note(hg::Text{"inner ring (y): ", "belső gyűrű (y): "} + angle("h", h_now, turning_h),
+               hg::color::y);
+    frame.note("");
+    frame.matrix("E", {"E(h, p, r) ="}, E);
+    frame.value("extracted",
+                hg::json::Value::array(
+                    {glm::degrees(found.h), glm::degrees(found.p), glm::degrees(found.r)}));
+    frame.value("gimbal_lock", found.gimbal_lock);
+    frame.note({"extracted from E:", "E-ből kinyerve:"});
+    frame.note(angle("h", found.h, false) + "  " + angle("p", found.p, false) + "  " +
+               angle("r", found.r, false));
     if (found.gimbal_lock) {
-      f.value("E_gimbal_lock", hg::json::rows(E_lock));
-      f.note("gimbal lock: cos p = 0", hg::color::accent);
-      f.note("h := 0,  r = atan2(f10, f00)", hg::color::accent);
-      f.note(sin_p > 0 ? "E = Rz(r + h) Rx(90°)" : "E = Rz(r − h) Rx(−90°)", hg::color::accent);
+      frame.value("E_gimbal_lock", hg::json::rows(E_lock));
+      frame.note("gimbal lock: cos p = 0", hg::color::accent);
+      frame.note("h := 0,  r = atan2(f10, f00)", hg::color::accent);
+      frame.note(sin_p > 0 ? "E = Rz(r + h) Rx(90°)" : "E = Rz(r − h) Rx(−90°)",
+                 hg::color::accent);
       // Erratum 10: the slide's "no turn about world z" is the wrong axis.
-      f.note({"h and r both turn about world z:", "h és r is a z világtengely körül forgat:"},
-             hg::color::accent);
-      f.note({"one degree of freedom is lost,", "egy szabadsági fokot elveszítünk,"},
-             hg::color::accent);
-      f.note({"no ring turns about Rz(r) y", "egy gyűrű sem forog Rz(r) y körül"},
-             hg::color::accent);
+      frame.note(
+          {"h and r both turn about world z:", "h és r is a z világtengely körül forgat:"},
+          hg::color::accent);
+      frame.note({"one degree of freedom is lost,", "egy szabadsági fokot elveszítünk,"},
+                 hg::color::accent);
+      frame.note({"no ring turns about Rz(r) y", "egy gyűrű sem forog Rz(r) y körül"},
+                 hg::color::accent);
     } else {
       char cos_p[48];
       std::snprintf(cos_p, sizeof cos_p, "cos p = %.3g ≠ 0", std::cos(found.p));
-      f.note(cos_p, hg::color::muted);
+      frame.note(cos_p, hg::color::muted);
     }
   });
 }

@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
                 {"none", "xy", "xz", "yx", "yz", "zx", "zy"});
   lesson.option("--h", "S", "shear factor h of --shear", h, {-2, 2});
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     // Composed: M = T(t) R(r, φ) S(s) H_ij(h).
     const bool sheared = shear != "none";
     const glm::dmat4 H_in =
@@ -128,14 +128,14 @@ int main(int argc, char** argv) {
     for (const glm::dmat4& X : stage)
       for (const glm::dvec3& c : hg::corners(glm::dvec3(-0.5), glm::dvec3(0.5)))
         seen.push_back(slide::transform_point(X, 1.6 * c));
-    std::vector<hg::View> views = f.grid(2, 2);
+    std::vector<hg::View> views = frame.grid(2, 2);
     for (int v = 0; v < 4; ++v) {
       hg::View& view = views[v];
       const bool at_once = !sheared && v == 0;  // without shear, M at once comes first
       const int k = sheared ? v + 1 : v;        // the stage this view ends at
       const char F = at_once ? 'M' : order[k - 1];
       const glm::dmat4 before = at_once ? glm::dmat4(1.0) : stage[k - 1];
-      const glm::dmat4 after = at_once ? M : grown(F, f.progress) * before;
+      const glm::dmat4 after = at_once ? M : grown(F, frame.progress) * before;
       const std::string n = " (" + std::to_string(v) + ")";
       view.heading(at_once ? hg::Text{"M, at once", "M, egyszerre"}
                            : std::to_string(k) + ". " + product(order, k) +
@@ -156,33 +156,34 @@ int main(int argc, char** argv) {
       }
     }
 
-    f.value("M", hg::json::rows(M));  // on the panel below, with R (and H)
-    f.value("T", hg::json::rows(T));
-    f.value("R", hg::json::rows(R));
-    f.value("S", hg::json::rows(S));
-    f.value("H", hg::json::rows(H));
-    f.value("det", det);
-    f.value("reflection", reflection);
-    f.value("M_rebuilt", hg::json::rows(M_rebuilt));
-    f.value("same_factors", same);
-    f.value("column_lengths", hg::json::vec(slide::scale_of(M)));
-    f.matrix("M", {"M (composed) ="}, M);
-    f.matrix("R", {"R (Gram–Schmidt) =", "R (Gram–Schmidt) ="}, R);
-    if (sheared) f.matrix("H", {"H = S⁻¹ Rᵀ M̄ ="}, H);
-    f.note(hg::Text{"t = last column = ", "t = utolsó oszlop = "} +
-               hg::format_point(slide::translation_of(M)),
-           hg::color::accent);
-    f.note("S = " + diag_text(s_found));
-    f.note(hg::Text{"column lengths ", "oszlophosszak "} + hg::format_point(slide::scale_of(M)),
-           hg::color::muted);
-    f.note("det M̄ = " + hg::format_entry(det) +
-               (reflection ? hg::Text{" < 0: a reflection", " < 0: tükrözés"} : hg::Text()),
-           reflection ? hg::color::x : hg::color::text);
+    frame.value("M", hg::json::rows(M));  // on the panel below, with R (and H)
+    frame.value("T", hg::json::rows(T));
+    frame.value("R", hg::json::rows(R));
+    frame.value("S", hg::json::rows(S));
+    frame.value("H", hg::json::rows(H));
+    frame.value("det", det);
+    frame.value("reflection", reflection);
+    frame.value("M_rebuilt", hg::json::rows(M_rebuilt));
+    frame.value("same_factors", same);
+    frame.value("column_lengths", hg::json::vec(slide::scale_of(M)));
+    frame.matrix("M", {"M (composed) ="}, M);
+    frame.matrix("R", {"R (Gram–Schmidt) =", "R (Gram–Schmidt) ="}, R);
+    if (sheared) frame.matrix("H", {"H = S⁻¹ Rᵀ M̄ ="}, H);
+    frame.note(hg::Text{"t = last column = ", "t = utolsó oszlop = "} +
+                   hg::format_point(slide::translation_of(M)),
+               hg::color::accent);
+    frame.note("S = " + diag_text(s_found));
+    frame.note(
+        hg::Text{"column lengths ", "oszlophosszak "} + hg::format_point(slide::scale_of(M)),
+        hg::color::muted);
+    frame.note("det M̄ = " + hg::format_entry(det) +
+                   (reflection ? hg::Text{" < 0: a reflection", " < 0: tükrözés"} : hg::Text()),
+               reflection ? hg::color::x : hg::color::text);
     const double rebuilt = slide::max_abs_diff(M_rebuilt, M);
-    f.note("max |" + product(order, int(order.size())) +
-           " − M| = " + hg::format_small(rebuilt, 0));
+    frame.note("max |" + product(order, int(order.size())) +
+               " − M| = " + hg::format_small(rebuilt, 0));
     if (!same)
-      f.note({"≠ the composed R, S, H; same M", "≠ az összefűzött R, S, H; ugyanaz az M"},
-             hg::color::x);
+      frame.note({"≠ the composed R, S, H; same M", "≠ az összefűzött R, S, H; ugyanaz az M"},
+                 hg::color::x);
   });
 }

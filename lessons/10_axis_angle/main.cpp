@@ -57,9 +57,9 @@ int main(int argc, char** argv) {
   lesson.direction("--axis", "rotation axis r (normalised)", axis, {-10, 10});
   lesson.option("--phi", "DEG", "rotation angle φ (the slide's α)", phi, {-360, 360});
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
-    const double alpha = glm::radians(f.progress * phi);    // the animation runs α from 0
-    const slide::Basis b = slide::orthonormal_basis(axis);  // POI slide: r, s, t (erratum 11)
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
+    const double alpha = glm::radians(frame.progress * phi);  // the animation runs α from 0
+    const slide::Basis b = slide::orthonormal_basis(axis);    // POI slide: r, s, t (erratum 11)
     const glm::dvec3 r = b.r, s = b.s, t = b.t;
     // POI slide: M = (rᵀ; sᵀ; tᵀ), the basis vectors as ROWS
     const glm::dmat4 M = slide::from_rows(
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
       seen.push_back(1.45 * glm::normalize(c));
     for (int i = 0; i < 3; ++i) seen.push_back(1.75 * glm::dmat3(1.0)[i]);
 
-    std::vector<hg::View> views = f.grid(2, 2);
+    std::vector<hg::View> views = frame.grid(2, 2);
     for (int k = 0; k < 4; ++k) {
       hg::View& view = views[k];
       const std::string n = " (" + std::to_string(k) + ")";
@@ -119,19 +119,19 @@ int main(int argc, char** argv) {
     views[3].label(slide::transform_point(X_of(alpha / 2), 1.12 * basis * s), "α",
                    hg::color::accent);
 
-    f.value("r", hg::json::vec(r));
-    f.value("s", hg::json::vec(s));
-    f.value("t", hg::json::vec(t));
-    f.value("phi", glm::degrees(alpha));
-    f.matrix("M", {"M = (rᵀ; sᵀ; tᵀ) ="}, M);
-    f.matrix("R", {"X = Mᵀ Rx(α) M ="}, X);
-    f.matrix("R_goldman", {"R (Goldman), φ = α:", "R (Goldman módszere), φ = α:"}, R);
-    f.note(hg::Text{"r normalised: ", "r normalizálva: "} + hg::format_point(r),
-           hg::color::accent);
-    f.note("s = s̄/‖s̄‖ = " + hg::format_point(s), hg::color::muted);
-    f.note("t = r × s = " + hg::format_point(t), hg::color::muted);
+    frame.value("r", hg::json::vec(r));
+    frame.value("s", hg::json::vec(s));
+    frame.value("t", hg::json::vec(t));
+    frame.value("phi", glm::degrees(alpha));
+    frame.matrix("M", {"M = (rᵀ; sᵀ; tᵀ) ="}, M);
+    frame.matrix("R", {"X = Mᵀ Rx(α) M ="}, X);
+    frame.matrix("R_goldman", {"R (Goldman), φ = α:", "R (Goldman módszere), φ = α:"}, R);
+    frame.note(hg::Text{"r normalised: ", "r normalizálva: "} + hg::format_point(r),
+               hg::color::accent);
+    frame.note("s = s̄/‖s̄‖ = " + hg::format_point(s), hg::color::muted);
+    frame.note("t = r × s = " + hg::format_point(t), hg::color::muted);
     const double d = slide::max_abs_diff(X, R);  // rounding only: ~1e-16
-    f.note("α = φ = " + hg::format_degrees(alpha, 0) +
-           ",   max |X − R| = " + hg::format_small(d, 0));
+    frame.note("α = φ = " + hg::format_degrees(alpha, 0) +
+               ",   max |X − R| = " + hg::format_small(d, 0));
   });
 }

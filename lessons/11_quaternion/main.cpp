@@ -56,9 +56,9 @@ int main(int argc, char** argv) {
                 {-720, 720});
   lesson.option("--p", "X,Y,Z", "the vector p turned by q p q^-1", p, {-3, 3});
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     const glm::dvec3 u = slide::unit(axis);
-    const double phi_now = f.progress * glm::radians(phi);  // the animation turns φ from 0
+    const double phi_now = frame.progress * glm::radians(phi);  // the animation turns φ from 0
     // POI slide: q = (sin(φ/2) u, cos(φ/2)), the slide's (sin φ u_q, cos φ) with half of φ
     const Quat q = slide::quat_from_axis_angle(u, phi_now);
     const Quat q_inv = slide::inverse(q);                // slide: q⁻¹ = q*/n(q)² = q*
@@ -86,13 +86,13 @@ int main(int argc, char** argv) {
     hg::Mesh line;  // the axis through the origin, thinner than the vectors, its head at +u
     line.add_path({glm::vec3(-reach * u), glm::vec3((reach - 0.3) * u)}, 0.015f,
                   hg::color::text);
-    const hg::Mesh& axis_line = f.mesh(std::move(line));
+    const hg::Mesh& axis_line = frame.mesh(std::move(line));
     auto draw_axis = [&](hg::View& view) {
       view.draw("axis u", axis_line, glm::dmat4(1.0), hg::color::white);
       view.arrow("u", (reach - 0.4) * u, reach * u, hg::color::text);
       view.label(reach * u + glm::dvec3(0, 0.12, 0), "u");
     };
-    auto [left, right] = f.columns<2>();
+    auto [left, right] = frame.columns<2>();
     left.heading({"q p q⁻¹ turns one vector", "q p q⁻¹ egy vektort forgat"});
     left.fit(seen, from);
     draw_axis(left);
@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
         arc.push_back(glm::vec3(turned(p, u, phi_now * k / steps)));
       hg::Mesh path;
       path.add_path(arc, 0.02f, hg::color::accent);
-      left.draw("arc of p", f.mesh(std::move(path)), glm::dmat4(1.0), hg::color::white);
+      left.draw("arc of p", frame.mesh(std::move(path)), glm::dmat4(1.0), hg::color::white);
       const glm::dvec3 middle = turned(p, u, phi_now / 2);
       left.label(centre + 0.7 * (middle - centre), "φ = " + hg::format_degrees(phi_now, 0),
                  hg::color::accent);
@@ -124,30 +124,30 @@ int main(int argc, char** argv) {
     right.arrow("M^q p", {0, 0, 0}, M_q_p, hg::color::accent);
     right.label(M_q_p * 1.06, "M^q p = p′", hg::color::accent);
 
-    f.value("phi", glm::degrees(phi_now));
-    f.value("u", hg::json::vec(u));
-    f.value("q", hg::json::quat(q));
-    f.value("q_inv", hg::json::quat(q_inv));
-    f.value("p", hg::json::vec(p));
-    f.value("p_rotated", hg::json::vec(p_rotated));
-    f.value("p_rotated_minus_q", hg::json::vec(p_minus_q));
-    f.value("p_back", hg::json::vec(p_back));
-    f.value("M_q_p", hg::json::vec(M_q_p));
-    f.note("u = " + hg::format_point(u));
-    f.note("φ = " + hg::format_degrees(phi_now, 1));
-    f.note(hg::Text{"slide's half angle φ/2 = ", "a fólia félszöge: φ/2 = "} +
-           hg::format_degrees(phi_now / 2, 1));
-    f.note("q = " + hg::format_quat(q) + ",  n(q) = " + hg::format_entry(slide::n(q)));
-    f.note("q⁻¹ = q* = " + hg::format_quat(q_inv));
-    f.note("−q = " + hg::format_quat(-q));
-    f.note("p = " + hg::format_point(p), hg::color::muted);
-    f.note("p′ = q p q⁻¹ = " + hg::format_point(p_rotated), hg::color::accent);
-    f.note(hg::Text{"(−q) p (−q)⁻¹ = p′: the same rotation",
-                    "(−q) p (−q)⁻¹ = p′: ugyanaz a forgatás"});
-    f.note(hg::Text{"q⁻¹ p′ q = p: q⁻¹ turns back (erratum 12)",
-                    "q⁻¹ p′ q = p: q⁻¹ visszaforgat (erratum 12)"});
-    f.matrix("M_q", "M^q =", M_q);
-    f.note("M^q p = " + hg::format_point(M_q_p), hg::color::accent);
-    f.note(hg::Text{"s = 2/n(q)² = 2 (errata 13, 15)", "s = 2/n(q)² = 2 (errata 13, 15)"});
+    frame.value("phi", glm::degrees(phi_now));
+    frame.value("u", hg::json::vec(u));
+    frame.value("q", hg::json::quat(q));
+    frame.value("q_inv", hg::json::quat(q_inv));
+    frame.value("p", hg::json::vec(p));
+    frame.value("p_rotated", hg::json::vec(p_rotated));
+    frame.value("p_rotated_minus_q", hg::json::vec(p_minus_q));
+    frame.value("p_back", hg::json::vec(p_back));
+    frame.value("M_q_p", hg::json::vec(M_q_p));
+    frame.note("u = " + hg::format_point(u));
+    frame.note("φ = " + hg::format_degrees(phi_now, 1));
+    frame.note(hg::Text{"slide's half angle φ/2 = ", "a fólia félszöge: φ/2 = "} +
+               hg::format_degrees(phi_now / 2, 1));
+    frame.note("q = " + hg::format_quat(q) + ",  n(q) = " + hg::format_entry(slide::n(q)));
+    frame.note("q⁻¹ = q* = " + hg::format_quat(q_inv));
+    frame.note("−q = " + hg::format_quat(-q));
+    frame.note("p = " + hg::format_point(p), hg::color::muted);
+    frame.note("p′ = q p q⁻¹ = " + hg::format_point(p_rotated), hg::color::accent);
+    frame.note(hg::Text{"(−q) p (−q)⁻¹ = p′: the same rotation",
+                        "(−q) p (−q)⁻¹ = p′: ugyanaz a forgatás"});
+    frame.note(hg::Text{"q⁻¹ p′ q = p: q⁻¹ turns back (erratum 12)",
+                        "q⁻¹ p′ q = p: q⁻¹ visszaforgat (erratum 12)"});
+    frame.matrix("M_q", "M^q =", M_q);
+    frame.note("M^q p = " + hg::format_point(M_q_p), hg::color::accent);
+    frame.note(hg::Text{"s = 2/n(q)² = 2 (errata 13, 15)", "s = 2/n(q)² = 2 (errata 13, 15)"});
   });
 }

@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     if (const auto typed = lesson.given("--to")) check_key(to, "--to", *typed);
   });
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     // The keys q_i. slerp takes the short path by itself; squad needs q_i·q_i+1 ≥ 0 first.
     const std::vector<Quat> q =
         keys ? slide::align_signs(*keys) : std::vector{key_quat(from), key_quat(to)};
@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
       return slide::E((1 - t_i) * e_0.h + t_i * e_1.h, (1 - t_i) * e_0.p + t_i * e_1.p,
                       (1 - t_i) * e_0.r + t_i * e_1.r);
     };
-    const double along = f.animated ? f.progress : t;
+    const double along = frame.animated ? frame.progress : t;
     const auto [i, t_i] = segment(along);
     const Quat q_t = interpolated(along);
     const slide::mat4 M_q = slide::to_matrix_unit(q_t), M_compared = compared(along);
@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
       path.add_path(points, 0.02f, hg::color::accent);
       for (size_t k = 0; k < points.size(); k += 10)
         path.add_box(points[k], glm::vec3(0.032f), hg::color::muted);
-      view.draw("nose path" + which, f.mesh(std::move(path)), glm::dmat4(1.0),
+      view.draw("nose path" + which, frame.mesh(std::move(path)), glm::dmat4(1.0),
                 hg::color::white);
       for (size_t k = 0; k < n; ++k) {  // keys that turn the nose alike get stacked labels
         const slide::mat4 M_k = slide::to_matrix_unit(q[k]);
@@ -193,12 +193,12 @@ int main(int argc, char** argv) {
       line.add_path(
           {glm::vec3(slide::transform_point(M, 0.9 * airplane / R * nose)), glm::vec3(dot)},
           0.012f, hg::color::x);
-      view.draw("nose direction" + which, f.mesh(std::move(line)), glm::dmat4(1.0),
+      view.draw("nose direction" + which, frame.mesh(std::move(line)), glm::dmat4(1.0),
                 hg::color::white);
       view.draw("nose at t" + which, hg::mesh::sphere(),
                 slide::T(dot) * slide::S(0.07, 0.07, 0.07), hg::color::x);
     };
-    auto [left, right] = f.columns<2>();
+    auto [left, right] = frame.columns<2>();
     left.heading(keys ? "squad(qᵢ, qᵢ₊₁, aᵢ, aᵢ₊₁, t)" : "slerp(q₀, q₁, t)");
     right.heading(
         keys ? hg::Text{"slerp(qᵢ, qᵢ₊₁, t) on every segment",
@@ -210,60 +210,62 @@ int main(int argc, char** argv) {
         left, "", [&](double s) { return slide::to_matrix_unit(interpolated(s)); }, bool(keys));
     show(right, keys ? " (per segment)" : " (naive)", compared, false);
 
-    f.value("q0", hg::json::quat(q[i]));  // the keys of this segment
-    f.value("q1", hg::json::quat(q[i + 1]));
-    f.value("q", hg::json::quat(q_t));
+    frame.value("q0", hg::json::quat(q[i]));  // the keys of this segment
+    frame.value("q1", hg::json::quat(q[i + 1]));
+    frame.value("q", hg::json::quat(q_t));
     if (keys) {
-      f.formula("squad = slerp(slerp(qᵢ, qᵢ₊₁, t), slerp(aᵢ, aᵢ₊₁, t), 2t(1−t))");
-      f.value("keys", quats_json(q));
-      f.value("a", quats_json(a));
-      f.value("segment", int(i));
-      f.value("t_segment", t_i);
-      f.value("M_naive", hg::json::rows(M_compared));  // the panel has no room for it
-      f.note(hg::Text{"segment i = ", "szakasz: i = "} + std::to_string(i));
+      frame.formula("squad = slerp(slerp(qᵢ, qᵢ₊₁, t), slerp(aᵢ, aᵢ₊₁, t), 2t(1−t))");
+      frame.value("keys", quats_json(q));
+      frame.value("a", quats_json(a));
+      frame.value("segment", int(i));
+      frame.value("t_segment", t_i);
+      frame.value("M_naive", hg::json::rows(M_compared));  // the panel has no room for it
+      frame.note(hg::Text{"segment i = ", "szakasz: i = "} + std::to_string(i));
     }
-    for (size_t k : {i, i + 1}) f.note("q" + sub(k) + " = " + hg::format_quat(q[k]));
+    for (size_t k : {i, i + 1}) frame.note("q" + sub(k) + " = " + hg::format_quat(q[k]));
     if (!keys) {
       const double cos_phi = slide::dot(q[0], q[1]);
-      f.value("cos_phi", cos_phi);
-      f.value("short_path", cos_phi < 0);  // slerp turned q1 into −q1
-      f.note("cos φ = q₀·q₁ = " + hg::format_entry(cos_phi));
+      frame.value("cos_phi", cos_phi);
+      frame.value("short_path", cos_phi < 0);  // slerp turned q1 into −q1
+      frame.note("cos φ = q₀·q₁ = " + hg::format_entry(cos_phi));
       if (1 - std::abs(cos_phi) < 1e-9)
-        f.note({"q₁ = ±q₀: one orientation", "q₁ = ±q₀: ugyanaz az orientáció"},
-               hg::color::accent);
+        frame.note({"q₁ = ±q₀: one orientation", "q₁ = ±q₀: ugyanaz az orientáció"},
+                   hg::color::accent);
       else if (cos_phi < 0)
-        f.note({"< 0: q₁ → −q₁ (short path)", "< 0: q₁ → −q₁ (legrövidebb ív)"},
-               hg::color::accent);
+        frame.note({"< 0: q₁ → −q₁ (short path)", "< 0: q₁ → −q₁ (legrövidebb ív)"},
+                   hg::color::accent);
     } else {
-      f.note("aᵢ = qᵢ exp[−(log(qᵢ⁻¹qᵢ₋₁)");
-      f.note("           + log(qᵢ⁻¹qᵢ₊₁))/4]");
-      f.note({"ends: q₋₁ = q₀, qₙ = qₙ₋₁", "a végeken: q₋₁ = q₀, qₙ = qₙ₋₁"});
+      frame.note("aᵢ = qᵢ exp[−(log(qᵢ⁻¹qᵢ₋₁)");
+      frame.note("           + log(qᵢ⁻¹qᵢ₊₁))/4]");
+      frame.note({"ends: q₋₁ = q₀, qₙ = qₙ₋₁", "a végeken: q₋₁ = q₀, qₙ = qₙ₋₁"});
       for (size_t k : {i, i + 1})
-        f.note("a" + sub(k) + " = " + hg::format_quat(a[k]), hg::color::y);
+        frame.note("a" + sub(k) + " = " + hg::format_quat(a[k]), hg::color::y);
     }
-    f.note((keys ? "squad = " : "slerp = ") + hg::format_quat(q_t));
-    f.matrix("M_q", "M(q) =", M_q);
+    frame.note((keys ? "squad = " : "slerp = ") + hg::format_quat(q_t));
+    frame.matrix("M_q", "M(q) =", M_q);
     if (!keys && naive == "matrix") {
-      f.matrix("M_naive", "(1−t)·M₀ + t·M₁ =", M_compared);
-      f.note(hg::Text("det = " + hg::format_entry(slide::det4(M_compared))) +
-             (slide::is_rigid(M_compared) ? hg::Text()
-                                          : hg::Text{" (not a rotation)", " (nem forgatás)"}));
+      frame.matrix("M_naive", "(1−t)·M₀ + t·M₁ =", M_compared);
+      frame.note(hg::Text("det = " + hg::format_entry(slide::det4(M_compared))) +
+                 (slide::is_rigid(M_compared)
+                      ? hg::Text()
+                      : hg::Text{" (not a rotation)", " (nem forgatás)"}));
     } else if (!keys) {
-      f.matrix("M_naive", "E((1−t)·(h,p,r)₀ + t·(h,p,r)₁) =", M_compared);
+      frame.matrix("M_naive", "E((1−t)·(h,p,r)₀ + t·(h,p,r)₁) =", M_compared);
       for (const auto& [k, e] : {std::pair{0, e_0}, std::pair{1, e_1}})  // what was mixed
-        f.note("(h,p,r)" + sub(k) + " = (" + hg::format_degrees(e.h, 0) + ", " +
-               hg::format_degrees(e.p, 0) + ", " + hg::format_degrees(e.r, 0) + ")");
+        frame.note("(h,p,r)" + sub(k) + " = (" + hg::format_degrees(e.h, 0) + ", " +
+                   hg::format_degrees(e.p, 0) + ", " + hg::format_degrees(e.r, 0) + ")");
     }
     // The legend, in the colours it names.
-    f.note({"orange: the nose's path, t = 0 → 1", "narancs: az orr útja, t = 0 → 1"},
-           hg::color::accent);
-    f.note({"ticks: Δt = 0.1", "jelek: Δt = 0.1"}, hg::color::muted);
-    f.note(
+    frame.note({"orange: the nose's path, t = 0 → 1", "narancs: az orr útja, t = 0 → 1"},
+               hg::color::accent);
+    frame.note({"ticks: Δt = 0.1", "jelek: Δt = 0.1"}, hg::color::muted);
+    frame.note(
         hg::Text{"red: the nose now, t = ", "piros: az orr most, t = "} + hg::format_entry(t_i),
         hg::color::x);
     const std::string q_i = keys ? "qᵢ" : "q₀, q₁";
-    f.note(hg::Text{"grey: the keys ", "szürke: a "} + q_i + hg::Text{"", " orientációk"},
-           hg::color::muted);
-    if (keys) f.note({"green: the control points aᵢ", "zöld: az aᵢ kvaterniók"}, hg::color::y);
+    frame.note(hg::Text{"grey: the keys ", "szürke: a "} + q_i + hg::Text{"", " orientációk"},
+               hg::color::muted);
+    if (keys)
+      frame.note({"green: the control points aᵢ", "zöld: az aᵢ kvaterniók"}, hg::color::y);
   });
 }

@@ -49,13 +49,13 @@ int main(int argc, char** argv) {
   lesson.direction("--s", "direction s (normalised)", s_given, {-10, 10});
   lesson.direction("--t", "direction t (normalised)", t_given, {-10, 10});
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     const glm::dvec3 s = slide::unit(s_given), t_end = slide::unit(t_given);
     // The animation runs t along the arc: t = q^k s (q^k)* for k = 0 → 1; the last frame
     // (and a still) is --t itself.
     const Quat q_end = slide::rotation_between(s, t_end);
     const glm::dvec3 t =
-        f.progress < 1 ? slide::rotate(slide::pow_q(q_end, f.progress), s) : t_end;
+        frame.progress < 1 ? slide::rotate(slide::pow_q(q_end, frame.progress), s) : t_end;
     const glm::dvec3 v = glm::cross(s, t);         // slide: v = s × t
     const double e = slide::e_between(s, t);       // POI slide: e = s·t = cos 2φ (erratum 18)
     const Quat q = slide::rotation_between(s, t);  // POI slide: q = (v/√(2(1+e)), √(2(1+e))/2)
@@ -79,12 +79,12 @@ int main(int argc, char** argv) {
     const glm::dvec3 from{4.6, 3.35, 7.6};
     std::vector<glm::dvec3> seen;
     for (const glm::vec3& point : hg::circle_edges(from, 1.3)) seen.push_back(point);
-    f.fit(seen, {.from = from, .fill = 0.9});
-    if (!f.plain()) {
-      f.lines(hg::circle_edges(from, 1.0),
-              glm::vec4(hg::color::grid, 1));  // the sphere's outline
-      f.lines(hg::circle_edges(u, 1.0),
-              glm::vec4(hg::color::grid, 1));  // the great circle of s, t
+    frame.fit(seen, {.from = from, .fill = 0.9});
+    if (!frame.plain()) {
+      frame.lines(hg::circle_edges(from, 1.0),
+                  glm::vec4(hg::color::grid, 1));  // the sphere's outline
+      frame.lines(hg::circle_edges(u, 1.0),
+                  glm::vec4(hg::color::grid, 1));  // the great circle of s, t
     }
     if (two_phi > 1e-9) {
       std::vector<glm::vec3> arc, fan;  // s turned about u by 0 → 2φ, 1° steps
@@ -96,66 +96,70 @@ int main(int argc, char** argv) {
       }
       hg::Mesh path;
       path.add_path(arc, 0.018f, hg::color::accent);
-      f.draw("arc from s to t", f.mesh(std::move(path)), glm::dmat4(1.0), hg::color::white);
-      if (!f.plain())
-        f.lines(fan, glm::vec4(glm::mix(hg::color::accent, hg::color::background, 0.5f), 1));
+      frame.draw("arc from s to t", frame.mesh(std::move(path)), glm::dmat4(1.0),
+                 hg::color::white);
+      if (!frame.plain())
+        frame.lines(fan,
+                    glm::vec4(glm::mix(hg::color::accent, hg::color::background, 0.5f), 1));
       const glm::dvec3 middle = slide::rotate(slide::quat_from_axis_angle(u, two_phi / 2), s);
       // Inside the arc, half a label's width to the left: a label runs right from its point.
       const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), from));
-      f.label(0.5 * middle - 0.3 * right, "2φ = " + hg::format_degrees(two_phi, 0),
-              hg::color::accent);
+      frame.label(0.5 * middle - 0.3 * right, "2φ = " + hg::format_degrees(two_phi, 0),
+                  hg::color::accent);
     }
-    f.arrow("s", {0, 0, 0}, s, hg::color::ghost);
-    f.arrow("t", {0, 0, 0}, t, hg::color::object);
-    f.arrow("axis u", {0, 0, 0}, 0.8 * u, hg::color::text);
-    f.label(1.08 * s, "s", hg::color::muted);
-    f.label(1.08 * t + glm::dvec3(0, 0.1, 0), "t = R(s, t) s", hg::color::object);
-    f.label(1.02 * u, hg::Text{"u", "u"} +
-                          (opposite ? hg::Text{" (fallback)", " (tetszőleges)"} : hg::Text()));
+    frame.arrow("s", {0, 0, 0}, s, hg::color::ghost);
+    frame.arrow("t", {0, 0, 0}, t, hg::color::object);
+    frame.arrow("axis u", {0, 0, 0}, 0.8 * u, hg::color::text);
+    frame.label(1.08 * s, "s", hg::color::muted);
+    frame.label(1.08 * t + glm::dvec3(0, 0.1, 0), "t = R(s, t) s", hg::color::object);
+    frame.label(1.02 * u,
+                hg::Text{"u", "u"} +
+                    (opposite ? hg::Text{" (fallback)", " (tetszőleges)"} : hg::Text()));
 
-    f.value("s", hg::json::vec(s));
-    f.value("t", hg::json::vec(t));
-    f.value("e", e);
-    f.value("v", hg::json::vec(v));
-    f.value("u", hg::json::vec(u));
-    f.value("angle", glm::degrees(two_phi));
-    f.value("q", hg::json::quat(q));
-    f.value("opposite", opposite);
-    f.value("error", error);
-    f.value("q_printed", printed ? hg::json::quat(q_printed) : hg::json::Value());
-    f.value("error_printed", printed ? hg::json::Value(error_printed) : hg::json::Value());
+    frame.value("s", hg::json::vec(s));
+    frame.value("t", hg::json::vec(t));
+    frame.value("e", e);
+    frame.value("v", hg::json::vec(v));
+    frame.value("u", hg::json::vec(u));
+    frame.value("angle", glm::degrees(two_phi));
+    frame.value("q", hg::json::quat(q));
+    frame.value("opposite", opposite);
+    frame.value("error", error);
+    frame.value("q_printed", printed ? hg::json::quat(q_printed) : hg::json::Value());
+    frame.value("error_printed", printed ? hg::json::Value(error_printed) : hg::json::Value());
 
-    f.note({"s, t normalised:", "s és t normalizálva:"});
-    f.note("s = " + hg::format_point(s), hg::color::muted);
-    f.note("t = " + hg::format_point(t), hg::color::object);
-    f.note("e = s·t = cos 2φ = " + hg::format_entry(e) +
-           ",  2φ = " + hg::format_degrees(two_phi, 1));
-    f.note((opposite ? "u = " : "u = (s × t)/‖s × t‖ = ") + hg::format_point(u));
-    f.note("q = " + hg::format_quat(q));
-    f.matrix("R", "R(s, t) =", R);
-    f.note("|M^q − R(s, t)| = " +
-           hg::format_small(slide::max_abs_diff(slide::to_matrix_unit(q), R)) +
-           ",  |R s − t| = " + hg::format_small(error));
+    frame.note({"s, t normalised:", "s és t normalizálva:"});
+    frame.note("s = " + hg::format_point(s), hg::color::muted);
+    frame.note("t = " + hg::format_point(t), hg::color::object);
+    frame.note("e = s·t = cos 2φ = " + hg::format_entry(e) +
+               ",  2φ = " + hg::format_degrees(two_phi, 1));
+    frame.note((opposite ? "u = " : "u = (s × t)/‖s × t‖ = ") + hg::format_point(u));
+    frame.note("q = " + hg::format_quat(q));
+    frame.matrix("R", "R(s, t) =", R);
+    frame.note("|M^q − R(s, t)| = " +
+               hg::format_small(slide::max_abs_diff(slide::to_matrix_unit(q), R)) +
+               ",  |R s − t| = " + hg::format_small(error));
     const glm::vec3 warn = e < -0.999 ? hg::color::accent : hg::color::muted;
     if (opposite) {
-      f.note({"s = −t: s × t = 0 and q = 0/0;", "ellentétes s és t: s × t = 0, q = 0/0;"},
-             hg::color::accent);
-      f.note({"any axis perpendicular to s will do:", "bármely s-re merőleges tengely jó:"},
-             hg::color::accent);
-      f.note({"u = s̄/‖s̄‖ of the axis–angle basis", "u = s̄/‖s̄‖, a tetszőleges tengely"},
-             hg::color::accent);
-      f.note({"(lesson 10), a half turn", "körüli forgatás bázisából (10.)"},
-             hg::color::accent);
+      frame.note({"s = −t: s × t = 0 and q = 0/0;", "ellentétes s és t: s × t = 0, q = 0/0;"},
+                 hg::color::accent);
+      frame.note({"any axis perpendicular to s will do:", "bármely s-re merőleges tengely jó:"},
+                 hg::color::accent);
+      frame.note({"u = s̄/‖s̄‖ of the axis–angle basis", "u = s̄/‖s̄‖, a tetszőleges tengely"},
+                 hg::color::accent);
+      frame.note({"(lesson 10), a half turn", "körüli forgatás bázisából (10.)"},
+                 hg::color::accent);
     } else {
-      f.note(hg::Text{"here 1 + e = ‖s + t‖²/2 = ", "itt 1 + e = ‖s + t‖²/2 = "} +
-             hg::format_small(glm::dot(s + t, s + t) / 2, 2));
-      f.note(hg::Text{"as printed, 1 + e = 1 + s·t = ", "a fólia szerint 1 + e = 1 + s·t = "} +
-                 hg::format_small(1 + e, 2) + (printed ? "" : ": 0/0"),
-             warn);
+      frame.note(hg::Text{"here 1 + e = ‖s + t‖²/2 = ", "itt 1 + e = ‖s + t‖²/2 = "} +
+                 hg::format_small(glm::dot(s + t, s + t) / 2, 2));
+      frame.note(
+          hg::Text{"as printed, 1 + e = 1 + s·t = ", "a fólia szerint 1 + e = 1 + s·t = "} +
+              hg::format_small(1 + e, 2) + (printed ? "" : ": 0/0"),
+          warn);
       if (printed)
-        f.note("  n(q) − 1 = " + hg::format_small(slide::n(q_printed) - 1) +
-                   ",  |q s q* − t| = " + hg::format_small(error_printed),
-               warn);
+        frame.note("  n(q) − 1 = " + hg::format_small(slide::n(q_printed) - 1) +
+                       ",  |q s q* − t| = " + hg::format_small(error_printed),
+                   warn);
     }
   });
 }

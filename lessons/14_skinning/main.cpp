@@ -132,10 +132,10 @@ int main(int argc, char** argv) {
 
   const hg::Mesh rigid_skin = skin(true), blend_skin = skin(false);
 
-  return lesson.run(argc, argv, [&](hg::Frame& f) {
+  return lesson.run(argc, argv, [&](hg::Frame& frame) {
     // The animation runs from the bind pose (t = 0) to --bend and --twist.
-    const double theta = glm::radians(f.progress * bend),
-                 tau = glm::radians(f.progress * twist);
+    const double theta = glm::radians(frame.progress * bend),
+                 tau = glm::radians(frame.progress * twist);
     // M_i: bone i's initial frame -> world; the bones start at the shoulder and the elbow.
     const glm::dmat4 M_0(1.0), M_1 = slide::T(l_0, 0, 0);
     // B_i(t): each bone's frame now; the forearm hangs on the upper arm at the elbow.
@@ -158,9 +158,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> kinds;  // left to right
     for (const char* kind : {"rigid", "blend"})
       if (mode == "both" || mode == kind) kinds.push_back(kind);
-    std::vector<hg::View> views = f.columns(int(kinds.size()));
+    std::vector<hg::View> views = frame.columns(int(kinds.size()));
     const double end = glm::radians(bend);
-    const hg::Program& skinning = f.program("14_skinning.vert", "lit.frag");
+    const hg::Program& skinning = frame.program("14_skinning.vert", "lit.frag");
     for (size_t i = 0; i < kinds.size(); ++i) {
       hg::View& view = views[i];
       const bool rigid = kinds[i] == "rigid";
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
       const std::string kind = " (" + kinds[i] + ")";
       view.heading(rigid ? hg::Text{"rigid", "Merevtest-transzformáció"}
                          : hg::Text{"linear blend", "Vertex keveredés"});
-      view.fit(arm_reach(f.animated ? 0.0 : end, end),
+      view.fit(arm_reach(frame.animated ? 0.0 : end, end),
                {.from = {0.25, 0.5, 1.0}, .fovy_degrees = 30, .fill = 0.95});
       view.draw("skin" + kind, skin, glm::dmat4(1.0), glm::vec3(1.0f), skinning, set_bones,
                 posed_bounds(skin, bones));
@@ -189,20 +189,20 @@ int main(int argc, char** argv) {
                                    {"B", hg::json::rows(bones[b].B)},
                                    {"M_inv", hg::json::rows(bones[b].M_inv)}}));
     const double det = slide::det3(slide::upper3x3(half_blend));
-    f.value("bones", bones_json);
-    f.value("bend", glm::degrees(theta));
-    f.value("twist", glm::degrees(tau));
-    f.value("elbow_blend_det", det);
-    f.matrix("B_1", {"B₁(t) = T(l₀) Rz(θ) Rx(τ) ="}, B_1);
-    f.matrix("B_1_M_1_inv", {"B₁(t) M₁⁻¹ (u_bones[1]) ="}, bones[1].B * bones[1].M_inv);
-    f.matrix("elbow_blend", {"Σ wᵢ Bᵢ Mᵢ⁻¹,  w₀ = w₁ = ½:"}, half_blend);
+    frame.value("bones", bones_json);
+    frame.value("bend", glm::degrees(theta));
+    frame.value("twist", glm::degrees(tau));
+    frame.value("elbow_blend_det", det);
+    frame.matrix("B_1", {"B₁(t) = T(l₀) Rz(θ) Rx(τ) ="}, B_1);
+    frame.matrix("B_1_M_1_inv", {"B₁(t) M₁⁻¹ (u_bones[1]) ="}, bones[1].B * bones[1].M_inv);
+    frame.matrix("elbow_blend", {"Σ wᵢ Bᵢ Mᵢ⁻¹,  w₀ = w₁ = ½:"}, half_blend);
     const bool rotation = std::abs(det - 1) < 1e-9;  // a rotation keeps det = 1
-    f.note(hg::Text("det = " + hg::format_entry(det)) +
-               (rotation ? hg::Text()
-                         : hg::Text{": no rotation, shrinks", ": nem forgatás, zsugorít"}),
-           rotation ? hg::color::text : hg::color::x);
-    f.note("M₀ = B₀ = I,  M₁ = T(l₀),  l₀ = 1.6");
-    f.note({"blue: w₀ = 1 (upper arm)", "kék: w₀ = 1 (felkar)"}, hg::color::object);
-    f.note({"orange: w₁ = 1 (forearm)", "narancs: w₁ = 1 (alkar)"}, hg::color::accent);
+    frame.note(hg::Text("det = " + hg::format_entry(det)) +
+                   (rotation ? hg::Text()
+                             : hg::Text{": no rotation, shrinks", ": nem forgatás, zsugorít"}),
+               rotation ? hg::color::text : hg::color::x);
+    frame.note("M₀ = B₀ = I,  M₁ = T(l₀),  l₀ = 1.6");
+    frame.note({"blue: w₀ = 1 (upper arm)", "kék: w₀ = 1 (felkar)"}, hg::color::object);
+    frame.note({"orange: w₁ = 1 (forearm)", "narancs: w₁ = 1 (alkar)"}, hg::color::accent);
   });
 }

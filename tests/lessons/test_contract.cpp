@@ -79,7 +79,7 @@ TEST_CASE(
     REQUIRE(doc.at("frames").size() == 3);
     for (size_t k = 0; k < 3; ++k) {
       CHECK(doc.at("frames").at(k).at("index").get<double>() == double(k));
-      CHECK(doc.at("frames").at(k).at("t").get<double>() ==
+      CHECK(doc.at("frames").at(k).at("progress").get<double>() ==
             doctest::Approx(double(k) / 2));  // k/(N-1)
       CHECK_FALSE(doc.at("frames").at(k).at("objects").empty());
     }
