@@ -2,6 +2,7 @@
 // 8-bit RGB, rows packed, row 0 at the top.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -20,6 +21,23 @@ struct Image {
 
   int width = 0, height = 0;
   std::vector<unsigned char> pixels;  // width × height × 3 bytes
+};
+
+// Where the picture shows a drawn object: 1 on an object's pixels (a ghost's too), 0 on the
+// background, the ground grid and outlines; rows as an Image's. Labels are placed off it.
+struct Coverage {
+  int width = 0, height = 0;
+  std::vector<unsigned char> covered;  // width × height, empty when nothing was read
+
+  // How many pixels of the box x, y, w × h (clipped to the picture) are covered.
+  int count(int x, int y, int w, int h) const {
+    if (covered.empty()) return 0;
+    int n = 0;
+    for (int row = std::max(y, 0); row < std::min(y + h, height); ++row)
+      for (int column = std::max(x, 0); column < std::min(x + w, width); ++column)
+        n += covered[size_t(row) * size_t(width) + size_t(column)];
+    return n;
+  }
 };
 
 }  // namespace hg

@@ -219,33 +219,93 @@ std::string format_degrees(double radians, int decimals) {
 
 namespace {
 
-// Moves each label to the first free place near its point: where it is, a line below or
-// above, or ending at the point; then two lines away. "Free": inside the views' area, clear
-// of the caption band and of every box placed before it. A label with no free place stays
-// put.
-void place_labels(std::vector<TextBox>& placed, std::vector<TextBox> labels, Area views,
-                  int band, int line, int gap) {
+// The covered pixels of any box in O(1): a summed-area table of the coverage.
+class CoverageSums {
+ public:
+  explicit CoverageSums(const Coverage& c)
+      : width_(c.width),
+        height_(c.height),
+        sums_(c.covered.empty() ? 0 : size_t(c.width + 1) * (c.height + 1)) {
+    if (sums_.empty()) return;
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x)
+        at(x + 1, y + 1) =
+            c.covered[size_t(y) * width_ + x] + at(x, y + 1) + at(x + 1, y) - at(x, y);
+  }
+  int count(const TextBox& b) const {
+    if (sums_.empty()) return 0;
+    const int x0 = std::clamp(b.x, 0, width_), x1 = std::clamp(b.x + b.width, 0, width_);
+    const int y0 = std::clamp(b.y, 0, height_), y1 = std::clamp(b.y + b.height, 0, height_);
+    return value(x1, y1) - value(x0, y1) - value(x1, y0) + value(x0, y0);
+  }
+
+ private:
+  int& at(int x, int y) { return sums_[size_t(y) * (width_ + 1) + x]; }
+  int value(int x, int y) const { return sums_[size_t(y) * (width_ + 1) + x]; }
+  int width_, height_;
+  std::vector<int> sums_;
+};
+
+// Places each label at the free place nearest its point: its box beside the point, `gap`
+// away, then further out in steps of `step`, up to `reach`, in 16 directions; among places
+// about as near, the side facing away from its view's centre first. "Free": inside the
+// views' area, clear of the caption band, of every box placed before it and of the drawn
+// objects, `gap` in from the views' edges. A label with no free place goes where it covers
+// the fewest object pixels
+// without covering text, or, without such a place either, right of its point.
+void place_labels(std::vector<TextBox>& placed, const std::vector<TextBox>& labels,
+                  const std::vector<Label>& of, Area views, int band, int gap, int step,
+                  int reach, const Coverage& objects) {
   const TextBox band_box{"band", "", 0, 0, views.right(), band};
-  for (TextBox& label : labels) {
-    const int left = -(label.width + gap);
-    const std::pair<int, int> moves[] = {
-        {0, 0},        {0, line},     {0, -line},     {left, 0},        {left, line},
-        {left, -line}, {0, 2 * line}, {0, -2 * line}, {left, 2 * line}, {left, -2 * line}};
-    for (const auto& [dx, dy] : moves) {
-      TextBox moved = label;
-      moved.x += dx, moved.y += dy;
-      const bool inside = moved.x >= views.x && moved.x + moved.width <= views.right() &&
-                          moved.y + moved.height <= views.bottom();
-      const bool free = inside && !moved.overlaps(band_box) &&
-                        std::none_of(placed.begin(), placed.end(), [&](const TextBox& other) {
-                          return moved.overlaps(other);
-                        });
-      if (free) {
-        label = moved;
-        break;
+  const CoverageSums covered(objects);
+  struct Place {
+    double cost;
+    glm::dvec2 direction;  // from the point
+    double distance;
+  };
+  for (size_t i = 0; i < labels.size(); ++i) {
+    const glm::dvec2 point = of[i].pixel;
+    const glm::dvec2 away = point - of[i].centre;
+    const double outward = std::atan2(away.y, away.x);
+    std::vector<Place> places;
+    for (int r = gap; r <= reach; r += step)
+      for (int k = 0; k < 16; ++k) {
+        const double angle = outward + k * glm::pi<double>() / 8;
+        const glm::dvec2 u{std::cos(angle), std::sin(angle)};
+        // a sixteenth of a turn off the outward side costs as much as a step further out
+        const double turn = std::min(k, 16 - k);
+        places.push_back({r + turn * step / 2, u, double(r)});
       }
+    std::stable_sort(places.begin(), places.end(),
+                     [](const Place& a, const Place& b) { return a.cost < b.cost; });
+    // The box whose edge or corner nearest the point lies `distance` along `direction`.
+    auto box_at = [&](const Place& p) {
+      TextBox box = labels[i];
+      const double s = std::max(std::abs(p.direction.x), std::abs(p.direction.y));
+      const glm::dvec2 centre =
+          point + p.distance * p.direction +
+          glm::dvec2(p.direction.x / s * box.width / 2, p.direction.y / s * box.height / 2);
+      box.x = int(std::lround(centre.x - box.width / 2.0));
+      box.y = int(std::lround(centre.y - box.height / 2.0));
+      return box;
+    };
+    auto clear_of_text = [&](const TextBox& box) {
+      const bool inside = box.x >= views.x + gap && box.x + box.width <= views.right() - gap &&
+                          box.y >= 0 && box.y + box.height <= views.bottom() - gap;
+      return inside && !box.overlaps(band_box) &&
+             std::none_of(placed.begin(), placed.end(),
+                          [&](const TextBox& other) { return box.overlaps(other); });
+    };
+    TextBox chosen = box_at({0, {1, 0}, double(gap)});
+    int fewest = -1;
+    for (const Place& p : places) {
+      const TextBox box = box_at(p);
+      if (!clear_of_text(box)) continue;
+      const int n = covered.count(box);
+      if (fewest < 0 || n < fewest) chosen = box, fewest = n;
+      if (n == 0) break;
     }
-    placed.push_back(label);
+    placed.push_back(chosen);
   }
 }
 
@@ -330,7 +390,8 @@ PanelDrawing lay_out_panel(Painter& paint, const std::vector<PanelItem>& items, 
 
 }  // namespace
 
-std::vector<TextBox> draw_caption(Image& image, const Caption& caption) {
+std::vector<TextBox> draw_caption(Image& image, const Caption& caption,
+                                  const Coverage& objects) {
   const int width = image.width, height = image.height;
   const Layout layout(width, height, false);
   Painter paint{image, layout.scale()};
@@ -349,6 +410,7 @@ std::vector<TextBox> draw_caption(Image& image, const Caption& caption) {
                                  paint.box_of("formula", caption.formula, layout.margin(),
                                               layout.formula_baseline(), sans, formula_size)};
   std::vector<TextBox> labels;
+  std::vector<Label> label_of;     // labels[i] is label_of[i]'s text
   std::vector<glm::vec3> colours;  // of placed[2...], in order
   for (const Label& label : caption.labels)
     if (label.heading) {
@@ -358,13 +420,12 @@ std::vector<TextBox> draw_caption(Image& image, const Caption& caption) {
     }
   for (const Label& label : caption.labels)
     if (!label.heading) {
-      TextBox box =
-          paint.box_of("label", label.text, int(label.pixel.x), int(label.pixel.y), bold, 20);
-      box.x = std::max(0, std::min(box.x, views.right() - box.width));  // off the panel
-      labels.push_back(box);
+      labels.push_back(paint.box_of("label", label.text, 0, 0, bold, 20));
+      label_of.push_back(label);
       colours.push_back(label.colour);
     }
-  place_labels(placed, labels, views, layout.band(), paint.px(24), paint.px(6));
+  place_labels(placed, labels, label_of, views, layout.band(), paint.px(6), paint.px(6),
+               paint.px(120), objects);
 
   paint.text(layout.margin(), layout.title_baseline(), caption.title, bold, title_size,
              color::text);

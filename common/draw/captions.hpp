@@ -20,15 +20,16 @@ struct PanelItem {
   glm::vec3 colour;
 };
 
-// Text placed at a pixel (top-left origin), e.g. an axis name at its arrow tip: the
-// baseline starts there. A view's heading stays where it is put; a label moves to a free
-// place near its point (below, above, or to its left) if it would cover other text or
-// the caption band.
+// Text near a pixel (top-left origin), e.g. an axis name at its arrow tip. A label goes
+// to the free place nearest its point: beside it, clear of other text, of the caption band
+// and of the drawn objects, on the side away from its view's centre where two are as near.
+// A view's heading stays where it is put: its pixel is the start of its baseline.
 struct Label {
   glm::dvec2 pixel;
   std::string text;
   glm::vec3 colour;
   bool heading = false;
+  glm::dvec2 centre{0, 0};  // of the view it labels: "outward" points away from it
 };
 
 // Where a piece of text ended up, in pixels (top-left origin): the box from the top of
@@ -55,9 +56,11 @@ struct Caption {
 // item ("panel": a matrix's label or a note; "entry": a matrix's 16 entries after its
 // label, row by row). A title, formula or panel line too wide for its room, and a panel
 // too long for its room, are drawn smaller to fit.
-// ResourceError if the DejaVu fonts are missing. Text is UTF-8 (DejaVu has the Hungarian
-// letters).
-std::vector<TextBox> draw_caption(Image& image, const Caption& caption);
+// `objects`: where objects were drawn, which labels keep clear of (none: labels avoid
+// text only). ResourceError if the DejaVu fonts are missing. Text is UTF-8 (DejaVu has the
+// Hungarian letters).
+std::vector<TextBox> draw_caption(Image& image, const Caption& caption,
+                                  const Coverage& objects = {});
 
 // A matrix entry as the panel prints it, so it fits its column: two decimals (one from
 // 10, none from 100, "-160"); a value that is not 0 but would read 0.00 (|x| < 0.005), or

@@ -82,6 +82,23 @@ void Mesh::add_box(glm::vec3 center, glm::vec3 half, glm::vec3 colour) {
   }
 }
 
+void Mesh::add_torus(glm::vec3 a, glm::vec3 b, float radius, float tube, glm::vec3 colour,
+                     int segments, int sides) {
+  const glm::vec3 n = glm::cross(a, b);
+  auto vertex = [&](int i, int j) {
+    const float theta = 2 * glm::pi<float>() * float(i) / float(segments);
+    const float phi = 2 * glm::pi<float>() * float(j) / float(sides);
+    const glm::vec3 u = std::cos(theta) * a + std::sin(theta) * b;  // radial direction
+    const glm::vec3 normal = std::cos(phi) * u + std::sin(phi) * n;
+    return Vertex{radius * u + tube * normal, normal, colour};
+  };
+  for (int i = 0; i < segments; ++i)
+    for (int j = 0; j < sides; ++j) {
+      add_triangle(vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1));
+      add_triangle(vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1));
+    }
+}
+
 void Mesh::add_tube(float y0, float y1, float r0, float r1, glm::vec3 colour, int sides) {
   const float slope = (r0 - r1) / (y1 - y0);  // the side normal tilts up for a cone
   for (int i = 0; i < sides; ++i) {

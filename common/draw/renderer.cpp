@@ -29,6 +29,11 @@ Renderer::Renderer() : lit_("lit.vert", "lit.frag"), flat_("flat.vert", "flat.fr
   glEnableVertexAttribArray(0);
   glEnable(GL_DEPTH_TEST);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Every object marks its pixels in the stencil (the Coverage labels are placed off);
+  // lines do not (Renderer::lines). The test always passes: no pixel changes for it.
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 1, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   HG_GL_CHECK();
 }
 
@@ -39,7 +44,7 @@ Renderer::~Renderer() {
 
 void Renderer::clear() {
   glClearColor(color::background.r, color::background.g, color::background.b, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
 const GpuMesh& Renderer::upload(const Mesh& mesh) {
@@ -122,11 +127,13 @@ void Renderer::lines(std::span<const glm::vec3> points, const Camera& camera, gl
   flat_.set("u_model", glm::mat4(1.0f));
   flat_.set("u_tint", tint);
   glEnable(GL_BLEND);
+  glStencilMask(0);  // a line is not an object: labels may cross the grid
   glBindVertexArray(lines_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, lines_vbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(points.size_bytes()), points.data(), GL_STREAM_DRAW);
   glDrawArrays(GL_LINES, 0, GLsizei(points.size()));
   glDisable(GL_BLEND);
+  glStencilMask(0xff);
   HG_GL_CHECK();
 }
 

@@ -85,7 +85,7 @@ void View::axes(double length) {
   for (int i = 0; i < 3; ++i) {
     // No name: the reference frame is drawn but is not a lesson object in the JSON.
     draw("", mesh::arrow(), arrow_model({0, 0, 0}, tips[i]), colours[i]);
-    label(tips[i] * 1.1, names[i], colours[i]);
+    label(tips[i], names[i], colours[i]);
   }
 }
 
@@ -141,15 +141,22 @@ void View::border(glm::vec3 colour) {
   camera = camera_before;
 }
 
-void View::label(glm::dvec3 world, const Text& text, glm::vec3 colour) {
-  if (plain()) return;
+std::optional<glm::dvec2> View::project(glm::dvec3 world) const {
   const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(world, 1.0);
-  if (clip.w <= 0) return;  // behind the camera
+  if (clip.w <= 0) return std::nullopt;  // behind the camera
   const Viewport& v = camera.viewport;
   const glm::dvec3 window = slide::ndc_to_window(glm::dvec3(clip) / clip.w, v.x, v.y, v.width,
-                                                 v.height);  // slide: viewport mapping
-  const double row = canvas_->layout.height() - window.y;    // image rows run down
-  canvas_->labels.push_back({{window.x, row}, translate(text), colour});
+                                                 v.height);          // slide: viewport mapping
+  return glm::dvec2(window.x, canvas_->layout.height() - window.y);  // image rows run down
+}
+
+void View::label(glm::dvec3 world, const Text& text, glm::vec3 colour) {
+  if (plain()) return;
+  const std::optional<glm::dvec2> pixel = project(world);
+  if (!pixel) return;
+  const glm::dvec2 centre{area_.x + area_.width / 2.0,
+                          canvas_->layout.height() - (area_.y + area_.height / 2.0)};
+  canvas_->labels.push_back({*pixel, translate(text), colour, false, centre});
 }
 
 void View::heading(const Text& text, glm::vec3 colour) {

@@ -115,8 +115,13 @@ class View {
   // (skipped with --plain).
   void border(glm::vec3 colour);
 
-  // Text at a projected world point, and the view's heading in its top-left corner (both
-  // skipped with --plain).
+  // Where a world point lies on the image, in pixels from its top-left corner, through
+  // this view's camera; none behind the camera.
+  std::optional<glm::dvec2> project(glm::dvec3 world) const;
+
+  // Text beside a world point, clear of other text and of the drawn objects (Label), and
+  // the view's heading in its top-left corner (both skipped with --plain). The point is
+  // what the label names: the label finds its own place around it.
   void label(glm::dvec3 world, const Text& text, glm::vec3 colour = color::text);
   void heading(const Text& text, glm::vec3 colour = color::text);
 

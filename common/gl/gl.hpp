@@ -27,6 +27,9 @@
   X(PFNGLDEPTHMASKPROC, glDepthMask)                                           \
   X(PFNGLDEPTHFUNCPROC, glDepthFunc)                                           \
   X(PFNGLDEPTHRANGEPROC, glDepthRange)                                         \
+  X(PFNGLSTENCILFUNCPROC, glStencilFunc)                                       \
+  X(PFNGLSTENCILOPPROC, glStencilOp)                                           \
+  X(PFNGLSTENCILMASKPROC, glStencilMask)                                       \
   X(PFNGLPOLYGONOFFSETPROC, glPolygonOffset)                                   \
   X(PFNGLPIXELSTOREIPROC, glPixelStorei)                                       \
   X(PFNGLREADPIXELSPROC, glReadPixels)                                         \

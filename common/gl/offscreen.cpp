@@ -63,7 +63,8 @@ unsigned make_framebuffer(unsigned colour, unsigned depth, const std::string& fr
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
   if (depth)
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              depth);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
     throw ResourceError(framebuffer + " is incomplete: " + gl::framebuffer_status_name(status));
@@ -83,12 +84,13 @@ Offscreen::Offscreen(int width, int height, int samples)
                      std::to_string(limit) + ")");
   const std::string draw = describe(width, height, samples);
   colour_rb_ = make_renderbuffer(GL_RGBA8, samples, width, height, draw);
-  depth_rb_ = make_renderbuffer(GL_DEPTH_COMPONENT24, samples, width, height, draw);
+  depth_rb_ = make_renderbuffer(GL_DEPTH24_STENCIL8, samples, width, height, draw);
   draw_fbo_ = make_framebuffer(colour_rb_, depth_rb_, draw);
   if (samples > 0) {
     const std::string resolve = describe(width, height, 0) + ", the MSAA resolve target";
     resolve_rb_ = make_renderbuffer(GL_RGBA8, 0, width, height, resolve);
-    resolve_fbo_ = make_framebuffer(resolve_rb_, 0, resolve);
+    resolve_depth_rb_ = make_renderbuffer(GL_DEPTH24_STENCIL8, 0, width, height, resolve);
+    resolve_fbo_ = make_framebuffer(resolve_rb_, resolve_depth_rb_, resolve);
   }
   glDisable(GL_DITHER);  // dithering would make pixels differ between drivers
   HG_GL_CHECK();
@@ -96,9 +98,9 @@ Offscreen::Offscreen(int width, int height, int samples)
 
 Offscreen::~Offscreen() {
   const GLuint fbos[] = {draw_fbo_, resolve_fbo_};
-  const GLuint rbs[] = {colour_rb_, depth_rb_, resolve_rb_};
+  const GLuint rbs[] = {colour_rb_, depth_rb_, resolve_rb_, resolve_depth_rb_};
   glDeleteFramebuffers(2, fbos);
-  glDeleteRenderbuffers(3, rbs);
+  glDeleteRenderbuffers(4, rbs);
 }
 
 void Offscreen::bind() {
@@ -130,6 +132,25 @@ Image Offscreen::read_rgb() {
   HG_GL_CHECK();
   flip_rows(pixels, width_ * 3, height_);
   return image;
+}
+
+Coverage Offscreen::read_coverage() {
+  GLuint source = draw_fbo_;
+  if (samples_ > 0) {  // a stencil resolves by taking one sample of each pixel
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_STENCIL_BUFFER_BIT,
+                      GL_NEAREST);
+    source = resolve_fbo_;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  Coverage coverage{width_, height_, std::vector<unsigned char>(size_t(width_) * height_)};
+  glReadPixels(0, 0, width_, height_, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
+               coverage.covered.data());
+  HG_GL_CHECK();
+  flip_rows(coverage.covered.data(), width_, height_);
+  return coverage;
 }
 
 }  // namespace hg

@@ -1,5 +1,6 @@
-// The render target: an FBO with multisampled colour and depth renderbuffers, resolved
-// by a blit into a single-sampled one and read back top row first.
+// The render target: an FBO with multisampled colour and depth-stencil renderbuffers,
+// resolved by a blit into a single-sampled one and read back top row first. The stencil
+// holds where objects were drawn (the renderer marks it), read back as the Coverage.
 #pragma once
 
 #include "base/image.hpp"
@@ -15,8 +16,9 @@ class Offscreen {
   Offscreen(const Offscreen&) = delete;
   Offscreen& operator=(const Offscreen&) = delete;
 
-  void bind();       // makes this the draw framebuffer
-  Image read_rgb();  // resolves and reads back: 8-bit RGB, row 0 at the top
+  void bind();               // makes this the draw framebuffer
+  Image read_rgb();          // resolves and reads back: 8-bit RGB, row 0 at the top
+  Coverage read_coverage();  // the stencil, resolved and read back the same way
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -25,7 +27,7 @@ class Offscreen {
  private:
   int width_, height_, samples_;
   unsigned draw_fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;  // multisampled when samples_ > 0
-  unsigned resolve_fbo_ = 0, resolve_rb_ = 0;             // only when samples_ > 0
+  unsigned resolve_fbo_ = 0, resolve_rb_ = 0, resolve_depth_rb_ = 0;  // when samples_ > 0
 };
 
 // glReadPixels rows run bottom-up; images run top-down. Flips `rows` rows of `row_bytes`.

@@ -54,15 +54,19 @@ Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, 
   target.bind();
   frame.render();
   Drawn drawn{target.read_rgb(), {}};
+  const Coverage objects = options.plain ? Coverage{} : target.read_coverage();
   json::Value text = json::Value::array();  // where each piece of text ended up
   Caption text_of_frame = caption(info, frame);
   if (!panel) text_of_frame.panel.clear();
   if (!options.plain)
-    for (const TextBox& box : draw_caption(drawn.image, text_of_frame))
+    for (const TextBox& box : draw_caption(drawn.image, text_of_frame, objects)) {
       text.push_back(json::Value::object(
           {{"kind", box.kind},
            {"text", box.text},
            {"box", json::Value::array({box.x, box.y, box.width, box.height})}}));
+      if (box.kind == "label")  // how many of its pixels lie on a drawn object
+        text.back()["on_objects"] = objects.count(box.x, box.y, box.width, box.height);
+    }
   drawn.numbers = frame.to_json();
   drawn.numbers["text"] = std::move(text);
   return drawn;

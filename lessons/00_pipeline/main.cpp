@@ -76,7 +76,7 @@ void frame_axes(hg::View& view, double length, const char* third, int names = 3)
   const char* name[3] = {"x", "y", third};
   for (int i = 0; i < 3; ++i) {
     view.arrow("", {0, 0, 0}, tips[i], colours[i]);
-    if (i >= 3 - names) view.label(tips[i] * 1.12, name[i], colours[i]);
+    if (i >= 3 - names) view.label(tips[i], name[i], colours[i]);
   }
 }
 
@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
     object.axes(1.0);
     object.draw("cube (object space)", cube, glm::dmat4(1.0));
     object.draw("p (object space)", hg::mesh::sphere(), marker(p, 0.06), hg::color::accent);
-    object.label(p + glm::dvec3(0, 0.14, 0), "p", hg::color::accent);
+    object.label(p, "p", hg::color::accent);
 
     hg::View& world = views[1];  // world space
     world.heading({"world space: M p", "világtér: M p"});
@@ -156,8 +156,8 @@ int main(int argc, char** argv) {
                hg::color::ghost);
     world.lines(hg::cube_edges(to_world), volume);
     world.draw("p (world space)", hg::mesh::sphere(), marker(p_world, 0.06), hg::color::accent);
-    world.label(e + glm::dvec3(0, 0.22, 0), {"camera", "kamera"});
-    world.label(glm::dvec3(p_world) + glm::dvec3(0, 0.14, 0), "M p", hg::color::accent);
+    world.label(e, {"camera", "kamera"});
+    world.label(glm::dvec3(p_world), "M p", hg::color::accent);
 
     hg::View& eye = views[2];  // eye space
     eye.heading({"eye space: V M p", "kameratér: V M p"});
@@ -202,8 +202,8 @@ int main(int argc, char** argv) {
     clip.draw("p (clip space)", hg::mesh::sphere(), marker(shown(q), 0.08), hg::color::accent);
     clip.draw("p/w (clip space)", hg::mesh::sphere(), marker(shown(p_ndc), 0.07),
               hg::color::accent);
-    clip.label(shown(q) + glm::dvec3(0, 0.2, 0), "q", hg::color::accent);
-    clip.label(shown(p_ndc) + glm::dvec3(0, 0.2, 0), "q / q_w", hg::color::accent);
+    clip.label(shown(q), "q", hg::color::accent);
+    clip.label(shown(p_ndc), "q / q_w", hg::color::accent);
     clip.label({-1, 1.1, -1}, "w = 1");
 
     hg::View& ndc = views[4];     // normalised device coordinates, seen as the camera sees them
@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
     ndc.draw("cube (NDC)", frame.mesh(mapped(cube, to_ndc)), glm::dmat4(1.0));
     const glm::dvec3 ndc_at = shown_ndc(p_ndc);
     ndc.draw("p (NDC)", hg::mesh::sphere(), marker(ndc_at, 0.08), hg::color::accent);
-    ndc.label(ndc_at + glm::dvec3(0, 0.2, 0), "p", hg::color::accent);
+    ndc.label(ndc_at, "p", hg::color::accent);
 
     hg::View& window = views[5];  // window coordinates: the camera's image in its viewport
     window.heading({"window: viewport", "ablak koordináták"});
@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
                                                      vp.height);  // POI slide: nézeti ablak
     char px[64];
     std::snprintf(px, sizeof px, "(%.0f, %.0f)", p_window.x, p_window.y);
-    window.label(glm::dvec3(p_world) + glm::dvec3(0, 0.1, 0), px, hg::color::accent);
+    window.label(glm::dvec3(p_world), px, hg::color::accent);
 
     // The panel: M and P (V in the JSON), then p at every stage.
     frame.matrix("M",

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     frame.ghost("cube (object space)", hg::mesh::cube(), glm::dmat4(1.0));
     frame.draw("cube", hg::mesh::cube(), T);
     frame.arrow("t", p, p_moved, hg::color::accent);  // the corner's way: the vector t
-    frame.label(p + 0.5 * t_now + glm::dvec3(0, 0.3, 0), "t", hg::color::accent);
+    frame.label(p + 0.5 * t_now, "t", hg::color::accent);
     frame.label(p, "p");
     frame.label(p_moved, "p′");
 

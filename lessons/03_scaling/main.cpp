@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k < 3; ++k) {
         frame.arrow(std::string("f") + "xyz"[k], glm::dvec3(0), 1.4 * F[k],
                     k == 0 ? hg::color::accent : hg::color::muted);
-        frame.label(1.55 * F[k], names[k], k == 0 ? hg::color::accent : hg::color::muted);
+        frame.label(1.4 * F[k], names[k], k == 0 ? hg::color::accent : hg::color::muted);
       }
     }
 

@@ -29,29 +29,16 @@
 
 namespace {
 
-// A gimbal ring: a torus of radius R in the plane of the unit axes `pivot` and `other`
+// A gimbal ring: a torus of `radius` in the plane of the unit axes `pivot` and `other`
 // (object space), with two pins along ±pivot out to `pin_to`, where the parent holds it.
-hg::Mesh gimbal_ring(float R, int pivot, int other, float pin_to) {
-  const float rho = 0.045f, pin = 0.03f;  // tube and pin radius, scene units
+hg::Mesh gimbal_ring(float radius, int pivot, int other, float pin_to) {
+  const float pin = 0.03f;  // pin radius, scene units
   const glm::vec3 a(pivot == 0, pivot == 1, pivot == 2), b(other == 0, other == 1, other == 2);
-  const glm::vec3 n = glm::cross(a, b);
   hg::Mesh ring;
-  const int segments = 120, sides = 14;
-  auto vertex = [&](int i, int j) {
-    const float theta = 2 * glm::pi<float>() * float(i) / segments;
-    const float phi = 2 * glm::pi<float>() * float(j) / sides;
-    const glm::vec3 u = std::cos(theta) * a + std::sin(theta) * b;  // radial direction
-    const glm::vec3 normal = std::cos(phi) * u + std::sin(phi) * n;
-    return hg::Vertex{R * u + rho * normal, normal};
-  };
-  for (int i = 0; i < segments; ++i)
-    for (int j = 0; j < sides; ++j) {
-      ring.add_triangle(vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1));
-      ring.add_triangle(vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1));
-    }
+  ring.add_torus(a, b, radius, 0.045f, glm::vec3(1.0f));
   hg::Mesh pins;  // add_tube runs along +y: turn its y onto the pivot by a cyclic swap
-  pins.add_tube(R, pin_to, pin, pin, glm::vec3(1.0f), 12);
-  pins.add_tube(-pin_to, -R, pin, pin, glm::vec3(1.0f), 12);
+  pins.add_tube(radius, pin_to, pin, pin, glm::vec3(1.0f), 12);
+  pins.add_tube(-pin_to, -radius, pin, pin, glm::vec3(1.0f), 12);
   for (hg::Vertex v : pins.vertices) {
     for (glm::vec3* w : {&v.position, &v.normal})
       *w = pivot == 0   ? glm::vec3(w->y, w->z, w->x)
@@ -61,24 +48,6 @@ hg::Mesh gimbal_ring(float R, int pivot, int other, float pin_to) {
   }
   ring.finish();
   return ring;
-}
-
-// Of the two ends ±tip of a ring's pin axis, the one that lies farther on screen from the
-// text already placed; it joins `placed`. So no two letters meet, and in the lock h and r
-// name the two ends of their one axis.
-glm::dvec3 free_end(const hg::Camera& camera, glm::dvec3 tip, std::vector<glm::dvec3>& placed) {
-  auto on_screen = [&](glm::dvec3 q) {
-    const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(q, 1);
-    return glm::dvec2(clip.x * camera.viewport.width, clip.y * camera.viewport.height) / clip.w;
-  };
-  auto clearance = [&](glm::dvec3 q) {
-    double nearest = HUGE_VAL;
-    for (glm::dvec3 other : placed)
-      nearest = std::min(nearest, glm::distance(on_screen(q), on_screen(other)));
-    return nearest;
-  };
-  placed.push_back(clearance(tip) >= clearance(-tip) ? tip : -tip);
-  return placed.back();
 }
 
 }  // namespace
@@ -98,10 +67,15 @@ int main(int argc, char** argv) {
   lesson.option("--p", "DEG", "pitch p, about x; ±90 locks the gimbal", p, {-90, 90});
   lesson.option("--r", "DEG", "roll r, about z, applied last", r, {-180, 180});
 
-  // Radii: inner ring clears the airplane (half span 0.95); pins reach the parent ring.
-  const hg::Mesh ring_r = gimbal_ring(1.85f, 2, 0, 2.25f);  // outer: pins z, holds x pins
-  const hg::Mesh ring_p = gimbal_ring(1.55f, 0, 1, 1.85f);  // middle: pins x, holds y pins
-  const hg::Mesh ring_h = gimbal_ring(1.25f, 1, 2, 1.55f);  // inner: pins y, holds the plane
+  // Radii: inner ring clears the airplane (half span 0.95); pins reach the parent ring,
+  // the outer ring's the frame at pins_r.
+  const double radius_r = 1.85, radius_p = 1.55, radius_h = 1.25, pins_r = 2.25;
+  const hg::Mesh ring_r =
+      gimbal_ring(float(radius_r), 2, 0, float(pins_r));  // outer: pins z, holds x pins
+  const hg::Mesh ring_p =
+      gimbal_ring(float(radius_p), 0, 1, float(radius_r));  // middle: pins x, holds y pins
+  const hg::Mesh ring_h =
+      gimbal_ring(float(radius_h), 1, 2, float(radius_p));  // inner: pins y, holds the plane
   hg::Mesh cone, world_z;  // a point on the nose block (which ends at z = −0.9); world z
   cone.add_tube(0.0f, 0.25f, 0.1f, 0.0f, glm::vec3(1.0f));
   world_z.add_path({{0, 0, -2.7f}, {0, 0, 2.7f}}, 0.028f, glm::vec3(1.0f), 12);
@@ -148,14 +122,10 @@ int main(int argc, char** argv) {
     if (found.gimbal_lock)
       frame.draw("shared axis of h and r (world z)", world_z, glm::dmat4(1.0),
                  hg::color::accent);
-    // Each letter beyond its ring's pins (they end at r 2.25, p 1.85, h 1.55), clear of
-    // the axis names, which f.axes puts at 1.1 times the arrows' length.
-    std::vector<glm::dvec3> placed = {2.64 * x, 2.64 * y, 2.64 * z};
-    frame.label(free_end(frame.camera, 2.45 * z, placed), "r", hg::color::z);
-    frame.label(free_end(frame.camera, slide::transform_direction(middle, 2.05 * x), placed),
-                "p", hg::color::x);
-    frame.label(free_end(frame.camera, slide::transform_direction(E, 1.75 * y), placed), "h",
-                hg::color::y);
+    // Each ring's letter at the end of its pins, the axis it turns about.
+    frame.label(pins_r * z, "r", hg::color::z);
+    frame.label(slide::transform_direction(middle, radius_r * x), "p", hg::color::x);
+    frame.label(slide::transform_direction(E, radius_p * y), "h", hg::color::y);
 
     // "r = 45.0°  ◀": an angle as the panel shows it, marked while the animation turns it.
     auto angle = [](const char* name, double value, bool turning) {

@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
       }
       if (F == 'T' || at_once) {  // the translation: the box's centre moves by t
         view.on_top().arrow("t" + n, was[0], is[0], hg::color::accent);
-        view.label(0.5 * (was[0] + is[0]) + glm::dvec3(0, 0.25, 0), "t", hg::color::accent);
+        view.label(0.5 * (was[0] + is[0]), "t", hg::color::accent);
       }
     }
 

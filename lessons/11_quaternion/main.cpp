@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
     auto draw_axis = [&](hg::View& view) {
       view.draw("axis u", axis_line, glm::dmat4(1.0), hg::color::white);
       view.arrow("u", (reach - 0.4) * u, reach * u, hg::color::text);
-      view.label(reach * u + glm::dvec3(0, 0.12, 0), "u");
+      view.label(reach * u, "u");
     };
     auto [left, right] = frame.columns<2>();
     left.heading({"q p q⁻¹ turns one vector", "q p q⁻¹ egy vektort forgat"});
@@ -112,8 +112,8 @@ int main(int argc, char** argv) {
     }
     left.arrow("p", {0, 0, 0}, p, hg::color::ghost);
     left.arrow("p′", {0, 0, 0}, p_rotated, hg::color::accent);
-    left.label(p * 1.06, "p = q⁻¹ p′ q", hg::color::muted);
-    left.label(p_rotated * 1.06, "p′ = q p q⁻¹", hg::color::accent);
+    left.label(p, "p = q⁻¹ p′ q", hg::color::muted);
+    left.label(p_rotated, "p′ = q p q⁻¹", hg::color::accent);
 
     right.heading({"M^q turns every point", "M^q minden pontot forgat"});
     right.fit(seen, from);
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     right.ghost("airplane (object space)", hg::mesh::airplane(), scale);
     right.draw("airplane", hg::mesh::airplane(), M_q * scale, hg::color::white);
     right.arrow("M^q p", {0, 0, 0}, M_q_p, hg::color::accent);
-    right.label(M_q_p * 1.06, "M^q p = p′", hg::color::accent);
+    right.label(M_q_p, "M^q p = p′", hg::color::accent);
 
     frame.value("phi", glm::degrees(phi_now));
     frame.value("u", hg::json::vec(u));

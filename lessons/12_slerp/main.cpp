@@ -31,7 +31,7 @@ namespace {
 using slide::Quat;
 using Key = std::vector<double>;  // x, y, z, DEG: the axis and the full angle, degrees
 
-constexpr double R = 1.2;          // radius of the sphere the nose path is drawn on
+constexpr double radius = 1.2;     // of the sphere the nose path is drawn on
 constexpr double airplane = 0.5;   // the airplane's scale, small enough to show the path
 constexpr double key_size = 0.25;  // the keys' scale, at their noses on the sphere
 
@@ -57,16 +57,6 @@ std::vector<Quat> parse_keys(const std::string& text) {
   if (keys.size() < 3)
     throw hg::UsageError("--keys: " + hg::in_quotes(text) + " needs 3 or more keys");
   return keys;
-}
-
-// Where the label of a mark at p goes: `gap` further out from the sphere's centre as a
-// camera looking from direction `from` sees it, clear of the mark. A label starts at its
-// point: half a short label's width to the left centres it.
-glm::dvec3 outside(glm::dvec3 p, glm::dvec3 from, double gap) {
-  const glm::dvec3 v = glm::normalize(from), right = glm::normalize(glm::cross({0, 1, 0}, v));
-  const glm::dvec3 in_image = p - glm::dot(p, v) * v;  // p seen along v
-  const glm::dvec3 out = glm::length(in_image) < 0.1 ? glm::cross(v, right) : in_image;
-  return p + gap * glm::normalize(out) - 0.1 * right;
 }
 
 hg::json::Value quats_json(const std::vector<Quat>& qs) {
@@ -151,17 +141,17 @@ int main(int argc, char** argv) {
     const Quat q_t = interpolated(along);
     const slide::mat4 M_q = slide::to_matrix_unit(q_t), M_compared = compared(along);
 
-    // Each view shows orientations by where they turn the nose, on a sphere of radius R:
+    // Each view shows orientations by where they turn the nose, on a sphere of that radius:
     // the path for all t, the keys (and a_i) there, then the airplane and its nose now.
-    const glm::dvec3 nose{0, 0, -R};            // the traced point, on the nose's axis
+    const glm::dvec3 nose{0, 0, -radius};       // the traced point, on the nose's axis
     const glm::dvec3 seen_from{6.0, 4.3, 8.0};  // the cameras' direction from the centre
     auto show = [&](hg::View& view, const std::string& which, auto model, bool controls) {
-      const std::vector<glm::vec3> room = hg::circle_edges(seen_from, R + 0.6);
+      const std::vector<glm::vec3> room = hg::circle_edges(seen_from, radius + 0.6);
       view.fit({room.begin(), room.end()},
                {.from = seen_from, .fovy_degrees = 28, .fill = 0.92});
       for (glm::dvec3 normal : {seen_from, glm::dvec3(0, 1, 0)})  // outline and equator
         if (!view.plain())
-          view.lines(hg::circle_edges(normal, R), glm::vec4(hg::color::grid, 1));
+          view.lines(hg::circle_edges(normal, radius), glm::vec4(hg::color::grid, 1));
       std::vector<glm::vec3> points;  // 100 per segment: a tick every 0.1 of its t
       const int steps = 100 * int(n - 1);
       for (int k = 0; k <= steps; ++k)
@@ -177,22 +167,22 @@ int main(int argc, char** argv) {
         const glm::dvec3 tip = slide::transform_point(M_k, nose);
         view.ghost("key q" + std::to_string(k) + which, hg::mesh::airplane(),
                    slide::T(tip) * M_k * slide::S(key_size, key_size, key_size));
-        view.label(outside(tip, seen_from, 0.35), "q" + sub(k));
+        view.label(tip, "q" + sub(k));
       }
       for (size_t k = 0; controls && k < n; ++k) {
         const glm::dvec3 tip = slide::transform_point(slide::to_matrix_unit(a[k]), nose);
         view.draw("control point a" + std::to_string(k), hg::mesh::sphere(),
                   slide::T(tip) * slide::S(0.05, 0.05, 0.05), hg::color::y);
-        view.label(outside(tip, seen_from, 0.2), "a" + sub(k), hg::color::y);
+        view.label(tip, "a" + sub(k), hg::color::y);
       }
       const slide::mat4 M = model(along);
       view.draw("airplane" + which, hg::mesh::airplane(),
                 M * slide::S(airplane, airplane, airplane), hg::color::white);
       const glm::dvec3 dot = slide::transform_point(M, nose);  // the nose, on the sphere
       hg::Mesh line;  // from the airplane's nose (z = −0.9 in the mesh) out to the sphere
-      line.add_path(
-          {glm::vec3(slide::transform_point(M, 0.9 * airplane / R * nose)), glm::vec3(dot)},
-          0.012f, hg::color::x);
+      line.add_path({glm::vec3(slide::transform_point(M, 0.9 * airplane / radius * nose)),
+                     glm::vec3(dot)},
+                    0.012f, hg::color::x);
       view.draw("nose direction" + which, frame.mesh(std::move(line)), glm::dmat4(1.0),
                 hg::color::white);
       view.draw("nose at t" + which, hg::mesh::sphere(),

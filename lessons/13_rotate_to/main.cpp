@@ -110,11 +110,10 @@ int main(int argc, char** argv) {
     frame.arrow("s", {0, 0, 0}, s, hg::color::ghost);
     frame.arrow("t", {0, 0, 0}, t, hg::color::object);
     frame.arrow("axis u", {0, 0, 0}, 0.8 * u, hg::color::text);
-    frame.label(1.08 * s, "s", hg::color::muted);
-    frame.label(1.08 * t + glm::dvec3(0, 0.1, 0), "t = R(s, t) s", hg::color::object);
-    frame.label(1.02 * u,
-                hg::Text{"u", "u"} +
-                    (opposite ? hg::Text{" (fallback)", " (tetszőleges)"} : hg::Text()));
+    frame.label(s, "s", hg::color::muted);
+    frame.label(t, "t = R(s, t) s", hg::color::object);
+    frame.label(u, hg::Text{"u", "u"} +
+                       (opposite ? hg::Text{" (fallback)", " (tetszőleges)"} : hg::Text()));
 
     frame.value("s", hg::json::vec(s));
     frame.value("t", hg::json::vec(t));

@@ -1,6 +1,8 @@
 // Labels never collide: for option sets that once put text on text, every piece of text a
 // frame draws (title, formula, headings, labels, the panel's lines and entries: the JSON's
-// "text" boxes) is clear of every other, and no label reaches into the caption band. The
+// "text" boxes) is clear of every other, no label reaches into the caption band, and no
+// label lies on a drawn object (the JSON's "on_objects": the label's pixels that the
+// renderer's stencil marks as an object's). The
 // same at every shape of image ("sizes: ..."), and the panel's entries are the matrices'.
 #include "../support/lesson.hpp"
 #include "../support/panel.hpp"  // boxes, entries_after, captioned
@@ -32,7 +34,9 @@ std::vector<std::string> text_faults(const hg::json::Value& frame, int width, in
 
 }  // namespace
 
-TEST_CASE("labels: no two pieces of text overlap, and no label enters the caption band") {
+TEST_CASE(
+    "labels: no two pieces of text overlap, no label enters the caption band or lies on an "
+    "object") {
   const int width = 640, height = 360;
   const int band = int(std::lround(110.0 * height / 720));  // common/draw/layout.cpp
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
@@ -81,6 +85,12 @@ TEST_CASE("labels: no two pieces of text overlap, and no label enters the captio
     for (const hg::json::Value& frame : doc.at("frames")) {
       const std::vector<hg::TextBox> text = boxes(frame);
       CHECK(text.size() >= 2);  // at least the title and the formula
+      for (const hg::json::Value& box : frame.at("text"))
+        if (box.at("kind") == "label")
+          CHECK_MESSAGE(box.at("on_objects").get<int>() == 0,
+                        "frame " << frame.at("index").get<int>() << ": \""
+                                 << box.at("text").get<std::string>() << "\" lies on "
+                                 << box.at("on_objects").get<int>() << " pixels of objects");
       for (size_t i = 0; i < text.size(); ++i) {
         if (text[i].kind == "label")
           CHECK_MESSAGE(text[i].y >= band, "frame " << frame.at("index").get<int>() << ": \""
