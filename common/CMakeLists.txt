@@ -31,7 +31,12 @@ function(homogen_layer layer)
 endfunction()
 
 homogen_layer(base)
-homogen_layer(math SOURCES slides.cpp LINKS homogen_base glm::glm)
+# math/: a file per section of the slides (slides.hpp includes them all, in the slides' order).
+homogen_layer(math
+  SOURCES matrix.cpp homogeneous.cpp translation.cpp rotation.cpp scaling.cpp shear.cpp
+          rigid_normals.cpp projection.cpp euler.cpp decomposition.cpp axis_angle.cpp
+          quaternion.cpp slerp.cpp rotate_to.cpp blending.cpp difference.cpp internal.cpp
+  LINKS homogen_base glm::glm)
 target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 find_package(Threads REQUIRED)
