@@ -57,8 +57,10 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
 
 # EGL is linked; GL itself never is: every GL function comes from the backend (gl/gl.hpp).
 homogen_layer(gl
-  SOURCES context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp gl.cpp offscreen.cpp
-          program.cpp ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
+  SOURCES context.cpp context_osmesa.cpp context_probe.cpp gl.cpp offscreen.cpp program.cpp
+          diagnose.cpp diagnose_environment.cpp diagnose_hints.cpp diagnose_probe.cpp
+          diagnose_report.cpp diagnose_text.cpp text_report.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
   LINKS homogen_io
   PRIVATE PkgConfig::EGL ${CMAKE_DL_LIBS})
 target_compile_definitions(homogen_gl PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>)

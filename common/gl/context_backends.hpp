@@ -1,5 +1,5 @@
 // The backends behind GLContext: private to common/, shared by context.cpp,
-// context_osmesa.cpp and diagnose.cpp (which makes each backend's context in a probe).
+// context_osmesa.cpp and diagnose_probe.cpp (which makes each backend's context in a probe).
 #pragma once
 
 #include "gl/context.hpp"
@@ -17,7 +17,8 @@ struct ContextBackend {
 std::unique_ptr<ContextBackend> make_egl_device(std::optional<int> device);
 std::unique_ptr<ContextBackend> make_egl_surfaceless();
 // OSMesa first tries its steps in a probe of its own (context_osmesa.cpp says why), unless
-// `in_probe`: the caller already runs it in one (diagnose.cpp). context_osmesa.cpp, or a stub.
+// `in_probe`: the caller already runs it in one (diagnose_probe.cpp). context_osmesa.cpp,
+// or a stub.
 std::unique_ptr<ContextBackend> make_osmesa(bool in_probe = false);
 
 // EGL's name for an eglGetError() code, e.g. "EGL_NOT_INITIALIZED".

@@ -1,5 +1,5 @@
-// --diagnose: why headless GL does or does not work on this machine, from one command a
-// user runs before a class or a CI job depends on it (README, "Troubleshooting").
+// diagnose.hpp: --diagnose, why headless GL does or does not work on this machine, from one
+// command a user runs before a class or a CI job depends on it (README, "Troubleshooting").
 //
 // It renders nothing and writes no file. It reports the environment that steers EGL and
 // Mesa, what EGL offers (client extensions, every device, the default display), and for
@@ -8,6 +8,11 @@
 // that ended it; then which backend `auto` would take, and what to install or set. Every
 // driver call runs in a probe (context_probe.hpp): a driver that crashes or hangs is
 // reported, never suffered.
+//
+// diagnose.cpp writes the report; it is gathered by diagnose_report.cpp (JSON) from the
+// probes of diagnose_probe.cpp and the variables and files of diagnose_environment.cpp,
+// put in words by diagnose_text.cpp (text_report.hpp lays it out) and ends with the hints
+// of diagnose_hints.cpp.
 #pragma once
 
 #include "io/json.hpp"
