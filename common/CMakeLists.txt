@@ -41,8 +41,8 @@ target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 find_package(Threads REQUIRED)
 homogen_layer(io
-  SOURCES encoders.cpp frame_writer.cpp json.cpp output.cpp png_check.cpp signals.cpp
-          stamp.cpp
+  SOURCES checked_file.cpp encoders.cpp frame_writer.cpp frames_folder.cpp json.cpp output.cpp
+          png_check.cpp signals.cpp stamp.cpp
   LINKS homogen_math nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
 

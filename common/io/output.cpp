@@ -1,7 +1,9 @@
+// output.cpp: the output transaction: the plan checked, the temporaries, the commit.
 #include "io/output.hpp"
 
 #include "base/error.hpp"
-#include "io/png_check.hpp"
+#include "io/checked_file.hpp"   // CheckedFile, fail, why, check_file
+#include "io/frames_folder.hpp"  // check_frames, is_frame_name, animation_files, remove_frames
 #include "io/signals.hpp"
 #include "io/stamp.hpp"
 
@@ -17,32 +19,6 @@
 namespace hg {
 
 namespace {
-
-[[noreturn]] void fail(const fs::path& path, const std::string& why) {
-  throw OutputError("cannot write " + path.string() + ": " + why);
-}
-
-std::string why(int error) { return std::strerror(error); }
-
-// frame_NNNN.png, four digits, as write_frame() names a frame (--frames is at most 600).
-bool is_frame_name(const std::string& name) {
-  const std::string head = "frame_", tail = ".png";
-  if (name.size() != head.size() + 4 + tail.size() || name.rfind(head, 0) != 0 ||
-      name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
-    return false;
-  for (size_t i = head.size(); i < name.size() - tail.size(); ++i)
-    if (name[i] < '0' || name[i] > '9') return false;
-  return true;
-}
-
-// The animation files an animation's folder STEM/ owns beside it: STEM.gif, STEM.mp4.
-std::vector<fs::path> animation_files(const fs::path& folder) {
-  return {folder.string() + ".gif", folder.string() + ".mp4"};
-}
-
-fs::path directory_of(const fs::path& path) {
-  return path.parent_path().empty() ? fs::path(".") : path.parent_path();
-}
 
 // "dir/.NAME.homogen-XXXXXX": hidden, beside the output so that rename() stays atomic, and
 // recognisable after a SIGKILL. A long NAME is shortened (at a UTF-8 character boundary) so
@@ -91,59 +67,6 @@ int sync_directory(const fs::path& dir) {
   return error;
 }
 
-// A file being written: every write checked, fsync'ed and closed by finish(), which
-// throws an OutputError naming the output (`shown`), not its temporary. The encoders
-// write through it as a Sink, so their writes are checked too.
-class CheckedFile : public Sink {
- public:
-  CheckedFile(const fs::path& path, fs::path shown, int flags) : shown_(std::move(shown)) {
-    fd_ = open(path.c_str(), O_WRONLY | O_CLOEXEC | flags, 0666);
-    if (fd_ < 0) fail(shown_, why(errno));
-  }
-  ~CheckedFile() override {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  size_t write(const void* data, size_t size) override {
-    size_t done = 0;
-    while (error_ == 0 && done < size) {
-      const ssize_t n = ::pwrite(fd_, static_cast<const char*>(data) + done, size - done,
-                                 off_t(position_ + int64_t(done)));
-      if (n > 0)
-        done += size_t(n);
-      else if (n < 0 && errno != EINTR)
-        error_ = errno;
-    }
-    position_ += int64_t(done);
-    size_ = std::max(size_, position_);
-    return done;
-  }
-  bool seek(int64_t position) override {
-    if (position < 0) return false;
-    position_ = position;
-    return true;
-  }
-  int64_t tell() const override { return position_; }
-  int64_t size() const override { return size_; }
-
-  const fs::path& shown() const { return shown_; }
-  // A write error seen so far (say it before OpenImageIO's own account of it).
-  void check() const {
-    if (error_) fail(shown_, why(error_));
-  }
-  void finish() {
-    if (error_ == 0 && fsync(fd_) != 0) error_ = errno;
-    if (::close(fd_) != 0 && error_ == 0) error_ = errno;
-    fd_ = -1;
-    check();
-  }
-
- private:
-  fs::path shown_;
-  int fd_ = -1;
-  int error_ = 0;
-  int64_t position_ = 0, size_ = 0;
-};
-
 void encode_png(const Image& image, CheckedFile& file) {
   const Encoders& png = encoders();  // a module that will not load is no write error
   try {
@@ -154,22 +77,6 @@ void encode_png(const Image& image, CheckedFile& file) {
   }
   file.check();
   file.finish();
-}
-
-// Checks where one output goes: it has a name of its own (`unnamed` says so otherwise),
-// and its directory is present (or the one the plan may create), a directory, writable.
-void check_place(const fs::path& output, const std::optional<fs::path>& may_create,
-                 const char* unnamed) {
-  const fs::path name = output.filename();
-  if (name.empty() || name == "." || name == "..") fail(output, unnamed);
-  const fs::path dir = directory_of(output);
-  std::error_code error;
-  if (!fs::exists(dir, error)) {
-    if (may_create && dir.lexically_normal() == may_create->lexically_normal()) return;
-    fail(output, "no directory " + dir.string());
-  }
-  if (!fs::is_directory(dir, error)) fail(output, dir.string() + " is not a directory");
-  if (access(dir.c_str(), W_OK | X_OK) != 0) fail(output, why(errno));
 }
 
 // The name an output will have, with symbolic links and ".." resolved in its directory:
@@ -186,95 +93,6 @@ bool is_inside(const fs::path& inner, const fs::path& outer) {
   for (auto o = outer.begin(); o != outer.end(); ++o, ++i)
     if (i == inner.end() || *i != *o) return false;
   return i != inner.end();
-}
-
-void check_file(const OutputPath& output, const std::optional<fs::path>& may_create) {
-  check_place(output.path, may_create, "it names no file");
-  // Only a regular file is replaced: never a device such as /dev/null (root could write
-  // there), a FIFO, or a symbolic link (the link is the user's; its target may be anywhere).
-  std::error_code error;
-  const fs::file_status status = fs::symlink_status(output.path, error);
-  if (fs::is_directory(status)) fail(output.path, "it is a directory");
-  if (fs::is_symlink(status))
-    fail(output.path, "it is a symbolic link (give the path of the file it points to)");
-  if (fs::exists(status) && !fs::is_regular_file(status))
-    fail(output.path, "it is not a regular file");
-}
-
-// The hint of every refusal of a frames folder.
-constexpr const char* not_ours = " (move it, or choose another --out)";
-
-// A frames folder from before the stamp is homogen's only if it holds frame_NNNN.png
-// files alone, each a whole PNG, all of one size: anything else is the user's.
-void check_unstamped_frames(const fs::path& folder) {
-  std::error_code error;
-  std::string first;
-  int width = 0, height = 0;
-  for (const auto& item : fs::directory_iterator(folder, error)) {
-    const std::string file = item.path().filename().string();
-    if (!item.is_regular_file(error) || item.is_symlink(error) || !is_frame_name(file))
-      fail(folder, "it holds " + file + ", which is not a frame homogen writes" + not_ours);
-    const PngCheck png = check_png(item.path());
-    if (!png.fault.empty())
-      fail(folder, file + " is not a whole PNG image, so not a frame homogen wrote" + not_ours);
-    if (!png.rgb8)
-      fail(folder,
-           file + " is not an 8-bit RGB PNG that decodes whole, as homogen writes" + not_ours);
-    const int w = png.width, h = png.height;
-    if (first.empty()) {
-      first = file, width = w, height = h;
-    } else if (w != width || h != height) {
-      fail(folder, file + " is " + std::to_string(w) + "x" + std::to_string(h) + " but " +
-                       first + " is " + std::to_string(width) + "x" + std::to_string(height) +
-                       ": not the frames of one animation" + not_ours);
-    }
-  }
-  if (error) fail(folder, error.message());
-}
-
-// A frames folder is replaced only if it is new or homogen's own (output.hpp). Returns
-// its stamp, if it has one.
-std::optional<stamp::Stamp> check_frames(const OutputPath& output,
-                                         const std::optional<fs::path>& may_create) {
-  check_place(output.path, may_create, "it names no folder for the frames");
-  std::error_code error;
-  const fs::file_status status = fs::symlink_status(output.path, error);
-  if (!fs::exists(status)) return std::nullopt;
-  if (fs::is_symlink(status))
-    fail(output.path, "it is a symbolic link, not a folder of frames homogen wrote");
-  if (!fs::is_directory(status)) fail(output.path, "a file of that name is in the way");
-  std::optional<stamp::Stamp> old;
-  try {
-    old = stamp::read(output.path);
-  } catch (const std::runtime_error& damaged) {
-    fail(output.path, std::string("its stamp ") + damaged.what() + not_ours);
-  }
-  if (!old) {
-    check_unstamped_frames(output.path);
-    return old;
-  }
-  for (const auto& item : fs::directory_iterator(output.path, error)) {
-    const std::string file = item.path().filename().string();
-    if (file == stamp::file_name) continue;
-    const stamp::File* listed = is_frame_name(file) ? old->find(file, true) : nullptr;
-    if (!listed || item.is_symlink(error))
-      fail(output.path, "it holds " + file + ", which homogen did not write" + not_ours);
-    if (!stamp::matches(*listed, item.path()))
-      fail(output.path, file + " was changed after homogen wrote it" + not_ours);
-  }
-  if (error) fail(output.path, error.message());
-  return old;
-}
-
-// Removes an old frames folder that check_frames() found to be homogen's.
-void remove_frames(const fs::path& folder) {
-  std::error_code error;
-  for (const auto& item : fs::directory_iterator(folder, error)) {
-    const std::string file = item.path().filename().string();
-    if ((is_frame_name(file) || file == stamp::file_name) && !item.is_symlink(error))
-      fs::remove(item.path(), error);
-  }
-  fs::remove(folder, error);  // only if nothing else came to be in it
 }
 
 // "--json x.gif", or "x.gif (the GIF that --out x.png implies)".

@@ -1,4 +1,4 @@
-// A lesson's outputs as one transaction: all of them appear, or none changes.
+// output.hpp: a lesson's outputs as one transaction: all of them appear, or none changes.
 //
 // 1. Plan: the whole set is checked before any work: every path distinct, none inside
 //    another, its directory present and writable, no directory where a file goes, and
@@ -19,6 +19,9 @@
 // decode as PNGs of one size. An animation owns STEM/, STEM.gif and STEM.mp4: a run that
 // writes no STEM.gif (or .mp4) removes the one the old folder's stamp lists, if it is
 // unchanged; one the stamp does not vouch for is kept and named in leftovers().
+//
+// The transaction is output.cpp; each file is written through checked_file.hpp, and
+// frames_folder.hpp judges whether a frames folder is homogen's.
 #pragma once
 
 #include "base/image.hpp"
