@@ -1,5 +1,7 @@
 # homogen_gallery: the gallery's pages over the renders of lessons/CMakeLists.txt.
-add_executable(homogen_gallery gallery.cpp)
+# gallery.cpp the program; manifest.cpp the lessons and their pictures, about.cpp each
+# lesson's --about=json, pages.cpp the HTML, shell.cpp the commands as a shell reads them.
+add_executable(homogen_gallery gallery.cpp about.cpp manifest.cpp pages.cpp shell.cpp)
 target_link_libraries(homogen_gallery PRIVATE homogen_lesson homogen_warnings)
 
 # homogen_gallery_pages(TARGET RENDERS): TARGET writes index.html, index.hu.html and
