@@ -31,13 +31,18 @@ function(homogen_layer layer)
 endfunction()
 
 homogen_layer(base)
-homogen_layer(math SOURCES slides.cpp LINKS homogen_base glm::glm)
+# math/: a file per section of the slides (slides.hpp includes them all, in the slides' order).
+homogen_layer(math
+  SOURCES matrix.cpp homogeneous.cpp translation.cpp rotation.cpp scaling.cpp shear.cpp
+          rigid_normals.cpp projection.cpp euler.cpp decomposition.cpp axis_angle.cpp
+          quaternion.cpp slerp.cpp rotate_to.cpp blending.cpp difference.cpp internal.cpp
+  LINKS homogen_base glm::glm)
 target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 find_package(Threads REQUIRED)
 homogen_layer(io
-  SOURCES encoders.cpp frame_writer.cpp json.cpp output.cpp png_check.cpp signals.cpp
-          stamp.cpp
+  SOURCES checked_file.cpp encoders.cpp frame_writer.cpp frames_folder.cpp json.cpp output.cpp
+          png_check.cpp signals.cpp stamp.cpp
   LINKS homogen_math nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
 
@@ -52,8 +57,10 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
 
 # EGL is linked; GL itself never is: every GL function comes from the backend (gl/gl.hpp).
 homogen_layer(gl
-  SOURCES context.cpp context_osmesa.cpp context_probe.cpp diagnose.cpp gl.cpp offscreen.cpp
-          program.cpp ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
+  SOURCES context.cpp context_osmesa.cpp context_probe.cpp gl.cpp offscreen.cpp program.cpp
+          diagnose.cpp diagnose_environment.cpp diagnose_hints.cpp diagnose_probe.cpp
+          diagnose_report.cpp diagnose_text.cpp text_report.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
   LINKS homogen_io
   PRIVATE PkgConfig::EGL ${CMAKE_DL_LIBS})
 target_compile_definitions(homogen_gl PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>)
