@@ -23,8 +23,9 @@ struct Image {
   std::vector<unsigned char> pixels;  // width × height × 3 bytes
 };
 
-// Where the picture shows a drawn object: 1 on an object's pixels (a ghost's too), 0 on the
-// background, the ground grid and outlines; rows as an Image's. Labels are placed off it.
+// Where the picture shows a drawn object: 1 on an object's pixels (a ghost's too) and a
+// line's, 0 on the background and the ground grid; rows as an Image's. Labels are placed
+// off it.
 struct Coverage {
   int width = 0, height = 0;
   std::vector<unsigned char> covered;  // width × height, empty when nothing was read

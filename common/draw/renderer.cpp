@@ -29,8 +29,8 @@ Renderer::Renderer() : lit_("lit.vert", "lit.frag"), flat_("flat.vert", "flat.fr
   glEnableVertexAttribArray(0);
   glEnable(GL_DEPTH_TEST);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  // Every object marks its pixels in the stencil (the Coverage labels are placed off);
-  // lines do not (Renderer::lines). The test always passes: no pixel changes for it.
+  // Every object marks its pixels in the stencil (the Coverage labels are placed off), and
+  // every line but a guide (Renderer::lines). The test always passes: no pixel changes.
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_ALWAYS, 1, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
@@ -121,13 +121,14 @@ void Renderer::draw(const Mesh& mesh, const glm::dmat4& model, const Camera& cam
   HG_GL_CHECK();
 }
 
-void Renderer::lines(std::span<const glm::vec3> points, const Camera& camera, glm::vec4 tint) {
+void Renderer::lines(std::span<const glm::vec3> points, const Camera& camera, glm::vec4 tint,
+                     bool marked) {
   flat_.use();
   set_camera(flat_, camera);
   flat_.set("u_model", glm::mat4(1.0f));
   flat_.set("u_tint", tint);
   glEnable(GL_BLEND);
-  glStencilMask(0);  // a line is not an object: labels may cross the grid
+  if (!marked) glStencilMask(0);  // a guide: labels may cross it
   glBindVertexArray(lines_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, lines_vbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(points.size_bytes()), points.data(), GL_STREAM_DRAW);

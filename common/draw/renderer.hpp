@@ -36,8 +36,10 @@ class Renderer {
   void draw(const Mesh& mesh, const glm::dmat4& model, const Camera& camera, glm::vec4 tint,
             const Program* program = nullptr,
             const std::function<void(const Program&)>& uniforms = {}, bool on_top = false);
-  // GL_LINES between consecutive pairs of points, world space.
-  void lines(std::span<const glm::vec3> points, const Camera& camera, glm::vec4 tint);
+  // GL_LINES between consecutive pairs of points, world space; `marked`: in the stencil,
+  // as objects are (a guide such as the ground grid is not).
+  void lines(std::span<const glm::vec3> points, const Camera& camera, glm::vec4 tint,
+             bool marked = true);
 
   // A program from shaders/, compiled on first use and kept for the run.
   const Program& program(const std::string& vertex_file, const std::string& fragment_file);

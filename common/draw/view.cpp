@@ -74,7 +74,7 @@ void View::ground(double half_extent) {
     const float k = float(i);
     points.insert(points.end(), {{k, 0, -e}, {k, 0, e}, {-e, 0, k}, {e, 0, k}});
   }
-  lines(std::move(points), glm::vec4(color::grid, 1.0f));
+  lines(std::move(points), glm::vec4(color::grid, 1.0f), true);
 }
 
 void View::axes(double length) {
@@ -120,8 +120,8 @@ void View::arrow(const std::string& name, glm::dvec3 from, glm::dvec3 to, glm::v
   draw(name, mesh::arrow(), arrow_model(from, to), colour);
 }
 
-void View::lines(std::vector<glm::vec3> points, glm::vec4 colour) {
-  canvas_->lines.push_back({std::move(points), colour, camera});
+void View::lines(std::vector<glm::vec3> points, glm::vec4 colour, bool guide) {
+  canvas_->lines.push_back({std::move(points), colour, camera, guide});
 }
 
 void View::border(glm::vec3 colour) {

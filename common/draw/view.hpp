@@ -44,6 +44,7 @@ struct Canvas {
     std::vector<glm::vec3> points;
     glm::vec4 colour;
     Camera camera;
+    bool guide;  // the ground grid: labels may lie over it, as over the background
   };
 
   Canvas(Layout image, std::string language) : layout(image), lang(std::move(language)) {}
@@ -109,8 +110,9 @@ class View {
   void ghost(const std::string& name, const Mesh& mesh, const glm::dmat4& model);
   // An arrow from `from` to `to` (a vector of the slide), as a lesson object.
   void arrow(const std::string& name, glm::dvec3 from, glm::dvec3 to, glm::vec3 colour);
-  // Line segments between consecutive pairs of world points (no lighting, not in JSON).
-  void lines(std::vector<glm::vec3> points, glm::vec4 colour);
+  // Line segments between consecutive pairs of world points (no lighting, not in JSON);
+  // labels keep off them as off objects, unless they are a `guide` like the ground grid.
+  void lines(std::vector<glm::vec3> points, glm::vec4 colour, bool guide = false);
   // The border of the camera's viewport: the screen a camera of the lesson's draws on
   // (skipped with --plain).
   void border(glm::vec3 colour);

@@ -58,7 +58,8 @@ json::Value Frame::to_json() const {
 
 void Frame::render() const {
   renderer_.clear();
-  for (const Canvas::Lines& l : canvas.lines) renderer_.lines(l.points, l.camera, l.colour);
+  for (const Canvas::Lines& l : canvas.lines)
+    renderer_.lines(l.points, l.camera, l.colour, !l.guide);
   // Opaque objects first; ghosts after them, so what is behind a ghost shows through; the
   // x-ray draws last, over everything.
   auto pass = [&](auto wanted) {

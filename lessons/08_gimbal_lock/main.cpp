@@ -5,16 +5,14 @@
 //        extraction (errata 6-9): h = atan2(-f20, f22), p = asin(f21), r = atan2(-f01, f11)
 //        cos p = 0 (gimbal lock):  h = 0,  r = atan2(f10, f00)
 //        E(h, ±90°, r) = Rz(r ± h) Rx(±90°): only r ± h is left (errata 7, 8, 10)
-// The picture: the airplane (nose -z, wings x, fin +y) sits in three nested gimbal rings.
-// Read E from the left: the OUTER ring turns about the fixed world z by r (model Rz(r)),
-// it carries the MIDDLE ring, turning about its x by p (Rz(r) Rx(p)), which carries the
-// INNER ring, turning about its y by h (Rz(r) Rx(p) Ry(h) = E); the airplane rides the
-// inner ring, so it is drawn with E. Ring colours are the axis colours, r blue (z), p red
-// (x), h green (y); each ring's letter stands at an end of its pins, the axis it turns
-// about. The orange tube is the way of the nose tip so far. At p = ±90° the outer and
-// middle rings are coplanar and the inner ring's pins (h) line up with the outer ones (r):
-// both turn the airplane about world z, drawn in orange, and the nose keeps to one circle.
-// One degree of freedom is lost: no ring turns about the third axis, Rz(r) y (erratum 10).
+// The picture: the airplane (nose -z, wings x, fin +y) in three nested gimbal rings, read
+// from E's left: the OUTER ring turns about world z by r, carries the MIDDLE ring (about
+// its x by p), which carries the INNER ring (about its y by h); the airplane rides the
+// inner ring, drawn with E. Rings in the axis colours (r blue, p red, h green), each
+// letter at the end of its ring's pins; orange, the nose tip's way so far. At p = ±90°
+// the inner ring's pins (h) line up with the outer ones (r): both turn about world z
+// (orange), and the nose keeps to one circle. One degree of freedom is lost: no ring
+// turns about the third axis, Rz(r) y (erratum 10).
 // The panel shows the angles, E, the angles extracted back from E, and the lock branch.
 // Animation (p stays --p): the first half turns h from 0 to --h (inner ring), the second
 // half r from 0 to --r (outer ring); with --p 0 the nose's way turns a corner between them.
@@ -31,14 +29,14 @@ namespace {
 
 // A gimbal ring: a torus of `radius` in the plane of the unit axes `pivot` and `other`
 // (object space), with two pins along ±pivot out to `pin_to`, where the parent holds it.
-hg::Mesh gimbal_ring(float radius, int pivot, int other, float pin_to) {
-  const float pin = 0.03f;  // pin radius, scene units
+hg::Mesh gimbal_ring(double radius, int pivot, int other, double pin_to) {
+  const float from = float(radius), to = float(pin_to), pin = 0.03f;  // pin radius 0.03
   const glm::vec3 a(pivot == 0, pivot == 1, pivot == 2), b(other == 0, other == 1, other == 2);
   hg::Mesh ring;
-  ring.add_torus(a, b, radius, 0.045f, glm::vec3(1.0f));
+  ring.add_torus(a, b, from, 0.045f, glm::vec3(1.0f));
   hg::Mesh pins;  // add_tube runs along +y: turn its y onto the pivot by a cyclic swap
-  pins.add_tube(radius, pin_to, pin, pin, glm::vec3(1.0f), 12);
-  pins.add_tube(-pin_to, -radius, pin, pin, glm::vec3(1.0f), 12);
+  pins.add_tube(from, to, pin, pin, glm::vec3(1.0f), 12);
+  pins.add_tube(-to, -from, pin, pin, glm::vec3(1.0f), 12);
   for (hg::Vertex v : pins.vertices) {
     for (glm::vec3* w : {&v.position, &v.normal})
       *w = pivot == 0   ? glm::vec3(w->y, w->z, w->x)
@@ -70,12 +68,9 @@ int main(int argc, char** argv) {
   // Radii: inner ring clears the airplane (half span 0.95); pins reach the parent ring,
   // the outer ring's the frame at pins_r.
   const double radius_r = 1.85, radius_p = 1.55, radius_h = 1.25, pins_r = 2.25;
-  const hg::Mesh ring_r =
-      gimbal_ring(float(radius_r), 2, 0, float(pins_r));  // outer: pins z, holds x pins
-  const hg::Mesh ring_p =
-      gimbal_ring(float(radius_p), 0, 1, float(radius_r));  // middle: pins x, holds y pins
-  const hg::Mesh ring_h =
-      gimbal_ring(float(radius_h), 1, 2, float(radius_p));  // inner: pins y, holds the plane
+  const hg::Mesh ring_r = gimbal_ring(radius_r, 2, 0, pins_r);    // outer: pins z, holds x pins
+  const hg::Mesh ring_p = gimbal_ring(radius_p, 0, 1, radius_r);  // middle: pins x, holds y's
+  const hg::Mesh ring_h = gimbal_ring(radius_h, 1, 2, radius_p);  // inner: pins y, the plane
   hg::Mesh cone, world_z;  // a point on the nose block (which ends at z = −0.9); world z
   cone.add_tube(0.0f, 0.25f, 0.1f, 0.0f, glm::vec3(1.0f));
   world_z.add_path({{0, 0, -2.7f}, {0, 0, 2.7f}}, 0.028f, glm::vec3(1.0f), 12);
@@ -142,8 +137,7 @@ int main(int argc, char** argv) {
     frame.note("");
     frame.matrix("E", {"E(h, p, r) ="}, E);
     frame.value("extracted",
-                hg::json::Value::array(
-                    {glm::degrees(found.h), glm::degrees(found.p), glm::degrees(found.r)}));
+                hg::json::vec(glm::degrees(glm::dvec3(found.h, found.p, found.r))));
     frame.value("gimbal_lock", found.gimbal_lock);
     frame.note({"extracted from E:", "E-ből kinyerve:"});
     frame.note(angle("h", found.h, false) + "  " + angle("p", found.p, false) + "  " +

@@ -114,10 +114,9 @@ int main(int argc, char** argv) {
     views[2].lines(arc(Rx, basis * glm::dvec3(0, 1, 0), alpha),
                    glm::vec4(hg::color::accent, 1));
     views[3].lines(arc(X_of, basis * s, alpha), glm::vec4(hg::color::accent, 1));
-    views[2].label(slide::transform_point(Rx(alpha / 2), {0, 1.12 * basis, 0}), "α",
+    views[2].label(slide::transform_point(Rx(alpha / 2), {0, basis, 0}), "α",
                    hg::color::accent);
-    views[3].label(slide::transform_point(X_of(alpha / 2), 1.12 * basis * s), "α",
-                   hg::color::accent);
+    views[3].label(slide::transform_point(X_of(alpha / 2), basis * s), "α", hg::color::accent);
 
     frame.value("r", hg::json::vec(r));
     frame.value("s", hg::json::vec(s));
