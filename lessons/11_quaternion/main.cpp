@@ -21,30 +21,19 @@
 // applies both, and equals slide::to_matrix (any length) for this unit q.
 // Left out on purpose: products of two rotations (c = r q, shown by lesson 12's keys),
 // matrix → quaternion (slides.hpp has both methods), exp, log and powers.
+#include "draw/arcs.hpp"      // hg::Arc, hg::stroke: p's tip turned about u, as a path
 #include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"    // slide::Quat, quat_from_axis_angle, inverse, to_matrix_unit
 
 #include <algorithm>
 #include <cmath>
 
-namespace {
-
-using slide::Quat;
-
-constexpr double airplane = 1.0;  // the airplane's scale: about as long as p
-
-// p turned by the angle a about the unit axis u (Rodrigues): for the arc and the circle.
-glm::dvec3 turned(glm::dvec3 p, glm::dvec3 u, double a) {
-  const glm::dvec3 along = glm::dot(p, u) * u, across = p - along;
-  return along + std::cos(a) * across + std::sin(a) * glm::cross(u, across);
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
+  using slide::Quat;
   glm::dvec3 axis{0.25, 1.0, 0.35};  // rotation axis u (normalised by the lesson)
   double phi = 120;                  // rotation angle φ, degrees: the slide's 2φ
   glm::dvec3 p{1.2, -0.2, 1.0};      // the vector p that q turns
+  constexpr double airplane = 1.0;   // the airplane's scale: about as long as p
 
   hg::Lesson lesson({.id = "11_quaternion",
                      .title = {"Quaternions", "Kvaterniók"},
@@ -72,21 +61,18 @@ int main(int argc, char** argv) {
     // What both views keep in view in every frame: the axis through the origin, p's whole
     // circle about it, and the airplane however it is turned.
     const double reach = std::max(glm::length(p), 1.2) + 0.35;
-    std::vector<glm::dvec3> circle, seen = {-reach * u, reach * u};
-    for (int k = 0; k < 96; ++k) {
-      circle.push_back(turned(p, u, glm::two_pi<double>() * ((k + 1) / 2) / 48));
-      seen.push_back(circle.back());
-    }
+    const hg::Arc circle{{0, 0, 0}, u, p, glm::two_pi<double>()};  // p's tip about u
+    std::vector<glm::dvec3> seen = {-reach * u, reach * u};
+    for (int k = 0; k <= 48; ++k) seen.push_back(circle.at(circle.phi * k / 48));
     for (const glm::dvec3& c : hg::corners(glm::dvec3(-0.9), glm::dvec3(0.9)))
       seen.push_back(c);
     const hg::Fit from{.from = {4.6, 3.8, 7.6}, .fill = 0.9};
     const glm::dvec3 centre = glm::dot(p, u) * u;         // the centre of p's circle
     const bool on_axis = glm::length(p - centre) < 1e-6;  // p ∥ u: p does not move
 
-    hg::Mesh line;  // the axis through the origin, thinner than the vectors, its head at +u
-    line.add_path({glm::vec3(-reach * u), glm::vec3((reach - 0.3) * u)}, 0.015f,
-                  hg::color::text);
-    const hg::Mesh& axis_line = frame.mesh(std::move(line));
+    // The axis through the origin, thinner than the vectors, its head at +u.
+    const hg::Mesh& axis_line = frame.mesh(hg::stroke(
+        {glm::vec3(-reach * u), glm::vec3((reach - 0.3) * u)}, {0.015f, hg::color::text}));
     auto draw_axis = [&](hg::View& view) {
       view.draw("axis u", axis_line, glm::dmat4(1.0), hg::color::white);
       view.arrow("u", (reach - 0.4) * u, reach * u, hg::color::text);
@@ -96,18 +82,13 @@ int main(int argc, char** argv) {
     left.heading({"q p q⁻¹ turns one vector", "q p q⁻¹ egy vektort forgat"});
     left.fit(seen, from);
     draw_axis(left);
-    if (!left.plain() && !on_axis)
-      left.lines({circle.begin(), circle.end()}, glm::vec4(hg::color::grid, 1));
+    if (!left.plain() && !on_axis) left.lines(circle.edges(48), glm::vec4(hg::color::grid, 1));
     if (!on_axis && std::abs(phi_now) > 1e-9) {
-      std::vector<glm::vec3> arc;  // p's tip from 0 to φ: 2° steps
-      const int steps = std::max(2, int(std::ceil(std::abs(phi_now) / glm::radians(2.0))));
-      for (int k = 0; k <= steps; ++k)
-        arc.push_back(glm::vec3(turned(p, u, phi_now * k / steps)));
-      hg::Mesh path;
-      path.add_path(arc, 0.02f, hg::color::accent);
-      left.draw("arc of p", frame.mesh(std::move(path)), glm::dmat4(1.0), hg::color::white);
-      const glm::dvec3 middle = turned(p, u, phi_now / 2);
-      left.label(centre + 0.7 * (middle - centre), "φ = " + hg::format_degrees(phi_now, 0),
+      const hg::Arc arc{{0, 0, 0}, u, p, phi_now};  // p's tip from 0 to φ: 2° steps
+      const std::vector<glm::vec3> way = arc.points(hg::steps_of(phi_now, glm::radians(2.0)));
+      left.draw("arc of p", frame.mesh(hg::stroke(way, {0.02f, hg::color::accent})),
+                glm::dmat4(1.0), hg::color::white);
+      left.label((centre + arc.middle()) / 2.0, "φ = " + hg::format_degrees(phi_now, 0),
                  hg::color::accent);
     }
     left.arrow("p", {0, 0, 0}, p, hg::color::ghost);
