@@ -24,19 +24,14 @@
 //     q = (u, 0), a half turn, and R = 2uuᵀ − I.
 // Left out on purpose: which of the many rotations taking s to t this one is (the one
 // about s × t, the shortest arc); an up vector kept fixed (a camera's look-at).
+#include "draw/arcs.hpp"      // hg::Arc, hg::stroke: s turned about u, as a path
 #include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"    // slide::rotation_between, R_between, to_matrix_unit, pow_q
 
 #include <cmath>
-#include <cstdio>
-
-namespace {
-
-using slide::Quat;
-
-}  // namespace
 
 int main(int argc, char** argv) {
+  using slide::Quat;
   glm::dvec3 s_given{1.0, 0.1, 0.5};    // direction s (normalised by the lesson)
   glm::dvec3 t_given{-0.3, 1.0, 0.15};  // direction t that s is turned onto
 
@@ -75,36 +70,22 @@ int main(int argc, char** argv) {
     const double error_printed =
         glm::length((q_printed * Quat{s, 0} * slide::conj(q_printed)).v - t);
 
-    // The sphere seen from the lessons' usual direction, kept whole in every frame.
-    const glm::dvec3 from{4.6, 3.35, 7.6};
-    std::vector<glm::dvec3> seen;
-    for (const glm::vec3& point : hg::circle_edges(from, 1.3)) seen.push_back(point);
-    frame.fit(seen, {.from = from, .fill = 0.9});
-    if (!frame.plain()) {
-      frame.lines(hg::circle_edges(from, 1.0),
-                  glm::vec4(hg::color::grid, 1));  // the sphere's outline
-      frame.lines(hg::circle_edges(u, 1.0),
-                  glm::vec4(hg::color::grid, 1));  // the great circle of s, t
-    }
-    if (two_phi > 1e-9) {
-      std::vector<glm::vec3> arc, fan;  // s turned about u by 0 → 2φ, 1° steps
-      const int steps = std::max(2, int(std::ceil(glm::degrees(two_phi))));
-      for (int k = 0; k <= steps; ++k) {
-        arc.push_back(
-            glm::vec3(slide::rotate(slide::quat_from_axis_angle(u, two_phi * k / steps), s)));
-        if (k % 6 == 0) fan.insert(fan.end(), {glm::vec3(0), arc.back()});
-      }
-      hg::Mesh path;
-      path.add_path(arc, 0.018f, hg::color::accent);
-      frame.draw("arc from s to t", frame.mesh(std::move(path)), glm::dmat4(1.0),
-                 hg::color::white);
+    // The sphere seen from the lessons' usual direction, with room for the labels round it.
+    const std::vector<glm::vec3> room = hg::circle_edges({4.6, 3.35, 7.6}, 1.3);
+    frame.fit({room.begin(), room.end()}, {.from = {4.6, 3.35, 7.6}, .fill = 0.9});
+    if (!frame.plain())  // the sphere's outline and the great circle of s and t
+      for (glm::dvec3 normal : {glm::dvec3(4.6, 3.35, 7.6), u})
+        frame.lines(hg::circle_edges(normal, 1.0), glm::vec4(hg::color::grid, 1));
+    if (two_phi > 1e-9) {  // s turned about u by 0 → 2φ in 1° steps, fanned in to the centre
+      const hg::Arc arc{{0, 0, 0}, u, s, two_phi};
+      const std::vector<glm::vec3> way = arc.points(hg::steps_of(glm::degrees(two_phi), 1));
+      std::vector<glm::vec3> fan;
+      for (size_t k = 0; k < way.size(); k += 6) fan.insert(fan.end(), {glm::vec3(0), way[k]});
+      frame.draw("arc from s to t", frame.mesh(hg::stroke(way, {0.018f, hg::color::accent})),
+                 glm::dmat4(1.0), hg::color::white);
       if (!frame.plain())
-        frame.lines(fan,
-                    glm::vec4(glm::mix(hg::color::accent, hg::color::background, 0.5f), 1));
-      const glm::dvec3 middle = slide::rotate(slide::quat_from_axis_angle(u, two_phi / 2), s);
-      // Inside the arc, half a label's width to the left: a label runs right from its point.
-      const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), from));
-      frame.label(0.5 * middle - 0.3 * right, "2φ = " + hg::format_degrees(two_phi, 0),
+        frame.lines(fan, glm::vec4(glm::mix(hg::color::accent, hg::color::background, .5f), 1));
+      frame.label(0.5 * arc.middle(), "2φ = " + hg::format_degrees(two_phi, 0),
                   hg::color::accent);
     }
     frame.arrow("s", {0, 0, 0}, s, hg::color::ghost);
