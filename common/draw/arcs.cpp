@@ -25,6 +25,14 @@ std::vector<glm::vec3> Arc::edges(int steps) const {
   return pairs;
 }
 
+std::vector<glm::vec3> traced(const std::function<glm::dmat4(double)>& M, glm::dvec3 p,
+                              int steps) {
+  std::vector<glm::vec3> points;
+  for (int k = 0; k <= steps; ++k)
+    points.push_back(glm::vec3(slide::transform_point(M(double(k) / steps), p)));
+  return points;
+}
+
 int steps_of(double angle, double most) {
   return std::max(2, int(std::ceil(std::abs(angle) / most)));
 }

@@ -1,4 +1,4 @@
-// Arcs swept by a rotation, and ticks along a path: how a picture shows that something
+// Arcs swept by a rotation, paths and ticks along them: how a picture shows that something
 // turned, which way, and how far. An Arc is the point `from` turned about the axis through
 // `centre` by every angle from 0 to φ with slide::R_goldman, the slides' rotation about an
 // arbitrary axis (X = T(c) R(axis, a) T(−c)); stroke() makes the tube a view draws, with an
@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace hg {
@@ -35,6 +36,11 @@ struct Arc {
 
 // How many equal steps of at most `most` radians sweep `angle`: 2 or more, so it bends.
 int steps_of(double angle, double most);
+
+// The way a point p goes under a family of transforms: M(s) p at s = k/steps, k = 0 … steps
+// (the nose's path under slerp(q, r, s), a corner's under an interpolated matrix).
+std::vector<glm::vec3> traced(const std::function<glm::dmat4(double)>& M, glm::dvec3 p,
+                              int steps);
 
 // How a path is drawn: a tube, and an arrowhead (a cone) at its last point where asked.
 struct Stroke {
