@@ -18,9 +18,11 @@
 // --keys: squad left, slerp on every segment right, whose path turns sharply at each key.
 // Left out on purpose: the algebraic form (r q⁻¹)^t q (equal to slerp; slides.hpp tests
 // it) and camera orientations, whose tilting up vector the slide only mentions.
-#include "base/error.hpp"     // hg::UsageError: a bad key names its option
-#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "math/slides.hpp"    // slide::slerp, squad, squad_control, align_signs, E(h, p, r)
+#include "base/error.hpp"      // hg::UsageError: a bad key names its option
+#include "base/subscript.hpp"  // hg::subscript: q₀, a₁
+#include "draw/arcs.hpp"       // hg::traced, stroke, add_ticks: the nose path, its ticks
+#include "lesson/lesson.hpp"   // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"     // slide::slerp, squad, squad_control, align_signs, E(h, p, r)
 
 #include <algorithm>
 #include <cmath>
@@ -31,19 +33,13 @@ namespace {
 using slide::Quat;
 using Key = std::vector<double>;  // x, y, z, DEG: the axis and the full angle, degrees
 
-constexpr double radius = 1.2;     // of the sphere the nose path is drawn on
-constexpr double airplane = 0.5;   // the airplane's scale, small enough to show the path
-constexpr double key_size = 0.25;  // the keys' scale, at their noses on the sphere
-
 Quat key_quat(const Key& k) {
   return slide::quat_from_axis_angle({k[0], k[1], k[2]}, glm::radians(k[3]));
 }
-
 // A key as typed (`typed`, given to `option`): its axis must have a direction.
 void check_key(const Key& k, const std::string& option, std::string_view typed) {
   hg::require_direction({k[0], k[1], k[2]}, option, "the axis of " + hg::in_quotes(typed));
 }
-
 // --keys "x,y,z,DEG/x,y,z,DEG/x,y,z,DEG[/...]".
 std::vector<Quat> parse_keys(const std::string& text) {
   std::vector<Quat> keys;
@@ -58,15 +54,10 @@ std::vector<Quat> parse_keys(const std::string& text) {
     throw hg::UsageError("--keys: " + hg::in_quotes(text) + " needs 3 or more keys");
   return keys;
 }
-
 hg::json::Value quats_json(const std::vector<Quat>& qs) {
   hg::json::Value list = hg::json::Value::array();
   for (const Quat& q : qs) list.push_back(hg::json::quat(q));
   return list;
-}
-std::string sub(size_t i) {  // ₀, ₁, ...
-  const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
-  return i < 10 ? digits[i] : std::to_string(i);
 }
 
 }  // namespace
@@ -77,7 +68,10 @@ int main(int argc, char** argv) {
   double t = 0.5;                         // slerp's t of a still; animations run 0 → 1
   std::string naive = "matrix";           // the interpolation shown beside slerp
   std::optional<std::vector<Quat>> keys;  // --keys: three or more keys, for squad
-
+  constexpr double radius = 1.2;          // of the sphere the nose path is drawn on
+  constexpr double airplane = 0.5;        // the airplane's scale, small enough to show the path
+  constexpr double key_size = 0.25;       // the keys' scale, at their noses on the sphere
+  constexpr double room = 0.6;            // round the sphere, for the keys' airplanes and names
   hg::Lesson lesson(
       {.id = "12_slerp",
        .title = {"Spherical linear interpolation", "Gömbi lineáris interpoláció"},
@@ -145,46 +139,41 @@ int main(int argc, char** argv) {
     // the path for all t, the keys (and a_i) there, then the airplane and its nose now.
     const glm::dvec3 nose{0, 0, -radius};       // the traced point, on the nose's axis
     const glm::dvec3 seen_from{6.0, 4.3, 8.0};  // the cameras' direction from the centre
+    const glm::dmat4 I(1.0);                    // paths are built in world space
     auto show = [&](hg::View& view, const std::string& which, auto model, bool controls) {
-      const std::vector<glm::vec3> room = hg::circle_edges(seen_from, radius + 0.6);
-      view.fit({room.begin(), room.end()},
+      const std::vector<glm::vec3> seen = hg::circle_edges(seen_from, radius + room);
+      view.fit({seen.begin(), seen.end()},
                {.from = seen_from, .fovy_degrees = 28, .fill = 0.92});
       for (glm::dvec3 normal : {seen_from, glm::dvec3(0, 1, 0)})  // outline and equator
         if (!view.plain())
           view.lines(hg::circle_edges(normal, radius), glm::vec4(hg::color::grid, 1));
-      std::vector<glm::vec3> points;  // 100 per segment: a tick every 0.1 of its t
-      const int steps = 100 * int(n - 1);
-      for (int k = 0; k <= steps; ++k)
-        points.push_back(glm::vec3(slide::transform_point(model(double(k) / steps), nose)));
-      hg::Mesh path;
-      path.add_path(points, 0.02f, hg::color::accent);
-      for (size_t k = 0; k < points.size(); k += 10)
-        path.add_box(points[k], glm::vec3(0.032f), hg::color::muted);
-      view.draw("nose path" + which, frame.mesh(std::move(path)), glm::dmat4(1.0),
-                hg::color::white);
+      // 100 steps per segment: a tick every 0.1 of its t.
+      const std::vector<glm::vec3> points = hg::traced(model, nose, 100 * int(n - 1));
+      hg::Mesh path = hg::stroke(points, {0.02f, hg::color::accent});
+      hg::add_ticks(path, points, 10, 0.032f, hg::color::muted);
+      view.draw("nose path" + which, frame.mesh(std::move(path)), I, hg::color::white);
       for (size_t k = 0; k < n; ++k) {  // keys that turn the nose alike get stacked labels
         const slide::mat4 M_k = slide::to_matrix_unit(q[k]);
         const glm::dvec3 tip = slide::transform_point(M_k, nose);
         view.ghost("key q" + std::to_string(k) + which, hg::mesh::airplane(),
                    slide::T(tip) * M_k * slide::S(key_size, key_size, key_size));
-        view.label(tip, "q" + sub(k));
+        view.label(tip, "q" + hg::subscript(k));
       }
       for (size_t k = 0; controls && k < n; ++k) {
         const glm::dvec3 tip = slide::transform_point(slide::to_matrix_unit(a[k]), nose);
         view.draw("control point a" + std::to_string(k), hg::mesh::sphere(),
                   slide::T(tip) * slide::S(0.05, 0.05, 0.05), hg::color::y);
-        view.label(tip, "a" + sub(k), hg::color::y);
+        view.label(tip, "a" + hg::subscript(k), hg::color::y);
       }
       const slide::mat4 M = model(along);
       view.draw("airplane" + which, hg::mesh::airplane(),
                 M * slide::S(airplane, airplane, airplane), hg::color::white);
       const glm::dvec3 dot = slide::transform_point(M, nose);  // the nose, on the sphere
-      hg::Mesh line;  // from the airplane's nose (z = −0.9 in the mesh) out to the sphere
-      line.add_path({glm::vec3(slide::transform_point(M, 0.9 * airplane / radius * nose)),
-                     glm::vec3(dot)},
-                    0.012f, hg::color::x);
-      view.draw("nose direction" + which, frame.mesh(std::move(line)), glm::dmat4(1.0),
-                hg::color::white);
+      // The nose's direction: from the airplane's nose (z = −0.9 in the mesh) to the sphere.
+      const std::vector<glm::vec3> ray{
+          slide::transform_point(M, 0.9 * airplane / radius * nose), dot};
+      view.draw("nose direction" + which, frame.mesh(hg::stroke(ray, {0.012f, hg::color::x})),
+                I, hg::color::white);
       view.draw("nose at t" + which, hg::mesh::sphere(),
                 slide::T(dot) * slide::S(0.07, 0.07, 0.07), hg::color::x);
     };
@@ -212,7 +201,8 @@ int main(int argc, char** argv) {
       frame.value("M_naive", hg::json::rows(M_compared));  // the panel has no room for it
       frame.note(hg::Text{"segment i = ", "szakasz: i = "} + std::to_string(i));
     }
-    for (size_t k : {i, i + 1}) frame.note("q" + sub(k) + " = " + hg::format_quat(q[k]));
+    for (size_t k : {i, i + 1})
+      frame.note("q" + hg::subscript(k) + " = " + hg::format_quat(q[k]));
     if (!keys) {
       const double cos_phi = slide::dot(q[0], q[1]);
       frame.value("cos_phi", cos_phi);
@@ -229,7 +219,7 @@ int main(int argc, char** argv) {
       frame.note("           + log(qᵢ⁻¹qᵢ₊₁))/4]");
       frame.note({"ends: q₋₁ = q₀, qₙ = qₙ₋₁", "a végeken: q₋₁ = q₀, qₙ = qₙ₋₁"});
       for (size_t k : {i, i + 1})
-        frame.note("a" + sub(k) + " = " + hg::format_quat(a[k]), hg::color::y);
+        frame.note("a" + hg::subscript(k) + " = " + hg::format_quat(a[k]), hg::color::y);
     }
     frame.note((keys ? "squad = " : "slerp = ") + hg::format_quat(q_t));
     frame.matrix("M_q", "M(q) =", M_q);
@@ -242,7 +232,7 @@ int main(int argc, char** argv) {
     } else if (!keys) {
       frame.matrix("M_naive", "E((1−t)·(h,p,r)₀ + t·(h,p,r)₁) =", M_compared);
       for (const auto& [k, e] : {std::pair{0, e_0}, std::pair{1, e_1}})  // what was mixed
-        frame.note("(h,p,r)" + sub(k) + " = (" + hg::format_degrees(e.h, 0) + ", " +
+        frame.note("(h,p,r)" + hg::subscript(k) + " = (" + hg::format_degrees(e.h, 0) + ", " +
                    hg::format_degrees(e.p, 0) + ", " + hg::format_degrees(e.r, 0) + ")");
     }
     // The legend, in the colours it names.
