@@ -20,7 +20,7 @@
 // it) and camera orientations, whose tilting up vector the slide only mentions.
 #include "base/error.hpp"      // hg::UsageError: a bad key names its option
 #include "base/subscript.hpp"  // hg::subscript: q₀, a₁
-#include "draw/arcs.hpp"       // hg::traced, stroke, add_ticks: the nose path, its ticks
+#include "draw/arc_path.hpp"   // hg::traced, stroke, add_ticks: the nose path, its ticks
 #include "lesson/lesson.hpp"   // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"     // slide::slerp, squad, squad_control, align_signs, E(h, p, r)
 
