@@ -1,9 +1,10 @@
 // projection.cpp: the projection matrices, the frustums and the viewport.
 #include "math/projection.hpp"
 
-#include "math/internal.hpp"     // fail, number
-#include "math/scaling.hpp"      // S, for P_o⁻¹
-#include "math/translation.hpp"  // T, for P_o⁻¹
+#include "math/internal.hpp"       // fail, number
+#include "math/rigid_normals.hpp"  // rigid_inverse, inverse, for the view volume
+#include "math/scaling.hpp"        // S, for P_o⁻¹
+#include "math/translation.hpp"    // T, for P_o⁻¹
 
 #include <cmath>
 #include <numbers>
@@ -160,6 +161,10 @@ vec3 ndc_to_window(const vec3& ndc, double x, double y, double w, double h, doub
   return vec3(x + (ndc.x + 1) * w / 2,  // x_w = x + (x_ndc + 1) w/2
               y + (ndc.y + 1) * h / 2,  // y_w = y + (y_ndc + 1) h/2
               depth_range(ndc.z, n_d, f_d));
+}
+
+mat4 view_volume(const mat4& V, const mat4& P) {
+  return rigid_inverse(V) * inverse(P);  // slide: NDC → world, V⁻¹ P⁻¹
 }
 
 }  // namespace slide

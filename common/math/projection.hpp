@@ -114,4 +114,11 @@ double depth_range(double z_ndc, double n_d = 0.0, double f_d = 1.0);
 vec3 ndc_to_window(const vec3& ndc, double x, double y, double w, double h, double n_d = 0.0,
                    double f_d = 1.0);
 
+// The view volume ("nézeti térfogat") of a camera with view V (rigid: world → eye) and
+// projection P (eye → clip), in world space: NDC → world, the cube [−1, 1]³ mapped by
+//   V⁻¹ P⁻¹   (and divided by w): a box for P_o, a csonka gúla (frustum) for P_p.
+// Its faces z = −1 and z = +1 are the near and far planes. Throws std::domain_error if V
+// is not rigid or P is singular.
+mat4 view_volume(const mat4& V, const mat4& P);
+
 }  // namespace slide

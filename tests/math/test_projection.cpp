@@ -271,3 +271,15 @@ TEST_CASE("viewport: w ≤ 0 or h ≤ 0 is rejected") {
   CHECK_THROWS_AS(viewport(0, 0, 0, 10), std::domain_error);
   CHECK_THROWS_AS(ndc_to_window(vec3(0), 0, 0, 10, -1), std::domain_error);
 }
+
+TEST_CASE("view_volume: V⁻¹ P⁻¹ takes the NDC cube's corners to the frustum's in world space") {
+  // A camera at e looking down its −z: the near corner (−1, −1, −1) is (l, b, −N) in eye
+  // space, the far corner (1, 1, 1) is (r, t, −N)·F/N, each then moved by V⁻¹ = T(e).
+  const double l = -0.4, r = 0.6, b = -0.3, t = 0.5, N = 1.0, F = 8.0;
+  const vec3 e(1, 2, 3);
+  const mat4 V = T(-e), P = P_p(l, r, b, t, -N, -F);
+  const mat4 to_world = view_volume(V, P);
+  CHECK(close(transform_point(to_world, {-1, -1, -1}), e + vec3(l, b, -N), 1e-12));
+  CHECK(close(transform_point(to_world, {1, 1, 1}), e + vec3(r, t, -N) * (F / N), 1e-10));
+  CHECK_THROWS_AS(view_volume(S(2, 1, 1), P), std::domain_error);  // V not rigid
+}
