@@ -71,7 +71,7 @@ if(OSMESA_FOUND)
 endif()
 
 homogen_layer(draw
-  SOURCES camera.cpp captions.cpp layout.cpp mesh.cpp meshes.cpp renderer.cpp view.cpp
+  SOURCES camera.cpp captions.cpp layout.cpp mesh.cpp meshes.cpp renderer.cpp view.cpp volume.cpp scene_axes.cpp scene_camera.cpp scene_dot.cpp scene_mapped.cpp scene_pixel.cpp scene_rectangle.cpp
   LINKS homogen_gl
   PRIVATE Freetype::Freetype)
 
