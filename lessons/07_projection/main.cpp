@@ -19,9 +19,11 @@
 // --convergence, seen from above. Animation: the view widens, fovy from fovy/3 to --fovy
 // (with --frustum the near rectangle from 1/3 to full size).
 // Left out on purpose: clipping itself, the viewport and depth-range step, the simple P_O.
-#include "base/error.hpp"     // hg::UsageError: option combinations the parser cannot see
-#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "math/slides.hpp"    // slide::P_o, P_p, P_p_gl, P_p_printed, fov, stereo_frustum, S, T
+#include "base/error.hpp"  // hg::UsageError: option combinations the parser cannot see
+#include "draw/scene_rectangle.hpp"  // hg::rectangle_edges: the screen the eyes share
+#include "draw/volume.hpp"           // hg::volume, volume_labels: a view volume from outside
+#include "lesson/lesson.hpp"         // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"  // slide::P_o, P_p, P_p_printed, fov, stereo_frustum, view_volume
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::lookAt for the cameras
 
@@ -53,6 +55,14 @@ const Props& props() {
   }();
   return built;
 }
+
+// A camera the picture shows: its V and P, its volume's colour, the headings of its views.
+struct Volume {
+  std::string name;
+  glm::dmat4 V, P;
+  glm::vec3 colour;
+  hg::Text outside, through;
+};
 
 }  // namespace
 
@@ -97,8 +107,9 @@ int main(int argc, char** argv) {
   });
 
   return lesson.run(argc, argv, [&](hg::Frame& frame) {
-    const bool symmetric = !frustum;
-    const bool stereo = mode == "stereo";
+    const bool symmetric = !frustum, stereo = mode == "stereo";
+    const bool ortho = mode == "ortho" || mode == "both";
+    const bool perspective = mode == "perspective" || mode == "both";
 
     // The camera being projected, above the floor and looking down the rows (−z in eye).
     const glm::dvec3 eye{0, 7, 2}, middle{0, 0.4, -6};
@@ -108,10 +119,10 @@ int main(int argc, char** argv) {
         (1 + 2 * frame.progress) / 3;       // the animation widens the view: 1/3 → 1
     const double phi = widen * fovy * deg;  // φ of this frame, radians
     const double aspect = 4.0 / 3.0;        // of the camera's screen, symmetric case
-    const slide::Frustum p = symmetric
-                                 ? slide::frustum_from_fovy(phi, aspect, N)
-                                 : slide::Frustum{widen * (*frustum)[0], widen * (*frustum)[1],
-                                                  widen * (*frustum)[2], widen * (*frustum)[3]};
+    const std::vector<double> f = frustum.value_or(std::vector<double>(4));  // --frustum
+    const slide::Frustum p =
+        symmetric ? slide::frustum_from_fovy(phi, aspect, N)
+                  : slide::Frustum{widen * f[0], widen * f[1], widen * f[2], widen * f[3]};
     // Signed planes n = −N, f = −F (erratum 5); drawn as is: it equals glm::frustum.
     const glm::dmat4 P_p = slide::P_p(p.l, p.r, p.b, p.t, -N, -F);  // POI slide: P_p
     const glm::dmat4 P_printed = slide::P_p_printed(p.l, p.r, p.b, p.t, -N, -F);  // −P_p
@@ -119,42 +130,29 @@ int main(int argc, char** argv) {
     const slide::Frustum o{k * p.l, k * p.r, k * p.b, k * p.t};
     const glm::dmat4 P_o = slide::P_o(o.l, o.r, o.b, o.t, -N, -F);  // POI slide: P_o
 
-    // The volumes shown: a camera (V, P) each, with its edge colour and headings.
-    struct Volume {
-      std::string name;
-      glm::dmat4 V, P;
-      glm::vec3 colour;
-      hg::Text outside, through;
-    };
+    // The cameras shown: the box, the frustum, or the two eyes of a stereo pair.
     std::vector<Volume> volumes;
-    if (mode == "ortho" || mode == "both")
-      volumes.push_back({"orthographic",
-                         V,
-                         P_o,
-                         hg::color::accent,
-                         {"orthographic: the box", "ortogonális: téglatest"},
-                         {"the camera's view through P_o", "a kamera képe P_o-val"}});
-    if (mode == "perspective" || mode == "both")
-      volumes.push_back({"perspective",
-                         V,
-                         P_p,
-                         hg::color::accent,
-                         {"perspective: the frustum", "perspektív: csonka gúla"},
-                         {"the camera's view through P_p", "a kamera képe P_p-vel"}});
+    if (ortho)
+      volumes.push_back({"orthographic", V, P_o, hg::color::accent,
+                         hg::Text("orthographic: the box", "ortogonális: téglatest"),
+                         hg::Text("the camera's view through P_o", "a kamera képe P_o-val")});
+    if (perspective)
+      volumes.push_back({"perspective", V, P_p, hg::color::accent,
+                         hg::Text("perspective: the frustum", "perspektív: csonka gúla"),
+                         hg::Text("the camera's view through P_p", "a kamera képe P_p-vel")});
     for (int side : {-1, 1}) {  // left, right
       if (!stereo) break;
       const double offset = side * separation / 2;  // the eye's x in the camera's frame
       const slide::Frustum e = slide::stereo_frustum(phi, aspect, N, convergence, offset);
+      const glm::dmat4 V_e = slide::T(-offset, 0, 0) * V;  // POI slide: the eye moved by offset
       volumes.push_back(
-          {side < 0 ? "left eye" : "right eye",
-           slide::T(-offset, 0, 0) * V,  // POI slide: the eye moved by offset
-           slide::P_p(e.l, e.r, e.b, e.t, -N, -F),
+          {side < 0 ? "left eye" : "right eye", V_e, slide::P_p(e.l, e.r, e.b, e.t, -N, -F),
            side < 0 ? hg::color::x : hg::color::z,
-           {"stereo: two asymmetric frusta", "sztereó: két aszimmetrikus csonka gúla"},
+           hg::Text("stereo: two asymmetric frusta", "sztereó: két aszimmetrikus csonka gúla"),
            side < 0
-               ? hg::Text{"left eye (grey: the right eye's)", "bal szem (szürke: a jobb szemé)"}
-               : hg::Text{"right eye (grey: the left eye's)",
-                          "jobb szem (szürke: a bal szemé)"}});
+               ? hg::Text("left eye (grey: the right eye's)", "bal szem (szürke: a jobb szemé)")
+               : hg::Text("right eye (grey: the left eye's)",
+                          "jobb szem (szürke: a bal szemé)")});
     }
 
     // Views from outside on top (one per volume, or one for the stereo pair), the cameras'
@@ -165,8 +163,7 @@ int main(int argc, char** argv) {
     std::vector<hg::View> through = bottom.columns(int(volumes.size()));
     std::vector<glm::dvec3> framing;
     for (const Volume& v : volumes) {
-      for (glm::vec3 e : hg::cube_edges(slide::rigid_inverse(v.V) * slide::inverse(v.P)))
-        framing.push_back(e);
+      for (glm::vec3 e : hg::cube_edges(slide::view_volume(v.V, v.P))) framing.push_back(e);
       framing.insert(framing.end(), {eye + 1.2, eye - 1.2});
     }
     const glm::dmat4 V_inv = slide::rigid_inverse(V);  // eye → world
@@ -182,9 +179,7 @@ int main(int argc, char** argv) {
 
     for (size_t i = 0; i < volumes.size(); ++i) {
       const Volume& v = volumes[i];
-      const glm::dmat4 to_world = slide::rigid_inverse(v.V) * slide::inverse(v.P);  // NDC→world
       const bool first = i < outside.size();  // the first volume drawn in its view
-
       // From outside: the volume is the cube [−1,1]³ pulled back to world space.
       hg::View& out = outside[std::min(i, outside.size() - 1)];
       const std::string out_name = " (" + (stereo ? mode : v.name) + ", outside)";
@@ -192,23 +187,17 @@ int main(int argc, char** argv) {
         out.fit(framing, from_outside);
         out.heading(v.outside);
         scene(out, out_name);
-        out.label(slide::transform_point(to_world, {0, 1, -1}), {"near", "közeli"});
-        out.label(slide::transform_point(to_world, {0, 1, 1}), {"far", "távoli"});
+        hg::volume_labels(out, v.V, v.P);
       }
       out.draw("camera: " + v.name + out_name, props().camera,
                slide::rigid_inverse(v.V) * slide::Rx(-std::numbers::pi / 2), v.colour * 0.8f);
-      for (double z : {-1.0, 1.0})  // the near and far planes: the cube's faces z = ∓1
-        out.ghost((z < 0 ? "near plane: " : "far plane: ") + v.name + out_name,
-                  hg::mesh::cube(), to_world * slide::T(0, 0, z) * slide::S(2, 2, 1e-3));
-      out.lines(hg::cube_edges(to_world), glm::vec4(v.colour, 1));
+      hg::volume(out, v.V, v.P, v.colour, v.name + out_name);
       if (stereo && first) {  // the screen both eyes share, at distance D
         const double h = convergence * std::tan(phi / 2), a = aspect * h;
-        std::vector<glm::vec3> screen;
-        for (glm::dvec2 c :
-             {glm::dvec2(-a, -h), {a, -h}, {a, -h}, {a, h}, {a, h}, {-a, h}, {-a, h}, {-a, -h}})
-          screen.push_back(glm::vec3(slide::transform_point(V_inv, {c.x, c.y, -convergence})));
-        out.lines(screen, glm::vec4(hg::color::accent, 1));
-        out.label(glm::dvec3(screen[4]), {"shared screen", "közös ernyő"}, hg::color::accent);
+        out.lines(hg::rectangle_edges(V_inv, -a, a, -h, h, -convergence),
+                  glm::vec4(hg::color::accent, 1));
+        out.label(slide::transform_point(V_inv, {a, h, -convergence}),
+                  {"shared screen", "közös ernyő"}, hg::color::accent);
       }
 
       // Through the camera: its own V and P, on a screen of the frustum's aspect.
@@ -240,13 +229,12 @@ int main(int argc, char** argv) {
       frame.matrix("S", {"S(s), s = 2/size:", "S(s), s = 2/méret:"},
                    slide::S(2 / (o.r - o.l), 2 / (o.t - o.b), 2 / (N - F)));
     }
-    if (mode == "ortho" || mode == "both")
-      frame.matrix("P_o", {"P_o = S(s)T(t), n = −N, f = −F:"}, P_o);
+    if (ortho) frame.matrix("P_o", {"P_o = S(s)T(t), n = −N, f = −F:"}, P_o);
     if (mode == "ortho") {
       frame.note({"parallel lines stay parallel", "a párhuzamosság megmarad"});
       frame.note("= glm::ortho(l, r, b, t, N, F)");
     }
-    if (mode == "perspective" || mode == "both") {
+    if (perspective) {
       frame.matrix("P_p",
                    {"P_p, drawn (= glm::frustum):", "P_p, ezzel rajzolunk (= glm::frustum):"},
                    P_p);
