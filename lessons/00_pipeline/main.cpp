@@ -9,76 +9,40 @@
 //   window: x_w = x + (x_ndc + 1) w/2,  y_w = y + (y_ndc + 1) h/2,
 //           z_w = (z_ndc + 1)/2       nézeti ablak, mélység-távolság (depth range [0, 1])
 // The picture: six views of the one vertex p (orange), in the pipeline's order. Object
-// space: the cube and its own axes. World space: the cube placed by M, its frame's axes
-// M (e_i, 0) (directions: turned, not moved) at M (0, 0, 0, 1) = t (a point: moved), the
-// camera and its view volume. Eye space: the same with the camera at the origin looking
-// down −z; the orange segment is w = −z_e. Clip space, drawn as (x_c, y_c, w_c) with w_c
-// along −z and z_c left out: P is linear, so the cube is still a box; the view volume is
-// the pyramid |x|, |y| ≤ w; the divide slides q along its ray from the origin onto the
-// plane w = 1. NDC: the cube [−1, 1]³, the box now in perspective (every vertex divided
-// by its own w), seen as the camera sees it (NDC, normalizált eszköz koordináták, is
-// left-handed: z grows away from the camera). Window: the camera's image in its
-// viewport; p_window is where p is drawn there.
-// Animation: the model turns once about y (φ from 30° to 390°): in object space p stays
-// put, in every other space it moves, and its w grows and shrinks with the distance.
+// space: the cube and its axes. World: the cube placed by M, its frame M (e_i, 0) at
+// M (0, 0, 0, 1) = t (directions turn, points move), the camera and its view volume. Eye:
+// the camera at the origin looking down −z; orange, w = −z_e. Clip, drawn as (x_c, y_c, w_c)
+// with w along −z: P is linear, so the cube is still a box; the view volume is the pyramid
+// |x|, |y| ≤ w; the divide slides q along its ray onto w = 1. NDC (normalizált eszköz
+// koordináták, left-handed): the cube [−1, 1]³, the box in perspective, as the camera sees
+// it. Window: the camera's image in its viewport, p_window where p is drawn.
+// Animation: the model turns once about y (φ from 30° to 390°): p moves in every space but
+// object space, and its w grows and shrinks with the distance.
 // Left out on purpose: clipping itself (a vertex outside the volume is only flagged), the
 // rasteriser, and the derivation of P (lesson 07).
-// Errata: P is the slide's frustum matrix P_p with signed planes n = −N, f = −F and last
-// row (0, 0, −1, 0) (errata 4 and 5): w = −z_e > 0 in front of the camera; the printed
-// last row (0, 0, 1, 0) gives w < 0 and every vertex clipped.
-#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
+// Errata 4 and 5: P is the slide's P_p with signed planes n = −N, f = −F and last row
+// (0, 0, −1, 0): w = −z_e > 0 in front of the camera; the printed (0, 0, 1, 0) clips all.
+#include "draw/scene_axes.hpp"       // hg::frame_axes, reference_axes: M's frame, NDC's axes
+#include "draw/scene_camera.hpp"     // hg::mesh::camera_body: the camera in world space
+#include "draw/scene_dot.hpp"        // hg::dot: the vertex, a small sphere named beside it
+#include "draw/scene_mapped.hpp"     // hg::mapped: the cube with each vertex moved by a map
+#include "draw/scene_pixel.hpp"      // hg::format_pixel: "(412, 305)"
+#include "draw/scene_rectangle.hpp"  // hg::rectangle_edges: the pyramid's cross-sections
+#include "draw/volume.hpp"           // hg::volume: the camera's view volume from V and P
+#include "lesson/lesson.hpp"         // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"  // slide::point, direction, homogeneous_divide, P_p, viewport, T, Ry
 
 #include <cmath>
-#include <cstdio>  // std::snprintf: the pixel label
 #include <numbers>
 
 namespace {
 
 constexpr double deg = std::numbers::pi / 180;  // degrees → radians
 
-// The camera's body, its lens towards −z (eye space: it looks down −z).
-const hg::Mesh& camera_body() {
-  static const hg::Mesh body = [] {
-    hg::Mesh m;
-    m.add_box({0, 0, 0.1f}, {0.09f, 0.08f, 0.1f}, glm::vec3(1));
-    m.add_box({0, 0, -0.04f}, {0.045f, 0.045f, 0.04f}, glm::vec3(0.7f));
-    m.finish();
-    return m;
-  }();
-  return body;
-}
-
-// A mesh with every vertex moved by `map` (faces stay flat: `map` is projective).
-template <class Map>
-hg::Mesh mapped(const hg::Mesh& mesh, Map map) {
-  hg::Mesh out;
-  for (size_t i = 0; i + 2 < mesh.vertices.size(); i += 3) {
-    hg::Vertex v[3] = {mesh.vertices[i], mesh.vertices[i + 1], mesh.vertices[i + 2]};
-    for (hg::Vertex& x : v) x.position = glm::vec3(map(glm::dvec3(x.position))), x.normal = {};
-    out.add_triangle(v[0], v[1], v[2]);  // normals from the winding
-  }
-  out.finish();
-  return out;
-}
-
 // Clip space drawn as (x_c, y_c, w_c), and NDC as (x, y, z), with w_c and z_ndc along −z:
 // away from the viewer, as the camera looks (NDC is left-handed).
 glm::dvec3 shown(const glm::dvec4& q) { return {q.x, q.y, -q.w}; }
 glm::dvec3 shown_ndc(const glm::dvec3& p) { return {p.x, p.y, -p.z}; }
-
-// A space's frame: three axes of `length`, the third along −z; `names` as many of x, y,
-// third as are labelled, from the third back (clip space names only w: its apex is busy).
-void frame_axes(hg::View& view, double length, const char* third, int names = 3) {
-  if (view.plain()) return;  // like View::axes
-  const glm::dvec3 tips[3] = {{length, 0, 0}, {0, length, 0}, {0, 0, -length}};
-  const glm::vec3 colours[3] = {hg::color::x, hg::color::y, hg::color::z};
-  const char* name[3] = {"x", "y", third};
-  for (int i = 0; i < 3; ++i) {
-    view.arrow("", {0, 0, 0}, tips[i], colours[i]);
-    if (i >= 3 - names) view.label(tips[i], name[i], colours[i]);
-  }
-}
 
 }  // namespace
 
@@ -123,13 +87,16 @@ int main(int argc, char** argv) {
     const glm::dvec4 x_world = M * slide::direction({1, 0, 0});  // POI slide: w = 0
     const bool inside =
         std::abs(p_ndc.x) <= 1 && std::abs(p_ndc.y) <= 1 && std::abs(p_ndc.z) <= 1;
+    // Each vertex of the cube to clip space (linear: still a box), and on to NDC.
+    const glm::dmat4 PVM = P * V * M;
+    auto to_clip = [&](glm::dvec3 c) { return shown(PVM * slide::point(c)); };
+    auto to_ndc = [&](glm::dvec3 c) {
+      return shown_ndc(slide::homogeneous_divide(PVM * slide::point(c)));  // by its own w
+    };
 
-    const glm::dmat4 to_eye = slide::inverse(P);                   // NDC → eye: the volume
-    const glm::dmat4 to_world = slide::rigid_inverse(V) * to_eye;  // NDC → world
     const hg::Mesh& cube = hg::mesh::cube();
-    auto marker = [](glm::dvec3 at, double r) { return slide::T(at) * slide::S(r, r, r); };
-    const glm::vec4 volume(hg::color::muted, 1);
-
+    const glm::vec3 accent = hg::color::accent, muted = hg::color::muted;  // p; the volumes
+    const glm::dmat4 left_handed = slide::S(1, 1, -1);  // clip space's w and NDC's z, away
     std::vector<hg::View> views = frame.grid(2, 3);
 
     hg::View& object = views[0];  // object space
@@ -138,98 +105,83 @@ int main(int argc, char** argv) {
                {.from = {1.0, 0.75, 1.6}, .fovy_degrees = 30});
     object.axes(1.0);
     object.draw("cube (object space)", cube, glm::dmat4(1.0));
-    object.draw("p (object space)", hg::mesh::sphere(), marker(p, 0.06), hg::color::accent);
-    object.label(p, "p", hg::color::accent);
+    hg::dot(object, "p (object space)", p, 0.06, accent, "p");
 
     hg::View& world = views[1];  // world space
     world.heading({"world space: M p", "világtér: M p"});
     std::vector<glm::dvec3> seen = {e + 0.2, e - 0.2, {-0.3, 0, -0.3}, {0.3, 1, 0.3}};
-    for (glm::vec3 c : hg::cube_edges(to_world)) seen.push_back(c);
+    for (glm::vec3 c : hg::cube_edges(slide::view_volume(V, P))) seen.push_back(c);
     world.fit(seen, {.from = {0.4, 1.0, 0.9}, .fovy_degrees = 30});
     world.ground(3);
     world.axes(0.9);
     world.draw("cube (world space)", cube, M);
-    const glm::vec3 colours[3] = {hg::color::x, hg::color::y, hg::color::z};
-    for (int i = 0; i < 3; ++i)  // the object's frame: M (e_i, 0) at M (0, 0, 0, 1)
-      world.arrow("", glm::dvec3(o_world), glm::dvec3(o_world + 0.95 * M[i]), colours[i]);
-    world.draw("camera (world space)", camera_body(), slide::rigid_inverse(V),
+    hg::frame_axes(world, M, 0.95);  // the object's frame: M (e_i, 0) at M (0, 0, 0, 1)
+    world.draw("camera (world space)", hg::mesh::camera_body(), slide::rigid_inverse(V),
                hg::color::ghost);
-    world.lines(hg::cube_edges(to_world), volume);
-    world.draw("p (world space)", hg::mesh::sphere(), marker(p_world, 0.06), hg::color::accent);
+    hg::volume(world, V, P, muted);
     world.label(e, {"camera", "kamera"});
-    world.label(glm::dvec3(p_world), "M p", hg::color::accent);
+    hg::dot(world, "p (world space)", glm::dvec3(p_world), 0.06, accent, "M p");
 
     hg::View& eye = views[2];  // eye space
     eye.heading({"eye space: V M p", "kameratér: V M p"});
-    const std::vector<glm::vec3> eye_volume = hg::cube_edges(to_eye);
+    const std::vector<glm::vec3> eye_volume = hg::cube_edges(slide::inverse(P));
     eye.fit({eye_volume.begin(), eye_volume.end()},
             {.from = {1.6, 0.8, -0.4}, .fovy_degrees = 30});
     eye.axes(0.5);
     eye.draw("cube (eye space)", cube, V * M);
-    eye.lines(eye_volume, volume);
-    eye.draw("p (eye space)", hg::mesh::sphere(), marker(p_eye, 0.06), hg::color::accent);
-    eye.arrow("w = -z_e", {0, 0, 0}, {0, 0, p_eye.z}, hg::color::accent);  // the depth
-    eye.lines({{0, 0, float(p_eye.z)}, glm::vec3(p_eye)}, glm::vec4(hg::color::accent, 1));
-    eye.label({0, -0.6, p_eye.z * 0.6}, "w = −z", hg::color::accent);
+    eye.lines(eye_volume, glm::vec4(muted, 1));
+    hg::dot(eye, "p (eye space)", glm::dvec3(p_eye), 0.06, accent);
+    const glm::dvec3 depth{0, 0, p_eye.z};  // w = −z_e: the vertex's depth, drawn along −z
+    eye.arrow("w = -z_e", {0, 0, 0}, depth, accent);
+    eye.lines({glm::vec3(depth), glm::vec3(p_eye)}, glm::vec4(accent, 1));
+    eye.label(0.5 * depth, "w = −z", accent);
 
     hg::View& clip = views[3];  // clip space, (x_c, y_c, w_c)
     clip.heading({"clip space: q = P V M p", "vágási koordináták: q"});
-    const double w_max = 3.2;  // the pyramid drawn up to here
-    std::vector<glm::vec3> pyramid;
-    for (glm::dvec2 c : {glm::dvec2(-1, -1), {1, -1}, {1, 1}, {-1, 1}})
-      pyramid.insert(pyramid.end(), {{0, 0, 0}, glm::vec3(shown({c * w_max, 0, w_max}))});
-    for (double wq : {N, 1.0})  // the near plane (w = N) and the plane of the divide (w = 1)
-      for (glm::dvec2 c :
-           {glm::dvec2(-1, -1), {1, -1}, {1, -1}, {1, 1}, {1, 1}, {-1, 1}, {-1, 1}, {-1, -1}})
-        pyramid.push_back(glm::vec3(shown({c * wq, 0, wq})));
     // Framed on the apex, the plane w = 1 and every place the turning cube reaches; the
     // pyramid's edges run on out of the view.
     std::vector<glm::dvec3> clip_seen = {{0, 0, 0.2}, {-1, -1, -1}, {1, 1, -1}};
     for (glm::dvec3 c : hg::corners(glm::dvec3(-0.87), glm::dvec3(0.87)))
       clip_seen.push_back(shown(P * (V * slide::point(t) + slide::direction(c))));
     clip.fit(clip_seen, {.from = {1, 0.45, 0.5}, .fovy_degrees = 25});
-    frame_axes(clip, 0.7, "w", 1);
-    clip.lines(pyramid, volume);
+    hg::reference_axes(clip, left_handed, 0.7, {"", "", "w"});  // x, y: the apex is busy
+    // The view volume |x|, |y| ≤ w: a pyramid from the apex (drawn up to w = 3.2), and its
+    // sections at the near plane (w = N) and at the plane of the divide (w = 1).
+    const double w_max = 3.2;
+    std::vector<glm::vec3> pyramid;
+    for (glm::dvec2 c : {glm::dvec2(-1, -1), {1, -1}, {1, 1}, {-1, 1}})
+      pyramid.insert(pyramid.end(), {{0, 0, 0}, glm::vec3(shown({c * w_max, 0, w_max}))});
+    for (double wq : {N, 1.0})
+      for (glm::vec3 c : hg::rectangle_edges(glm::dmat4(1.0), -wq, wq, -wq, wq, -wq))
+        pyramid.push_back(c);
+    clip.lines(pyramid, glm::vec4(muted, 1));
     clip.ghost("plane w = 1", cube, slide::T(0, 0, -1) * slide::S(2, 2, 1e-3));
-    // Each vertex of the cube to clip space (linear: still a box), and on to NDC.
-    const glm::dmat4 PVM = P * V * M;
-    auto to_clip = [&](glm::dvec3 c) { return shown(PVM * slide::point(c)); };
-    auto to_ndc = [&](glm::dvec3 c) {
-      return shown_ndc(slide::homogeneous_divide(PVM * slide::point(c)));  // by its own w
-    };
-    clip.draw("cube (clip space)", frame.mesh(mapped(cube, to_clip)), glm::dmat4(1.0));
-    clip.arrow("ray q -> q/w", {0, 0, 0}, shown(q), hg::color::accent);  // the divide's ray
-    clip.draw("p (clip space)", hg::mesh::sphere(), marker(shown(q), 0.08), hg::color::accent);
-    clip.draw("p/w (clip space)", hg::mesh::sphere(), marker(shown(p_ndc), 0.07),
-              hg::color::accent);
-    clip.label(shown(q), "q", hg::color::accent);
-    clip.label(shown(p_ndc), "q / q_w", hg::color::accent);
-    clip.label({-1, 1.1, -1}, "w = 1");
+    clip.draw("cube (clip space)", frame.mesh(hg::mapped(cube, to_clip)), glm::dmat4(1.0));
+    clip.arrow("ray q -> q/w", {0, 0, 0}, shown(q), accent);  // the divide's ray
+    hg::dot(clip, "p (clip space)", shown(q), 0.08, accent, "q");
+    hg::dot(clip, "p/w (clip space)", shown(p_ndc), 0.07, accent, "q / q_w");
+    clip.label(shown({-1, 1, 0, 1}), "w = 1");  // a corner of the plane
 
     hg::View& ndc = views[4];     // normalised device coordinates, seen as the camera sees them
     ndc.heading("NDC: q / q_w");  // normalizált eszköz koordináták
     ndc.fit(hg::corners(glm::dvec3(-1.25), glm::dvec3(1.25)),
             {.from = {0.8, 0.7, 1.6}, .fovy_degrees = 30});
-    frame_axes(ndc, 1.35, "z");
-    ndc.lines(hg::cube_edges(glm::dmat4(1.0)), volume);
-    ndc.draw("cube (NDC)", frame.mesh(mapped(cube, to_ndc)), glm::dmat4(1.0));
-    const glm::dvec3 ndc_at = shown_ndc(p_ndc);
-    ndc.draw("p (NDC)", hg::mesh::sphere(), marker(ndc_at, 0.08), hg::color::accent);
-    ndc.label(ndc_at, "p", hg::color::accent);
+    hg::reference_axes(ndc, left_handed, 1.35, {"x", "y", "z"});
+    ndc.lines(hg::cube_edges(glm::dmat4(1.0)), glm::vec4(muted, 1));
+    ndc.draw("cube (NDC)", frame.mesh(hg::mapped(cube, to_ndc)), glm::dmat4(1.0));
+    hg::dot(ndc, "p (NDC)", shown_ndc(p_ndc), 0.08, accent, "p");
 
     hg::View& window = views[5];  // window coordinates: the camera's image in its viewport
     window.heading({"window: viewport", "ablak koordináták"});
     window.through(V, P, aspect);
-    window.border(hg::color::muted);
+    window.border(muted);
     window.ground(2);
     window.draw("cube (window)", cube, M);
-    window.draw("p (window)", hg::mesh::sphere(), marker(p_world, 0.035), hg::color::accent);
     const hg::Viewport& vp = window.camera.viewport;
     const glm::dvec3 p_window = slide::ndc_to_window(glm::dvec3(p_ndc), vp.x, vp.y, vp.width,
                                                      vp.height);  // POI slide: nézeti ablak
-    char px[64];
-    std::snprintf(px, sizeof px, "(%.0f, %.0f)", p_window.x, p_window.y);
-    window.label(glm::dvec3(p_world), px, hg::color::accent);
+    const std::string px = hg::format_pixel(glm::dvec2(p_window));
+    hg::dot(window, "p (window)", glm::dvec3(p_world), 0.035, accent, px);
 
     // The panel: M and P (V in the JSON), then p at every stage.
     frame.matrix("M",
@@ -252,11 +204,11 @@ int main(int argc, char** argv) {
     frame.note("M p = " + hg::format_vector(p_world));
     frame.note("V M p = " + hg::format_vector(p_eye));
     frame.note("q = P V M p = " + hg::format_vector(q));
-    frame.note("q / q_w = " + hg::format_vector(p_ndc),
-               inside ? hg::color::text : hg::color::x);
+    const glm::vec3 flagged = inside ? hg::color::text : hg::color::x;  // red: clipped
+    frame.note("q / q_w = " + hg::format_vector(p_ndc), flagged);
     frame.note(hg::Text{"window ", "ablak "} + px + ", z = " + hg::format_entry(p_window.z) +
                    (inside ? hg::Text() : hg::Text{": clipped", ": levágva"}),
-               inside ? hg::color::text : hg::color::x);
+               flagged);
     frame.note({"point, w = 1: moves", "pont, w = 1: elmozdul"});
     frame.note("M (0,0,0,1) = " + hg::format_vector(o_world));
     frame.note({"direction, w = 0: only turns", "irány, w = 0: csak fordul"});
