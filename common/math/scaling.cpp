@@ -4,8 +4,11 @@
 #include "math/axis_angle.hpp"  // orthonormal_basis, Basis
 #include "math/difference.hpp"  // max_abs_diff
 #include "math/internal.hpp"    // fail, number
+#include "math/rotation.hpp"    // Rx, Ry, Rz
 
 #include <cmath>
+#include <numbers>
+#include <stdexcept>
 
 namespace slide {
 
@@ -46,6 +49,18 @@ mat4 scale_along(const vec3& f_x, const vec3& f_y, const vec3& f_z, const vec3& 
 mat4 scale_along(const vec3& u, double k) {
   const Basis basis = orthonormal_basis(u);  // throws for u = 0
   return scale_along(basis.r, basis.s, basis.t, vec3(k, 1.0, 1.0));
+}
+
+int half_turn_axis(const vec3& s) {
+  if ((s.x < 0) + (s.y < 0) + (s.z < 0) != 2)
+    throw std::invalid_argument("half_turn_axis: s = (" + number(s.x) + ", " + number(s.y) +
+                                ", " + number(s.z) + ") has not two negative factors");
+  return s.x >= 0 ? 0 : s.y >= 0 ? 1 : 2;  // the factor that is not negative
+}
+
+mat4 R_half_turn(int i) {
+  const double pi = std::numbers::pi;
+  return i == 0 ? Rx(pi) : i == 1 ? Ry(pi) : Rz(pi);
 }
 
 }  // namespace slide

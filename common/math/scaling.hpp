@@ -34,4 +34,10 @@ mat4 scale_along(const vec3& f_x, const vec3& f_y, const vec3& f_z, const vec3& 
 //   F = (u s t) from orthonormal_basis(u), X = F S(k, 1, 1) Fᵀ.
 mat4 scale_along(const vec3& u, double k);
 
+// Erratum 1: two negative factors are no mirror but a half turn. With i the axis of the
+// one positive factor (0, 1, 2 for x, y, z), S(s) = R_i(π) S(|s|). half_turn_axis returns
+// that i; it throws std::invalid_argument unless exactly two factors are negative.
+int half_turn_axis(const vec3& s);
+mat4 R_half_turn(int i);  // R_i(π): Rx(π), Ry(π) or Rz(π)
+
 }  // namespace slide

@@ -21,58 +21,14 @@
 // (1, 1, 1) to --s; a negative factor passes through 0, where the F is flat (S singular).
 // Left out on purpose: scaling about a point other than the origin (T S T⁻¹, lesson 05)
 // and normals under scaling (lesson 06).
-#include "base/error.hpp"     // hg::UsageError: a zero scale factor names its option
-#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "math/slides.hpp"    // slide::S, S_w, scale_along, orthonormal_basis, det4
+#include "base/error.hpp"           // hg::UsageError: a zero scale factor names its option
+#include "draw/shape_letter_f.hpp"  // hg::shape::letter_f: the F that shows a mirror
+#include "lesson/lesson.hpp"        // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"          // slide::S, S_w, scale_along, R_half_turn, det4
 
-#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
-
-namespace {
-
-constexpr glm::vec3 body = hg::color::object;
-constexpr glm::vec3 front{0.98f, 0.90f, 0.74f};  // the front face's paint, a calm cream
-constexpr glm::vec3 back{0.50f, 0.51f, 0.54f};   // the back face's paint, grey
-
-// The letter F, 1.2 wide, 1.8 high and 0.4 deep, standing on the ground beside the origin
-// (x from 0.3, z from 0.3): stem, top bar, middle bar. Its front face (z = 0.7) is painted
-// cream with an arrow turning counter-clockwise, its back face (z = 0.3) grey.
-hg::Mesh letter_f() {
-  hg::Mesh m;
-  const glm::vec3 parts[3][2] = {{{0.5f, 0.9f, 0.5f}, {0.2f, 0.9f, 0.2f}},       // stem
-                                 {{1.1f, 1.6f, 0.5f}, {0.4f, 0.2f, 0.2f}},       // top bar
-                                 {{0.975f, 0.9f, 0.5f}, {0.275f, 0.2f, 0.2f}}};  // middle
-  for (const auto& [centre, half] : parts) {
-    m.add_box(centre, half, body);
-    const glm::vec3 paint(half.x, half.y, 0.006f);  // thin coats on the two big faces
-    m.add_box(centre + glm::vec3(0, 0, half.z + 0.006f), paint, front);
-    m.add_box(centre - glm::vec3(0, 0, half.z + 0.006f), paint, back);
-  }
-  // The winding arrow on the front of the stem: 300° counter-clockwise seen from +z.
-  const glm::vec3 c{0.5f, 0.4f, 0.72f};
-  const float r = 0.13f, end = glm::radians(300.0f);
-  std::vector<glm::vec3> way;
-  for (int k = 0; k <= 40; ++k) {
-    const float a = end * float(k) / 40;
-    way.push_back(c + r * glm::vec3(std::cos(a), std::sin(a), 0));
-  }
-  m.add_path(way, 0.016f, hg::color::accent);
-  const glm::vec3 tip = c + r * glm::vec3(std::cos(end + 0.45f), std::sin(end + 0.45f), 0);
-  const glm::vec3 out(std::cos(end), std::sin(end), 0);  // across the arrow's end
-  const glm::vec3 z{0, 0, 0.02f};
-  m.add_triangle({way.back() + 0.07f * out + z, {}, hg::color::accent},
-                 {tip + z, {}, hg::color::accent},
-                 {way.back() - 0.07f * out + z, {}, hg::color::accent});
-  m.finish();
-  return m;
-}
-
-// "x", "y" or "z": the axis that has the only positive factor of s (two negatives).
-int positive_axis(glm::dvec3 s) { return s.x > 0 ? 0 : s.y > 0 ? 1 : 2; }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   glm::dvec3 s{1.5, 0.7, 1.0};  // the scale factors s_x, s_y, s_z (each ≠ 0)
@@ -99,7 +55,7 @@ int main(int argc, char** argv) {
           "--s: every factor must be non-zero (the slide's s_x, s_y, s_z ≠ 0)");
   });
 
-  const hg::Mesh F_letter = letter_f();
+  const hg::Mesh F_letter = hg::shape::letter_f(hg::color::object);
 
   return lesson.run(argc, argv, [&](hg::Frame& frame) {
     // The animation runs s from (1, 1, 1) to --s; a factor changing sign passes 0.
@@ -157,10 +113,8 @@ int main(int argc, char** argv) {
           {"the winding of every triangle flips", "minden háromszög körüljárása megfordul"},
           hg::color::x);
     } else if (negatives == 2) {  // erratum 1: S(s) = R_i(π) S(|s|), i the positive axis
-      const int i = positive_axis(s_now);
-      const glm::dmat4 R_pi = i == 0   ? slide::Rx(glm::pi<double>())
-                              : i == 1 ? slide::Ry(glm::pi<double>())
-                                       : slide::Rz(glm::pi<double>());
+      const int i = slide::half_turn_axis(s_now);
+      const glm::dmat4 R_pi = slide::R_half_turn(i);  // POI slide: S(s) = R_i(π) S(|s|)
       const bool equal = slide::max_abs_diff(R_pi * slide::S(glm::abs(s_now)), S) < 1e-12;
       frame.note(
           {"two negatives: no mirror, a rotation:", "két negatív: nem tükrözés, forgatás:"});
