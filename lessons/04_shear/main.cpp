@@ -16,8 +16,9 @@
 // to the given values. The short axes stand beside the deck, never through it.
 // Left out on purpose: shearing about a plane other than j = 0 (that is T H T^-1, a
 // composition, lesson 05) and removing shear from a matrix (lesson 09).
-#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "math/slides.hpp"    // slide::H, slide::shear_pair, slide::det4
+#include "draw/shape_deck.hpp"  // hg::shape::deck: the cards the shear slides
+#include "lesson/lesson.hpp"    // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"      // slide::H, slide::shear_pair, slide::det4
 
 #include <algorithm>
 #include <cmath>
@@ -30,20 +31,6 @@ constexpr int cards = 6;      // cards in the deck
 constexpr double gap = 0.9;   // from the deck to the axes, scene units
 constexpr double axes = 0.5;  // the axes' length: they stay clear of the deck
 constexpr glm::vec3 deck_colour{0.66f, 0.55f, 0.80f};  // a calm violet, apart from x, y, z
-
-// The unit cube around `centre` as `cards` slabs stacked along axis j from j = 0 to 1.
-// Alternate cards are lighter, so each card can be followed.
-hg::Mesh deck(slide::Axis j, glm::dvec3 centre) {
-  hg::Mesh m;
-  const int k = slide::index(j);
-  for (int c = 0; c < cards; ++c) {
-    glm::vec3 card(centre), half(0.5f);
-    card[k] = (float(c) + 0.5f) / cards;
-    half[k] = 0.5f / cards;
-    m.add_box(card, half, c % 2 ? glm::vec3(1.0f) : glm::vec3(0.8f));
-  }
-  return m;
-}
 
 // " + 0.80" or " − 1.20", for the equations x′ = x + s·z on the panel and the labels.
 std::string plus(double coefficient) {
@@ -95,12 +82,10 @@ int main(int argc, char** argv) {
     const glm::dvec3 centre = side * (gap + 0.5) * e_i + 0.5 * e_j +
                               (from_above ? 0.5 : -gap - 0.5) * e_m +
                               std::max(0.0, -shift_end.y) * e_y;
-    // Its corners: on the fixed card, on the top card as drawn now, and the box it fills
-    // before and at --s, --t.
-    std::vector<glm::dvec3> fixed_card, top_card, box;
+    // The box the deck fills before and at --s, --t.
+    std::vector<glm::dvec3> box;
     for (const glm::dvec3 edge : {-e_i - e_m, -e_i + e_m, e_i - e_m, e_i + e_m}) {
       const glm::dvec3 low = centre + 0.5 * (edge - e_j), high = low + e_j;
-      fixed_card.push_back(low), top_card.push_back(high + shift);
       box.insert(box.end(), {low, high, high + shift_end});
     }
 
@@ -116,32 +101,19 @@ int main(int argc, char** argv) {
 
     frame.ground();
     frame.axes(axes);
-    const hg::Mesh& cards_along_j = frame.mesh(deck(j, centre));
+    const hg::Mesh& cards_along_j = frame.mesh(hg::shape::deck(j, centre, cards));
     frame.ghost("deck (object space)", cards_along_j, glm::dmat4(1.0));
     frame.draw("deck", cards_along_j, H, deck_colour);
     // The top card (j = 1) moves by s along i (and t along m): the arrow, just above it.
     const glm::dvec3 above = centre + 0.56 * e_j;
     frame.arrow("shift of the top card", above, above + shift, hg::color::accent);
 
-    // Labels run right from their point. Each starts at its card's left end on the
-    // screen, one just over the box and one just under it: the card that ends higher
-    // takes the upper one. Rows and columns are normalised device coordinates, P V p.
-    const glm::dmat4 PV = frame.camera.projection * frame.camera.view;
-    auto ndc = [&](glm::dvec3 p) { return slide::transform_point(PV, p); };
-    double low = 1, high = -1;  // the box's rows (all of it is in view)
-    for (const glm::dvec3& p : box)
-      low = std::min(low, ndc(p).y), high = std::max(high, ndc(p).y);
-    auto at = [&](const std::vector<glm::dvec3>& card, double row) {
-      double left = 1;
-      for (const glm::dvec3& p : card) left = std::min(left, ndc(p).x);
-      return slide::transform_point(glm::inverse(PV), {left, row, ndc(card[0]).z});
-    };
-    const bool top_higher = ndc(centre + 0.5 * e_j + shift_end).y >= ndc(centre - 0.5 * e_j).y;
+    // Each label names its card: the fixed one (j = 0) and the top one (j = 1), moved.
     std::string kept = J + " = 0:  " + I + "′ = " + I;
     std::string moved = J + " = 1:  " + I + "′ = " + I + plus(s_now);
     if (two) kept += ",  " + M + "′ = " + M, moved += ",  " + M + "′ = " + M + plus(t_now);
-    frame.label(at(fixed_card, top_higher ? low - 0.1 : high + 0.04), kept, hg::color::muted);
-    frame.label(at(top_card, top_higher ? high + 0.04 : low - 0.1), moved, hg::color::accent);
+    frame.label(centre - 0.5 * e_j, kept, hg::color::muted);
+    frame.label(centre + 0.5 * e_j + shift, moved, hg::color::accent);
 
     const std::string H_ij = "H_" + I + J, H_mj = "H_" + M + J, H_im = "H′_" + I + M;
     if (two) {
