@@ -35,7 +35,7 @@ homogen_layer(base)
 homogen_layer(math
   SOURCES matrix.cpp homogeneous.cpp translation.cpp rotation.cpp scaling.cpp shear.cpp
           rigid_normals.cpp projection.cpp euler.cpp decomposition.cpp axis_angle.cpp
-          quaternion.cpp slerp.cpp rotate_to.cpp blending.cpp difference.cpp internal.cpp
+          quaternion.cpp slerp.cpp rotate_to.cpp blending.cpp difference.cpp internal.cpp concatenation.cpp
   LINKS homogen_base glm::glm)
 target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
@@ -71,7 +71,7 @@ if(OSMESA_FOUND)
 endif()
 
 homogen_layer(draw
-  SOURCES camera.cpp captions.cpp layout.cpp mesh.cpp meshes.cpp renderer.cpp view.cpp shape_letter_f.cpp shape_skin.cpp shape_bones.cpp shape_deck.cpp
+  SOURCES camera.cpp captions.cpp layout.cpp mesh.cpp meshes.cpp renderer.cpp view.cpp shape_letter_f.cpp shape_skin.cpp shape_bones.cpp shape_deck.cpp ghosts_steps.cpp
   LINKS homogen_gl
   PRIVATE Freetype::Freetype)
 

@@ -27,6 +27,7 @@
 #include "math/rotation.hpp"       // Rx, Ry, Rz, rotate_about_point
 #include "math/scaling.hpp"        // S, S_w, scale_along
 #include "math/shear.hpp"          // Axis, H, H_xz, ..., H2, shear_pair
+#include "math/concatenation.hpp"  // product_text: T R S, acting right to left
 #include "math/rigid_normals.hpp"  // is_rigid, rigid_inverse, adjoint, inverse, normal_matrix
 #include "math/projection.hpp"     // P_O, P_o, P_simple, P_p, P_p_gl, fov, frustums, viewport
 #include "math/euler.hpp"          // E(h, p, r), E_inverse, E_gimbal_lock, extract_euler

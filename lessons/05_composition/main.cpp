@@ -15,9 +15,10 @@
 // rotations about the same axis commuting, Ry(φ) Ry(30°) = Ry(30°) Ry(φ), beside T R ≠ R T.
 // Left out on purpose: rotation about a point (lesson 02, X = T(p) Rz(φ) T(−p)) and
 // taking a product apart again (lesson 09).
-#include "base/error.hpp"     // hg::UsageError: a bad --order names its option
-#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "math/slides.hpp"    // slide::T, Rx, Ry, Rz, S, max_abs_diff
+#include "base/error.hpp"         // hg::UsageError: a bad --order names its option
+#include "draw/ghosts_steps.hpp"  // hg::draw_steps: a product shown step by step
+#include "lesson/lesson.hpp"      // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"        // slide::T, Rx, Ry, Rz, S, product_text, max_abs_diff
 
 #include <algorithm>
 #include <array>
@@ -42,12 +43,6 @@ std::array<std::string, 2> parse_order(std::string_view text) {
   if (orders[0] == orders[1])
     throw hg::UsageError("--order: \"" + all + "\" names the same order twice");
   return orders;
-}
-
-std::string spaced(const std::string& product) {  // "RS" → "R S", as the slide prints it
-  std::string out;
-  for (char c : product) out += (out.empty() ? "" : " ") + std::string(1, c);
-  return out;
 }
 
 }  // namespace
@@ -110,39 +105,25 @@ int main(int argc, char** argv) {
       hg::View& view = views[v];
       const std::string& order = orders[v];
       const std::string which = " (" + order + ")";
-      view.heading(hg::Text(spaced(order)) + hg::Text{":  first ", ":  először "} +
+      view.heading(hg::Text(slide::product_text(order)) + hg::Text{":  first ", ":  először "} +
                    order.substr(2, 1) + hg::Text{", then ", ", majd "} + order.substr(1, 1) +
                    hg::Text{", last ", ", végül "} + order.substr(0, 1));
       view.fit(seen, {.from = {4.5, 6.5, 4.0}, .fill = 0.95});
       view.ground(3.5);
       view.axes(1.6);
-      // The nose's path through the steps so far: 24 pieces a step.
-      std::vector<glm::vec3> path;
-      for (int k = 0; k <= 72 && k <= 24 * steps; ++k)
-        path.push_back(glm::vec3(slide::transform_point(product(order, k / 24.0), nose)));
-      path.push_back(glm::vec3(slide::transform_point(product(order, steps), nose)));
-      hg::Mesh nose_path;
-      nose_path.add_path(path, 0.025f, hg::color::accent);
-      view.draw("nose path" + which, frame.mesh(std::move(nose_path)), glm::dmat4(1.0),
+      // POI slide: M = the three matrices multiplied in this order, e.g. T R S, step by step
+      const hg::Steps M = {order, [&](double k) { return product(order, k); }, steps};
+      view.draw("nose path" + which, frame.mesh(hg::step_path(M, nose)), glm::dmat4(1.0),
                 hg::color::white);
       view.label(nose, "p", hg::color::accent);
-      // A ghost after each finished step but the last, labelled with the product so far.
-      for (int k = 1; k <= 2 && k <= steps; ++k) {
-        const glm::dmat4 M_k = product(order, k);
-        view.ghost(spaced(order.substr(3 - k)) + which, hg::mesh::airplane(), M_k);
-        view.label(slide::transform_point(M_k, {0, 0.45, 0.6}), spaced(order.substr(3 - k)));
-      }
-      // POI slide: M = the three matrices multiplied in this order, e.g. T R S
-      const glm::dmat4 M = product(order, steps);
-      view.draw("airplane" + which, hg::mesh::airplane(), M, hg::color::white);
-      if (steps >= 3) view.label(slide::transform_point(M, {0, 0.45, 0.6}), spaced(order));
+      hg::draw_steps(view, "airplane", hg::mesh::airplane(), M, which);
     }
 
     frame.value("T", hg::json::rows(T));
     frame.value("R", hg::json::rows(R));
     frame.value("S", hg::json::rows(S));
     for (const std::string& order : orders)
-      frame.matrix(order, spaced(order) + " =", product(order, steps));
+      frame.matrix(order, slide::product_text(order) + " =", product(order, steps));
     frame.value("steps", steps);
     frame.note("t = " + hg::format_point(t) +
                ",  φ = " + hg::format_degrees(glm::radians(phi), 0) + "  (R" + axis + ")");
