@@ -71,7 +71,7 @@ if(OSMESA_FOUND)
 endif()
 
 homogen_layer(draw
-  SOURCES camera.cpp captions.cpp layout.cpp mesh.cpp meshes.cpp renderer.cpp view.cpp shape_letter_f.cpp shape_skin.cpp shape_bones.cpp shape_deck.cpp ghosts_steps.cpp
+  SOURCES camera.cpp captions.cpp layout.cpp mesh.cpp meshes.cpp renderer.cpp view.cpp shape_letter_f.cpp shape_skin.cpp shape_bones.cpp shape_deck.cpp ghosts_steps.cpp ghosts_step.cpp
   LINKS homogen_gl
   PRIVATE Freetype::Freetype)
 

@@ -3,59 +3,31 @@
 // Slide ("Felbontások"): taking a composed matrix apart into its factors,
 //   M = T(t) R S H = | M̄   t |     M̄ = R S H, the upper-left 3×3
 //                    | 0ᵀ  1 |
-//   - the translation is the last column: t = (m03, m13, m23) (erratum 21: the slide says
-//     "of the orthogonal matrix"; a 4×4 with t ≠ 0 is not orthogonal);
-//   - det M̄ < 0 says a reflection was applied (erratum 1: an odd number of negative
-//     scale factors);
-//   - "separating rotation, scaling and shear takes more effort": the rotation left after
-//     removing the shears is Gram–Schmidt on the columns a0, a1, a2 of M̄,
+//   - the translation is the last column: t = (m03, m13, m23) (erratum 21: not "of the
+//     orthogonal matrix"; a 4×4 with t ≠ 0 is not orthogonal);
+//   - det M̄ < 0: a reflection (erratum 1: an odd number of negative scale factors);
+//   - "separating rotation, scaling and shear takes more effort": the rotation without
+//     the shears is Gram–Schmidt on the columns a0, a1, a2 of M̄,
 //       q0 = a0/‖a0‖,  q1 ∝ a1 − (a1·q0) q0,  q2 ∝ a2 − (a2·q0) q0 − (a2·q1) q1,
 //     R = (q0 q1 q2), or −(q0 q1 q2) when det M̄ < 0, so R stays a rotation;
-//   - what is left, Rᵀ M̄, is upper triangular: its diagonal is S and S⁻¹ Rᵀ M̄ is H, a
-//     product of H_xy, H_xz, H_yz. Without shear the diagonal is the column lengths
-//     ‖a_i‖ (slide::scale_of), with the mirror's sign.
-// Here M is composed from the options as T(t) R(r, φ) S(s) H_ij(h) and taken apart again.
-// The recovered factors are always such that T R S H = M (M_rebuilt), but they are the
-// composed ones only when every s_i > 0 and the shear is xy, xz or yz (upper triangular):
-// a negative s_i moves its sign into R (a turn by 180°: R S = (R D)(D S), D = diag(±1),
-// det D = 1), and a reflection shows as S = −(the column lengths); a yx, zx or zy shear
-// is lower triangular, so Gram–Schmidt gives another R, S and an upper-triangular H.
-// The picture: four views from one camera. Without --shear: M applied at once, then the
-// recovered factors as steps, right to left: S, then R S, then T R S. With --shear: H,
-// S H, R S H, T R S H. In each the grey ghost is the object before that step, the blue box
-// after it; its arrows are the images of its x, y, z axes (the columns of the 3×3 so far),
-// so a reflection shows as a left-handed frame. The orange arrow is t.
-// The animation grows every step's factor from I to itself at once (T, S, H linearly, R
-// by slerp from the identity); "M, at once" stays; a still shows the steps done.
-// Left out on purpose: the polar decomposition and singular value decomposition (an
-// exact split for any shear), and projections (their last row is not 0 0 0 1).
-#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "math/slides.hpp"  // slide::translation_of, scale_of, rotation_without_shear, is_reflection
+//   - what is left, Rᵀ M̄, is upper triangular: its diagonal is S and S⁻¹ Rᵀ M̄ is H (of
+//     H_xy, H_xz, H_yz). Without shear S is the column lengths ‖a_i‖, with the mirror's sign.
+// Here M = T(t) R(r, φ) S(s) H_ij(h) from the options is taken apart again: always
+// T R S H = M (M_rebuilt), the composed factors only for every s_i > 0 and an xy, xz or yz
+// shear: a negative s_i moves its sign into R (R S = (R D)(D S), D = diag(±1), det D = 1),
+// a reflection shows as S = −(column lengths), a lower triangular shear gives another R, S, H.
+// The picture: four views, one camera: without --shear M at once, then the recovered
+// factors as steps, right to left (S, R S, T R S); with --shear H, S H, R S H, T R S H.
+// Grey ghost: the box before the step; blue: after it, its arrows the images of its x, y, z
+// axes (a reflection: left-handed); orange: t. An animation grows each factor from I.
+// Left out on purpose: the polar and singular value decompositions (exact for any shear),
+// and projections (their last row is not 0 0 0 1).
+#include "draw/ghosts_step.hpp"  // hg::draw_step: one step, the box before and after
+#include "lesson/lesson.hpp"     // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"       // slide::translation_of, rotation_without_shear, product_text
 
-#include <array>
-#include <cmath>
-#include <cstdio>
-
-namespace {
-
-// The box's own frame: its centre and the images of its x, y, z axes (length 0.85, out
-// of the unit box, drawn on top of it).
-std::array<glm::dvec3, 4> frame_of(const glm::dmat4& X) {
-  return {slide::transform_point(X, {0, 0, 0}), slide::transform_point(X, {0.85, 0, 0}),
-          slide::transform_point(X, {0, 0.85, 0}), slide::transform_point(X, {0, 0, 0.85})};
-}
-
-std::string diag_text(const glm::dvec3& s) { return "diag" + hg::format_point(s); }
-
-// The first k factors of `order` (the one applied first leftmost in `order`) as the
-// product the slide writes, applied right to left: "R S H".
-std::string product(const std::string& order, int k) {
-  std::string text;
-  for (int i = k - 1; i >= 0; --i) text += std::string(text.empty() ? "" : " ") + order[i];
-  return text;
-}
-
-}  // namespace
+#include <string>
+#include <vector>
 
 int main(int argc, char** argv) {
   glm::dvec3 t{1.4, 0.3, -0.8};  // translation t, scene units
@@ -85,10 +57,11 @@ int main(int argc, char** argv) {
 
   return lesson.run(argc, argv, [&](hg::Frame& frame) {
     // Composed: M = T(t) R(r, φ) S(s) H_ij(h).
+    const glm::dmat4 I(1.0);
     const bool sheared = shear != "none";
     const glm::dmat4 H_in =
         sheared ? slide::H(slide::shear_pair(shear).first, slide::shear_pair(shear).second, h)
-                : glm::dmat4(1.0);
+                : I;
     const glm::dmat4 R_in = slide::R_goldman(axis, glm::radians(phi));
     const glm::dmat4 M = slide::T(t) * R_in * slide::S(s) * H_in;
 
@@ -108,19 +81,16 @@ int main(int argc, char** argv) {
                       slide::max_abs_diff(H, H_in) < 1e-9;
 
     // The steps, right to left: each stage is the one before with one more factor.
-    const std::string order = sheared ? "HSRT" : "SRT";
+    const std::string order = sheared ? "TRSH" : "TRS";  // as written: H acts first
+    const int n = int(order.size());
     auto factor = [&](char F) { return F == 'H' ? H : F == 'S' ? S : F == 'R' ? R : T; };
-    std::vector<glm::dmat4> stage = {glm::dmat4(1.0)};
-    for (const char F : order) stage.push_back(factor(F) * stage.back());
-    // An animation grows each step's factor from I (a still shows it whole): T, S and H
-    // linearly, R along its arc, slerp from the identity (lesson 12).
+    std::vector<glm::dmat4> stage = {I};
+    for (int k = n - 1; k >= 0; --k) stage.push_back(factor(order[k]) * stage.back());
+    // A factor grown from I: R along its arc by slerp from I (lesson 12), T, S, H linearly.
     const slide::Quat q = slide::from_matrix_stable(R);
     auto grown = [&](char F, double p) {
-      const glm::dmat4 I(1.0);
-      return F == 'H'   ? I + p * (H - I)
-             : F == 'S' ? slide::S(glm::dvec3(1.0) + p * (s_found - glm::dvec3(1.0)))
-             : F == 'R' ? slide::to_matrix_unit(slide::slerp(slide::identity_quat(), q, p))
-                        : slide::T(p * slide::translation_of(M));
+      return F == 'R' ? slide::to_matrix_unit(slide::slerp(slide::identity_quat(), q, p))
+                      : I + p * (factor(F) - I);
     };
 
     // One camera for every view: every stage's box and frame stay in the picture.
@@ -133,34 +103,26 @@ int main(int argc, char** argv) {
       hg::View& view = views[v];
       const bool at_once = !sheared && v == 0;  // without shear, M at once comes first
       const int k = sheared ? v + 1 : v;        // the stage this view ends at
-      const char F = at_once ? 'M' : order[k - 1];
-      const glm::dmat4 before = at_once ? glm::dmat4(1.0) : stage[k - 1];
+      const char F = at_once ? 'M' : order[n - k];
+      const glm::dmat4 before = at_once ? I : stage[k - 1];
       const glm::dmat4 after = at_once ? M : grown(F, frame.progress) * before;
-      const std::string n = " (" + std::to_string(v) + ")";
-      view.heading(at_once ? hg::Text{"M, at once", "M, egyszerre"}
-                           : std::to_string(k) + ". " + product(order, k) +
-                                 (k == int(order.size()) ? " = M" : ""));
+      const std::string which = " (" + std::to_string(v) + ")";
+      view.heading(at_once
+                       ? hg::Text{"M, at once", "M, egyszerre"}
+                       : std::to_string(k) + ". " + slide::product_text(order.substr(n - k)) +
+                             (k == n ? " = M" : ""));
       view.fit(seen, {.fill = 0.95});
-      view.ghost("box before" + n, hg::mesh::cube(), before);
-      view.draw("box" + n, hg::mesh::cube(), after);
-      const std::array<glm::dvec3, 4> was = frame_of(before), is = frame_of(after);
-      const glm::vec3 colour[3] = {hg::color::x, hg::color::y, hg::color::z};
-      for (int i = 0; i < 3; ++i) {
-        view.lines({glm::vec3(was[0]), glm::vec3(was[i + 1])}, glm::vec4(hg::color::ghost, 1));
-        view.on_top().arrow("frame " + std::string(1, "xyz"[i]) + n, is[0], is[i + 1],
-                            colour[i]);
-      }
+      hg::draw_step(view, "box", hg::mesh::cube(), before, after, 0.85, which);
       if (F == 'T' || at_once) {  // the translation: the box's centre moves by t
-        view.on_top().arrow("t" + n, was[0], is[0], hg::color::accent);
-        view.label(0.5 * (was[0] + is[0]), "t", hg::color::accent);
+        const glm::dvec3 was = slide::transform_point(before, {}),
+                         is = slide::transform_point(after, {});
+        view.on_top().arrow("t" + which, was, is, hg::color::accent);
+        view.label(0.5 * (was + is), "t", hg::color::accent);
       }
     }
 
-    frame.value("M", hg::json::rows(M));  // on the panel below, with R (and H)
-    frame.value("T", hg::json::rows(T));
-    frame.value("R", hg::json::rows(R));
-    frame.value("S", hg::json::rows(S));
-    frame.value("H", hg::json::rows(H));
+    for (const char F : std::string("MTRSH"))  // M, R (and H) are on the panel below too
+      frame.value(std::string(1, F), hg::json::rows(F == 'M' ? M : factor(F)));
     frame.value("det", det);
     frame.value("reflection", reflection);
     frame.value("M_rebuilt", hg::json::rows(M_rebuilt));
@@ -172,16 +134,15 @@ int main(int argc, char** argv) {
     frame.note(hg::Text{"t = last column = ", "t = utolsó oszlop = "} +
                    hg::format_point(slide::translation_of(M)),
                hg::color::accent);
-    frame.note("S = " + diag_text(s_found));
+    frame.note("S = diag" + hg::format_point(s_found));
     frame.note(
         hg::Text{"column lengths ", "oszlophosszak "} + hg::format_point(slide::scale_of(M)),
         hg::color::muted);
     frame.note("det M̄ = " + hg::format_entry(det) +
                    (reflection ? hg::Text{" < 0: a reflection", " < 0: tükrözés"} : hg::Text()),
                reflection ? hg::color::x : hg::color::text);
-    const double rebuilt = slide::max_abs_diff(M_rebuilt, M);
-    frame.note("max |" + product(order, int(order.size())) +
-               " − M| = " + hg::format_small(rebuilt, 0));
+    frame.note("max |" + slide::product_text(order) +
+               " − M| = " + hg::format_small(slide::max_abs_diff(M_rebuilt, M), 0));
     if (!same)
       frame.note({"≠ the composed R, S, H; same M", "≠ az összefűzött R, S, H; ugyanaz az M"},
                  hg::color::x);
