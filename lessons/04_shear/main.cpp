@@ -108,12 +108,14 @@ int main(int argc, char** argv) {
     const glm::dvec3 above = centre + 0.56 * e_j;
     frame.arrow("shift of the top card", above, above + shift, hg::color::accent);
 
-    // Each label names its card: the fixed one (j = 0) and the top one (j = 1), moved.
+    // Each label names its card at the edge that leads the way the top card slides: the
+    // top one (j = 1, moved) there, the fixed one (j = 0) at the opposite edge.
+    const glm::dvec3 lead = 0.5 / std::max({std::abs(s), std::abs(t), 1e-9}) * shift_end;
     std::string kept = J + " = 0:  " + I + "′ = " + I;
     std::string moved = J + " = 1:  " + I + "′ = " + I + plus(s_now);
     if (two) kept += ",  " + M + "′ = " + M, moved += ",  " + M + "′ = " + M + plus(t_now);
-    frame.label(centre - 0.5 * e_j, kept, hg::color::muted);
-    frame.label(centre + 0.5 * e_j + shift, moved, hg::color::accent);
+    frame.label(centre - 0.5 * e_j - lead, kept, hg::color::muted);
+    frame.label(centre + 0.5 * e_j + shift + lead, moved, hg::color::accent);
 
     const std::string H_ij = "H_" + I + J, H_mj = "H_" + M + J, H_im = "H′_" + I + M;
     if (two) {
