@@ -35,7 +35,7 @@ homogen_layer(base)
 homogen_layer(math
   SOURCES matrix.cpp homogeneous.cpp translation.cpp rotation.cpp scaling.cpp shear.cpp
           rigid_normals.cpp projection.cpp euler.cpp decomposition.cpp axis_angle.cpp
-          quaternion.cpp slerp.cpp rotate_to.cpp blending.cpp difference.cpp internal.cpp
+          quaternion.cpp slerp.cpp rotate_to.cpp blending.cpp difference.cpp internal.cpp concatenation.cpp
   LINKS homogen_base glm::glm)
 target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
@@ -73,7 +73,8 @@ endif()
 homogen_layer(draw
   SOURCES camera.cpp captions.cpp layout.cpp mesh.cpp meshes.cpp renderer.cpp view.cpp arcs.cpp
           arc_path.cpp volume.cpp scene_axes.cpp scene_camera.cpp scene_dot.cpp scene_mapped.cpp
-          scene_pixel.cpp scene_rectangle.cpp
+          scene_pixel.cpp scene_rectangle.cpp shape_letter_f.cpp shape_skin.cpp shape_bones.cpp
+          shape_deck.cpp ghosts_steps.cpp ghosts_step.cpp
   LINKS homogen_gl
   PRIVATE Freetype::Freetype)
 
