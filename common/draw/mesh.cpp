@@ -99,6 +99,20 @@ void Mesh::add_torus(glm::vec3 a, glm::vec3 b, float radius, float tube, glm::ve
     }
 }
 
+void Mesh::add_tube_along(int axis, float from, float to, float r0, float r1, glm::vec3 colour,
+                          int sides) {
+  Mesh tube;
+  tube.add_tube(from, to, r0, r1, colour, sides);
+  for (Vertex v : tube.vertices) {
+    for (glm::vec3* w : {&v.position, &v.normal})
+      *w = axis == 0   ? glm::vec3(w->y, w->z, w->x)
+           : axis == 2 ? glm::vec3(w->z, w->x, w->y)
+                       : *w;
+    vertices.push_back(v);
+  }
+  ++revision_;
+}
+
 void Mesh::add_tube(float y0, float y1, float r0, float r1, glm::vec3 colour, int sides) {
   const float slope = (r0 - r1) / (y1 - y0);  // the side normal tilts up for a cone
   for (int i = 0; i < sides; ++i) {

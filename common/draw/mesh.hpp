@@ -61,6 +61,10 @@ struct Mesh {
   void add_box(glm::vec3 center, glm::vec3 half_size, glm::vec3 color);
   // A cylinder or cone along +y from y0 to y1 (radius r0 at y0, r1 at y1).
   void add_tube(float y0, float y1, float r0, float r1, glm::vec3 color, int sides = 24);
+  // The same along the coordinate axis `axis` (0 x, 1 y, 2 z): y turned onto it by a
+  // cyclic swap of the coordinates, so no rounding moves it.
+  void add_tube_along(int axis, float from, float to, float r0, float r1, glm::vec3 color,
+                      int sides = 24);
   // A torus about the origin in the plane of the unit, orthogonal axes a and b: its
   // centre line a circle of `radius`, its tube of radius `tube` (a gimbal's ring).
   void add_torus(glm::vec3 a, glm::vec3 b, float radius, float tube, glm::vec3 color,

@@ -13,17 +13,16 @@
 // the inner ring's pins (h) line up with the outer ones (r): both turn about world z
 // (orange), and the nose keeps to one circle. One degree of freedom is lost: no ring
 // turns about the third axis, Rz(r) y (erratum 10).
-// The panel shows the angles, E, the angles extracted back from E, and the lock branch.
-// Animation (p stays --p): the first half turns h from 0 to --h (inner ring), the second
-// half r from 0 to --r (outer ring); with --p 0 the nose's way turns a corner between them.
+// The panel: the angles, E, the angles extracted back from E, the lock branch. Animation:
+// h from 0 to --h, then r from 0 to --r (p stays); with --p 0 the nose's way turns a corner.
 // Left out on purpose: other Euler orders, interpolating Euler angles (lesson 12 slerp).
+#include "draw/arc_path.hpp"  // hg::traced: the nose's way
 #include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"    // slide::E, slide::Rz, slide::Rx, slide::extract_euler
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
 
 namespace {
 
@@ -34,16 +33,8 @@ hg::Mesh gimbal_ring(double radius, int pivot, int other, double pin_to) {
   const glm::vec3 a(pivot == 0, pivot == 1, pivot == 2), b(other == 0, other == 1, other == 2);
   hg::Mesh ring;
   ring.add_torus(a, b, from, 0.045f, glm::vec3(1.0f));
-  hg::Mesh pins;  // add_tube runs along +y: turn its y onto the pivot by a cyclic swap
-  pins.add_tube(from, to, pin, pin, glm::vec3(1.0f), 12);
-  pins.add_tube(-to, -from, pin, pin, glm::vec3(1.0f), 12);
-  for (hg::Vertex v : pins.vertices) {
-    for (glm::vec3* w : {&v.position, &v.normal})
-      *w = pivot == 0   ? glm::vec3(w->y, w->z, w->x)
-           : pivot == 2 ? glm::vec3(w->z, w->x, w->y)
-                        : *w;
-    ring.vertices.push_back(v);
-  }
+  ring.add_tube_along(pivot, from, to, pin, pin, glm::vec3(1.0f), 12);
+  ring.add_tube_along(pivot, -to, -from, pin, pin, glm::vec3(1.0f), 12);
   ring.finish();
   return ring;
 }
@@ -65,8 +56,7 @@ int main(int argc, char** argv) {
   lesson.option("--p", "DEG", "pitch p, about x; ±90 locks the gimbal", p, {-90, 90});
   lesson.option("--r", "DEG", "roll r, about z, applied last", r, {-180, 180});
 
-  // Radii: inner ring clears the airplane (half span 0.95); pins reach the parent ring,
-  // the outer ring's the frame at pins_r.
+  // Radii: the inner ring clears the airplane; pins reach the parent ring (the outer's: pins_r).
   const double radius_r = 1.85, radius_p = 1.55, radius_h = 1.25, pins_r = 2.25;
   const hg::Mesh ring_r = gimbal_ring(radius_r, 2, 0, pins_r);    // outer: pins z, holds x pins
   const hg::Mesh ring_p = gimbal_ring(radius_p, 0, 1, radius_r);  // middle: pins x, holds y's
@@ -91,19 +81,15 @@ int main(int argc, char** argv) {
     // The rings read E from the left: each carries the next.
     const glm::dmat4 outer = slide::Rz(r_now), middle = outer * slide::Rx(p_now);
     // The nose's way: under E(s h, p, 0) while h turns, then under E(h, p, s r), s: 0 → 1.
-    std::vector<glm::vec3> way_h, way_r;
-    for (int k = 0; k <= 48; ++k) {
-      const double s = k / 48.0;
-      way_h.push_back(glm::vec3(slide::transform_point(slide::E(s * h_now, p_now, 0), nose)));
-      way_r.push_back(
-          glm::vec3(slide::transform_point(slide::E(h_now, p_now, s * r_now), nose)));
-    }
+    const auto way_h =
+        hg::traced([&](double s) { return slide::E(s * h_now, p_now, 0); }, nose, 48);
+    const auto way_r =
+        hg::traced([&](double s) { return slide::E(h_now, p_now, s * r_now); }, nose, 48);
     hg::Mesh way;
     if (h_now != 0) way.add_path(way_h, 0.05f, glm::vec3(1.0f));
     if (r_now != 0) way.add_path(way_r, 0.05f, glm::vec3(1.0f));
 
-    // From above the left front, so that no ring is seen edge-on in the still.
-    frame.look_at({-3.4, 5.0, 7.6}, {0, 0, 0}, 33);
+    frame.look_at({-3.4, 5.0, 7.6}, {0, 0, 0}, 33);  // from above left: no ring edge-on
     frame.axes(2.4);
     frame.draw("outer ring r (about z)", ring_r, outer, hg::color::z);
     frame.draw("middle ring p (about x)", ring_p, middle, hg::color::x);
@@ -149,13 +135,12 @@ int main(int argc, char** argv) {
       frame.note(sin_p > 0 ? "E = Rz(r + h) Rx(90°)" : "E = Rz(r − h) Rx(−90°)",
                  hg::color::accent);
       // Erratum 10: the slide's "no turn about world z" is the wrong axis.
-      frame.note(
-          {"h and r both turn about world z:", "h és r is a z világtengely körül forgat:"},
-          hg::color::accent);
-      frame.note({"one degree of freedom is lost,", "egy szabadsági fokot elveszítünk,"},
-                 hg::color::accent);
-      frame.note({"no ring turns about Rz(r) y", "egy gyűrű sem forog Rz(r) y körül"},
-                 hg::color::accent);
+      for (const hg::Text& line :
+           {hg::Text{"h and r both turn about world z:",
+                     "h és r is a z világtengely körül forgat:"},
+            hg::Text{"one degree of freedom is lost,", "egy szabadsági fokot elveszítünk,"},
+            hg::Text{"no ring turns about Rz(r) y", "egy gyűrű sem forog Rz(r) y körül"}})
+        frame.note(line, hg::color::accent);
     } else {
       char cos_p[48];
       std::snprintf(cos_p, sizeof cos_p, "cos p = %.3g ≠ 0", std::cos(found.p));
