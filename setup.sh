@@ -26,8 +26,8 @@ packages="$packages libavformat-dev libavcodec-dev libswscale-dev libavutil-dev"
 # their runtimes (libclang_rt.fuzzer, asan, ubsan), which clang-14 pulls in only as a
 # recommendation, skipped by --no-install-recommends. g++ brings gcc's for `asan`.
 packages="$packages clang-14 libclang-rt-14-dev"
-# The `format` test: clang-format-14 over the files git tracks.
-packages="$packages clang-format-14 git"
+# The `format` test: clang-format-14 and cmake-format over the files git tracks.
+packages="$packages clang-format-14 cmake-format git"
 # The `browser` test: headless Chromium opens the gallery (out/index.html) as a
 # lecturer's browser would, and shows what it loaded.
 packages="$packages chromium"

@@ -16,12 +16,17 @@ function(homogen_layer layer)
   set(root ${PROJECT_BINARY_DIR}/layers/${layer})
   file(MAKE_DIRECTORY ${root})
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${layer} ${root}/${layer} SYMBOLIC)
-  list(TRANSFORM layer_SOURCES PREPEND ${layer}/ REGEX "^[^/]+$")
+  list(
+    TRANSFORM layer_SOURCES
+    PREPEND ${layer}/
+    REGEX "^[^/]+$")
   if(layer_SOURCES)
     add_library(homogen_${layer} STATIC ${layer_SOURCES})
     target_include_directories(homogen_${layer} PUBLIC ${root})
-    target_link_libraries(homogen_${layer} PUBLIC ${layer_LINKS}
-                          PRIVATE ${layer_PRIVATE} homogen_warnings)
+    target_link_libraries(
+      homogen_${layer}
+      PUBLIC ${layer_LINKS}
+      PRIVATE ${layer_PRIVATE} homogen_warnings)
   else()
     add_library(homogen_${layer} INTERFACE)
     target_include_directories(homogen_${layer} INTERFACE ${root})
@@ -32,34 +37,71 @@ endfunction()
 
 homogen_layer(base)
 # math/: a file per section of the slides (slides.hpp includes them all, in the slides' order).
-homogen_layer(math
-  SOURCES matrix.cpp homogeneous.cpp translation.cpp rotation.cpp scaling.cpp shear.cpp
-          rigid_normals.cpp projection.cpp euler.cpp decomposition.cpp axis_angle.cpp
-          quaternion.cpp slerp.cpp rotate_to.cpp blending.cpp difference.cpp internal.cpp concatenation.cpp
+homogen_layer(
+  math
+  SOURCES matrix.cpp
+          homogeneous.cpp
+          translation.cpp
+          rotation.cpp
+          scaling.cpp
+          shear.cpp
+          rigid_normals.cpp
+          projection.cpp
+          euler.cpp
+          decomposition.cpp
+          axis_angle.cpp
+          quaternion.cpp
+          slerp.cpp
+          rotate_to.cpp
+          blending.cpp
+          difference.cpp
+          internal.cpp
+          concatenation.cpp
   LINKS homogen_base glm::glm)
 target_compile_definitions(homogen_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 find_package(Threads REQUIRED)
-homogen_layer(io
-  SOURCES checked_file.cpp encoders.cpp frame_writer.cpp frames_folder.cpp json.cpp output.cpp
-          png_check.cpp signals.cpp stamp.cpp
+homogen_layer(
+  io
+  SOURCES checked_file.cpp
+          encoders.cpp
+          frame_writer.cpp
+          frames_folder.cpp
+          json.cpp
+          output.cpp
+          png_check.cpp
+          signals.cpp
+          stamp.cpp
   LINKS homogen_math nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
 
 # Every shader of shaders/, built in (gl/shaders.hpp).
 file(GLOB shaders CONFIGURE_DEPENDS ${HOMOGEN_SHADER_DIR}/*.vert ${HOMOGEN_SHADER_DIR}/*.frag)
-list(JOIN shaders "|" shader_list)  # a command line cannot hold ";"
-add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp -DSHADERS=${shader_list}
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+list(JOIN shaders "|" shader_list) # a command line cannot hold ";"
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
+          -DSHADERS=${shader_list} -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   DEPENDS ${shaders} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
-  COMMENT "Building the shaders into the lessons" VERBATIM)
+  COMMENT "Building the shaders into the lessons"
+  VERBATIM)
 
 # EGL is linked; GL itself never is: every GL function comes from the backend (gl/gl.hpp).
-homogen_layer(gl
-  SOURCES context.cpp context_osmesa.cpp context_probe.cpp gl.cpp offscreen.cpp program.cpp
-          diagnose.cpp diagnose_environment.cpp diagnose_hints.cpp diagnose_probe.cpp
-          diagnose_report.cpp diagnose_text.cpp text_report.cpp
+homogen_layer(
+  gl
+  SOURCES context.cpp
+          context_osmesa.cpp
+          context_probe.cpp
+          gl.cpp
+          offscreen.cpp
+          program.cpp
+          diagnose.cpp
+          diagnose_environment.cpp
+          diagnose_hints.cpp
+          diagnose_probe.cpp
+          diagnose_report.cpp
+          diagnose_text.cpp
+          text_report.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/shaders.cpp
   LINKS homogen_io
   PRIVATE PkgConfig::EGL ${CMAKE_DL_LIBS})
@@ -70,16 +112,36 @@ if(OSMESA_FOUND)
   target_include_directories(homogen_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
 endif()
 
-homogen_layer(draw
-  SOURCES camera.cpp captions.cpp layout.cpp mesh.cpp meshes.cpp renderer.cpp view.cpp arcs.cpp
-          arc_path.cpp volume.cpp scene_axes.cpp scene_camera.cpp scene_dot.cpp scene_mapped.cpp
-          scene_pixel.cpp scene_rectangle.cpp shape_letter_f.cpp shape_skin.cpp shape_bones.cpp
-          shape_deck.cpp ghosts_steps.cpp ghosts_step.cpp
+homogen_layer(
+  draw
+  SOURCES camera.cpp
+          captions.cpp
+          layout.cpp
+          mesh.cpp
+          meshes.cpp
+          renderer.cpp
+          view.cpp
+          arcs.cpp
+          arc_path.cpp
+          volume.cpp
+          scene_axes.cpp
+          scene_camera.cpp
+          scene_dot.cpp
+          scene_mapped.cpp
+          scene_pixel.cpp
+          scene_rectangle.cpp
+          shape_letter_f.cpp
+          shape_skin.cpp
+          shape_bones.cpp
+          shape_deck.cpp
+          ghosts_steps.cpp
+          ghosts_step.cpp
   LINKS homogen_gl
   PRIVATE Freetype::Freetype)
 
 # OpenImageIO and FFmpeg are not linked: the encoders are a module (io/encoders.hpp).
-homogen_layer(lesson
+homogen_layer(
+  lesson
   SOURCES cli.cpp frame.cpp lesson.cpp live.cpp
   LINKS homogen_draw
   PRIVATE PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
@@ -89,18 +151,30 @@ homogen_layer(lesson
 # homogen-encoders.so that a lesson opens (io/encoders.hpp), at ../lib/homogen/ from the
 # lessons' folder here as where they are installed.
 add_library(homogen_encoding STATIC io/gif.cpp io/png.cpp io/video.cpp)
-set_target_properties(homogen_encoding PROPERTIES POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(homogen_encoding PUBLIC homogen_base
+set_target_properties(
+  homogen_encoding
+  PROPERTIES POSITION_INDEPENDENT_CODE ON
+             CXX_VISIBILITY_PRESET hidden
+             VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(
+  homogen_encoding
+  PUBLIC homogen_base
   PRIVATE PkgConfig::OIIO GIF::GIF PkgConfig::IMAGEQUANT PkgConfig::FFMPEG homogen_warnings)
 target_include_directories(homogen_encoding PUBLIC ${PROJECT_BINARY_DIR}/layers/io)
 add_library(homogen-encoders MODULE io/encoders_module.cpp)
-set_target_properties(homogen-encoders PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/homogen)
+set_target_properties(
+  homogen-encoders
+  PROPERTIES PREFIX ""
+             CXX_VISIBILITY_PRESET hidden
+             VISIBILITY_INLINES_HIDDEN ON
+             LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/homogen)
 target_link_libraries(homogen-encoders PRIVATE homogen_encoding homogen_warnings)
 install(TARGETS homogen-encoders LIBRARY DESTINATION lib/homogen)
 add_dependencies(programs homogen-encoders)
 
 # Two images compared as the golden tests do (homogen-compare, tests/golden), on OpenImageIO.
 add_library(homogen_compare STATIC io/compare.cpp)
-target_link_libraries(homogen_compare PUBLIC homogen_io PkgConfig::OIIO PRIVATE homogen_warnings)
+target_link_libraries(
+  homogen_compare
+  PUBLIC homogen_io PkgConfig::OIIO
+  PRIVATE homogen_warnings)

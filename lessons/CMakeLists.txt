@@ -1,30 +1,31 @@
 # The lessons, in the slides' order. This one list drives the executables, the `render`
 # target (every lesson into out/), the tests and the README's table.
 set(HOMOGEN_LESSONS
-  00_pipeline
-  01_translation
-  02_rotation
-  03_scaling
-  04_shear
-  05_composition
-  06_rigid_normals
-  07_projection
-  08_gimbal_lock
-  09_decomposition
-  10_axis_angle
-  11_quaternion
-  12_slerp
-  13_rotate_to
-  14_skinning
-  CACHE INTERNAL "homogen lessons")
+    00_pipeline
+    01_translation
+    02_rotation
+    03_scaling
+    04_shear
+    05_composition
+    06_rigid_normals
+    07_projection
+    08_gimbal_lock
+    09_decomposition
+    10_axis_angle
+    11_quaternion
+    12_slerp
+    13_rotate_to
+    14_skinning
+    CACHE INTERNAL "homogen lessons")
 
 # One lesson: lessons/NN_name/main.cpp -> executable NN_name (rendered by homogen_renders).
 function(homogen_add_lesson name)
   add_executable(${name} ${name}/main.cpp)
   target_link_libraries(${name} PRIVATE homogen_lesson homogen_warnings)
-  add_dependencies(${name} homogen-encoders)  # opened at run time (encoders.hpp)
-  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lessons)
-  homogen_install(${name})  # into bin/: shaders and fonts need no files beside it, the
+  add_dependencies(${name} homogen-encoders) # opened at run time (encoders.hpp)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                           ${PROJECT_BINARY_DIR}/lessons)
+  homogen_install(${name}) # into bin/: shaders and fonts need no files beside it, the
   # encoder module is in ../lib/homogen/
 endfunction()
 
@@ -40,7 +41,9 @@ include(variants.cmake)
 function(homogen_json_string var text)
   string(REPLACE "\\" "\\\\" text "${text}")
   string(REPLACE "\"" "\\\"" text "${text}")
-  set(${var} "\"${text}\"" PARENT_SCOPE)
+  set(${var}
+      "\"${text}\""
+      PARENT_SCOPE)
 endfunction()
 
 # ARGN as a JSON list of strings, in `var`.
@@ -51,7 +54,9 @@ function(homogen_json_strings var)
     list(APPEND items "${item}")
   endforeach()
   list(JOIN items ", " items)
-  set(${var} "[${items}]" PARENT_SCOPE)
+  set(${var}
+      "[${items}]"
+      PARENT_SCOPE)
 endfunction()
 
 # One render into DIR/IMAGE (a .png, or an animation's .mp4 or .gif; ALSO: the other
@@ -66,15 +71,21 @@ function(homogen_render dir image lesson)
   set(command ${program} ${render_UNPARSED_ARGUMENTS} --out ${out})
   list(TRANSFORM render_ALSO PREPEND ${dir}/)
   get_filename_component(folder ${dir}/${image} DIRECTORY)
-  add_custom_command(OUTPUT ${dir}/${image} ${render_ALSO}
+  add_custom_command(
+    OUTPUT ${dir}/${image} ${render_ALSO}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${folder}
     COMMAND ${command}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DEPENDS ${lesson}
-    COMMENT "Rendering ${image}" VERBATIM)
+    COMMENT "Rendering ${image}"
+    VERBATIM)
   homogen_json_strings(command ${command})
-  set(images ${images} ${dir}/${image} ${render_ALSO} PARENT_SCOPE)
-  set(render "{\"file\": \"${image}\", \"command\": ${command}}" PARENT_SCOPE)
+  set(images
+      ${images} ${dir}/${image} ${render_ALSO}
+      PARENT_SCOPE)
+  set(render
+      "{\"file\": \"${image}\", \"command\": ${command}}"
+      PARENT_SCOPE)
 endfunction()
 
 # homogen_renders(TARGET DIR FRAMES N LESSONS NAMES... [ARGS ...]): into DIR, each
@@ -103,28 +114,47 @@ function(homogen_renders target dir)
         homogen_render(${dir} variants/${variant}.png ${lesson} ${args} ${renders_ARGS})
         homogen_json_strings(args ${args})
         list(APPEND shown
-          "{\"name\": \"${variant}\", \"options\": ${args}, \"still\": ${render}}")
+             "{\"name\": \"${variant}\", \"options\": ${args}, \"still\": ${render}}")
       endif()
     endforeach()
     list(APPEND stills_images ${images})
     set(images "")
     # The video for the page and the projector, and the GIF beside it for slides and chat.
-    homogen_render(${dir} ${lesson}.mp4 ${lesson} --frames ${renders_FRAMES} --anim mp4,gif
-                   ${renders_ARGS} ALSO ${lesson}.gif)
+    homogen_render(
+      ${dir}
+      ${lesson}.mp4
+      ${lesson}
+      --frames
+      ${renders_FRAMES}
+      --anim
+      mp4,gif
+      ${renders_ARGS}
+      ALSO ${lesson}.gif)
     list(APPEND animation_images ${images})
     list(JOIN shown ",\n      " shown)
-    string(JOIN ",\n    " entry "{\"id\": \"${lesson}\"" "\"still\": ${still}"
-      "\"still_hu\": ${still_hu}" "\"animation\": ${render}" "\"variants\": [${shown}]}")
+    string(
+      JOIN
+      ",\n    "
+      entry
+      "{\"id\": \"${lesson}\""
+      "\"still\": ${still}"
+      "\"still_hu\": ${still_hu}"
+      "\"animation\": ${render}"
+      "\"variants\": [${shown}]}")
     list(APPEND lessons "${entry}")
   endforeach()
   list(JOIN lessons ",\n  " lessons)
   homogen_json_string(root_json "${PROJECT_SOURCE_DIR}")
   homogen_json_string(dir_json "${dir}")
   file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${target}.json @ONLY CONTENT
-    "{\"root\": ${root_json}, \"dir\": ${dir_json},\n\"lessons\": [\n  ${lessons}\n]}\n")
-  add_custom_target(${target} DEPENDS ${stills_images}
+       "{\"root\": ${root_json}, \"dir\": ${dir_json},\n\"lessons\": [\n  ${lessons}\n]}\n")
+  add_custom_target(
+    ${target}
+    DEPENDS ${stills_images}
     COMMENT "Every lesson's still, in English and Hungarian, and each variant's")
-  add_custom_target(${target}-animations DEPENDS ${animation_images}
+  add_custom_target(
+    ${target}-animations
+    DEPENDS ${animation_images}
     COMMENT "Every lesson's animation")
 endfunction()
 
@@ -134,8 +164,9 @@ endforeach()
 # Every lesson includes lesson.hpp (and slides.hpp), which is most of its compile time
 # (OpenImageIO's headers): compiled once, by the first lesson, for all of them.
 list(GET HOMOGEN_LESSONS 0 first_lesson)
-target_precompile_headers(${first_lesson} PRIVATE
-  ${PROJECT_SOURCE_DIR}/common/lesson/lesson.hpp ${PROJECT_SOURCE_DIR}/common/math/slides.hpp)
+target_precompile_headers(
+  ${first_lesson} PRIVATE ${PROJECT_SOURCE_DIR}/common/lesson/lesson.hpp
+  ${PROJECT_SOURCE_DIR}/common/math/slides.hpp)
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   if(NOT lesson STREQUAL first_lesson)
     target_precompile_headers(${lesson} REUSE_FROM ${first_lesson})
@@ -147,15 +178,25 @@ set(about_commands "")
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   list(APPEND about_commands COMMAND ${lesson} --about)
 endforeach()
-add_custom_target(list ${about_commands} DEPENDS ${HOMOGEN_LESSONS} USES_TERMINAL
+add_custom_target(
+  list
+  ${about_commands}
+  DEPENDS ${HOMOGEN_LESSONS}
+  USES_TERMINAL
   COMMENT "The lessons, in the slides' order")
 
 # `render` and `render-animations`: every lesson into out/ (the gallery's pictures).
-homogen_renders(render ${HOMOGEN_OUT_DIR} FRAMES 60 LESSONS ${HOMOGEN_LESSONS})
+homogen_renders(
+  render ${HOMOGEN_OUT_DIR}
+  FRAMES 60
+  LESSONS ${HOMOGEN_LESSONS})
 # The browser test's small gallery, in the build tree: the first three lessons (one with
 # no variant), at the smallest size captions take, each animation two frames.
 if(HOMOGEN_TESTS)
   list(SUBLIST HOMOGEN_LESSONS 0 3 gallery_test_lessons)
-  homogen_renders(render-gallery-test ${PROJECT_BINARY_DIR}/gallery_test FRAMES 2
-    LESSONS ${gallery_test_lessons} ARGS --size 640x360)
+  homogen_renders(
+    render-gallery-test ${PROJECT_BINARY_DIR}/gallery_test
+    FRAMES 2
+    LESSONS ${gallery_test_lessons}
+    ARGS --size 640x360)
 endif()

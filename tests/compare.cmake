@@ -6,15 +6,22 @@ file(MAKE_DIRECTORY ${WORK})
 
 # compare(EXPECTED_EXIT ARGS...): runs the tool, fails unless it exits EXPECTED_EXIT.
 function(compare expected)
-  execute_process(COMMAND ${COMPARE} ${ARGN} RESULT_VARIABLE code
-                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  execute_process(
+    COMMAND ${COMPARE} ${ARGN}
+    RESULT_VARIABLE code
+    OUTPUT_VARIABLE out
+    ERROR_VARIABLE err)
   if(NOT code STREQUAL expected)
     list(JOIN ARGN " " arguments)
     message(FATAL_ERROR "homogen-compare ${arguments}: exit ${code}, expected ${expected}\n"
                         "stdout: ${out}\nstderr: ${err}")
   endif()
-  set(out "${out}" PARENT_SCOPE)
-  set(err "${err}" PARENT_SCOPE)
+  set(out
+      "${out}"
+      PARENT_SCOPE)
+  set(err
+      "${err}"
+      PARENT_SCOPE)
 endfunction()
 
 # An image against itself: within the limits, and no diff image to write.
@@ -31,13 +38,20 @@ compare(1 --diff ${WORK}/other.diff.png ${SAME} ${OTHER})
 if(NOT out MATCHES "at pixel \\([0-9]+, [0-9]+\\) channel [0-9], [1-9][0-9]* pixel")
   message(FATAL_ERROR "a difference should name the worst pixel and the count: ${out}")
 endif()
-compare(0 ${WORK}/other.diff.png ${WORK}/other.diff.png)  # a whole, readable image
+compare(0 ${WORK}/other.diff.png ${WORK}/other.diff.png) # a whole, readable image
 file(GLOB temporaries ${WORK}/.*)
 if(temporaries)
   message(FATAL_ERROR "homogen-compare left temporaries: ${temporaries}")
 endif()
 # The limits decide: loose enough, the same pair passes.
-compare(0 --max 1 --mean 1 ${SAME} ${OTHER})
+compare(
+  0
+  --max
+  1
+  --mean
+  1
+  ${SAME}
+  ${OTHER})
 
 # A missing image: exit 3, and no diff file.
 compare(3 ${SAME} ${WORK}/missing.png --diff ${WORK}/missing.diff.png)
@@ -64,7 +78,11 @@ foreach(format jpg bmp)
     message(FATAL_ERROR "convert_image could not write ${WORK}/same.${format}")
   endif()
   compare(3 ${SAME} ${WORK}/same.${format})
-  if(NOT err MATCHES "^homogen-compare: [^\n]*same.${format}: a (JPEG|BMP) file, not a PNG \\(only PNG images are compared\\)\n$")
+  if(NOT
+     err
+     MATCHES
+     "^homogen-compare: [^\n]*same.${format}: a (JPEG|BMP) file, not a PNG \\(only PNG images are compared\\)\n$"
+  )
     message(FATAL_ERROR "a .${format} input should be refused in one line: ${err}")
   endif()
 endforeach()
@@ -79,4 +97,4 @@ if(NOT err MATCHES "^homogen-compare: unknown option --fuzz")
   message(FATAL_ERROR "an unknown option should be named: ${err}")
 endif()
 compare(2 ${SAME})
-compare(2 ${SAME} ${OTHER} --diff ${OTHER})  # would overwrite an input
+compare(2 ${SAME} ${OTHER} --diff ${OTHER}) # would overwrite an input

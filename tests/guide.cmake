@@ -10,7 +10,7 @@
 #   option that lesson does not declare (lesson.option, .flag or .direction in its
 #   main.cpp, or a common option of common/lesson/cli.cpp), read from the sources so that no
 #   lesson has to run.
-cmake_minimum_required(VERSION 3.25)  # IN_LIST; list(GET) keeps empty lines
+cmake_minimum_required(VERSION 3.25) # IN_LIST; list(GET) keeps empty lines
 file(READ ${GUIDE} guide)
 get_filename_component(docs ${GUIDE} DIRECTORY)
 string(REPLACE "," ";" LESSONS "${LESSONS}")
@@ -28,7 +28,9 @@ function(read_lines file var)
   string(REPLACE "[" "(" text "${text}")
   string(REPLACE "]" ")" text "${text}")
   string(REPLACE "\n" ";" text "${text}")
-  set(${var} "${text}" PARENT_SCOPE)
+  set(${var}
+      "${text}"
+      PARENT_SCOPE)
 endfunction()
 
 # Every lesson's section, in the list's order.
@@ -104,7 +106,7 @@ string(REGEX REPLACE "\"(--[a-z-]+)\", \"" "\\1" common_options "${common_option
 string(REGEX MATCHALL "\nbuild/default/lessons/[^\n]*" commands "${guide}")
 foreach(command IN LISTS commands)
   string(STRIP "${command}" command)
-  string(REGEX REPLACE " +#.*$" "" words "${command}")  # a comment after the command
+  string(REGEX REPLACE " +#.*$" "" words "${command}") # a comment after the command
   if(NOT words MATCHES "^build/default/lessons/([0-9][0-9]_[a-z_]+)( |$)")
     fail("${command}: not a lesson")
     continue()
@@ -116,9 +118,9 @@ foreach(command IN LISTS commands)
   endif()
   file(READ ${SOURCE}/lessons/${lesson}/main.cpp main)
   string(REGEX MATCHALL "lesson\\.(option|flag|direction)\\([ \n]*\"--[a-z-]+\"" options
-         "${main}")
-  string(REGEX REPLACE "lesson\\.(option|flag|direction)\\([ \n]*\"(--[a-z-]+)\"" "\\2"
-         options "${options}")
+               "${main}")
+  string(REGEX REPLACE "lesson\\.(option|flag|direction)\\([ \n]*\"(--[a-z-]+)\"" "\\2" options
+                       "${options}")
   string(REGEX MATCHALL "(^| )--[a-z][a-z-]*" used "${words}")
   foreach(option IN LISTS used)
     string(STRIP "${option}" option)

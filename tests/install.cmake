@@ -11,9 +11,23 @@ string(JSON count LENGTH "${presets}" buildPresets)
 math(EXPR last "${count} - 1")
 set(render_targets "")
 foreach(i RANGE ${last})
-  string(JSON name GET "${presets}" buildPresets ${i} name)
+  string(
+    JSON
+    name
+    GET
+    "${presets}"
+    buildPresets
+    ${i}
+    name)
   if(name STREQUAL "render")
-    string(JSON targets GET "${presets}" buildPresets ${i} targets)
+    string(
+      JSON
+      targets
+      GET
+      "${presets}"
+      buildPresets
+      ${i}
+      targets)
     string(JSON n LENGTH "${targets}")
     math(EXPR n_last "${n} - 1")
     foreach(j RANGE ${n_last})
@@ -29,13 +43,19 @@ if(at EQUAL -1)
 endif()
 
 file(REMOVE_RECURSE ${PREFIX})
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${PREFIX}
-                RESULT_VARIABLE code OUTPUT_QUIET ERROR_VARIABLE err)
+execute_process(
+  COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${PREFIX}
+  RESULT_VARIABLE code
+  OUTPUT_QUIET
+  ERROR_VARIABLE err)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${code}): ${err}")
 endif()
 string(REPLACE "," ";" LESSONS "${LESSONS}")
-foreach(program IN LISTS LESSONS ITEMS homogen-compare)
+foreach(
+  program IN
+  LISTS LESSONS
+  ITEMS homogen-compare)
   if(NOT EXISTS ${PREFIX}/bin/${program})
     message(FATAL_ERROR "cmake --install put no ${program} into ${PREFIX}/bin")
   endif()
@@ -44,8 +64,12 @@ set(bin ${PREFIX}/bin)
 
 # run(DIR ARGS...): runs an installed program with DIR as the current directory.
 function(run dir)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${dir} RESULT_VARIABLE code
-                  OUTPUT_QUIET ERROR_VARIABLE err)
+  execute_process(
+    COMMAND ${ARGN}
+    WORKING_DIRECTORY ${dir}
+    RESULT_VARIABLE code
+    OUTPUT_QUIET
+    ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
     list(JOIN ARGN " " command)
     message(FATAL_ERROR "${command} in ${dir}: exit ${code}: ${err}")
@@ -57,7 +81,13 @@ endfunction()
 file(MAKE_DIRECTORY ${PREFIX}/work)
 run(/ ${bin}/01_translation --size 640x360 --out ${PREFIX}/work/captioned.png)
 run(/ ${bin}/homogen-compare ${PREFIX}/work/captioned.png ${PREFIX}/work/captioned.png)
-run(/ ${bin}/01_translation --plain --size 320x180 --out ${PREFIX}/work/plain.png)
+run(/
+    ${bin}/01_translation
+    --plain
+    --size
+    320x180
+    --out
+    ${PREFIX}/work/plain.png)
 run(/ ${bin}/homogen-compare ${PREFIX}/work/plain.png ${GOLDEN}/01_translation.png)
 
 # Without --out, from a fresh folder (where no relative path of the sources resolves):
@@ -79,8 +109,16 @@ endif()
 file(REMOVE_RECURSE ${PREFIX}.moved)
 file(RENAME ${PREFIX} ${PREFIX}.moved)
 file(MAKE_DIRECTORY ${PREFIX}.moved/anim)
-run(/ ${PREFIX}.moved/bin/03_scaling --size 640x360 --frames 2 --anim gif,mp4
-    --out ${PREFIX}.moved/anim/s.png)
+run(/
+    ${PREFIX}.moved/bin/03_scaling
+    --size
+    640x360
+    --frames
+    2
+    --anim
+    gif,mp4
+    --out
+    ${PREFIX}.moved/anim/s.png)
 foreach(file s.gif s.mp4 s/frame_0001.png)
   if(NOT EXISTS ${PREFIX}.moved/anim/${file})
     message(FATAL_ERROR "03_scaling from the moved prefix wrote no ${file}")

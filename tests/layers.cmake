@@ -24,22 +24,29 @@ foreach(layer IN LISTS LAYERS)
         list(FIND LAYERS ${CMAKE_MATCH_1} other)
         if(other GREATER rank)
           list(APPEND errors
-            "${name}: #include \"${header}\": ${CMAKE_MATCH_1}/ is above ${layer}/")
+               "${name}: #include \"${header}\": ${CMAKE_MATCH_1}/ is above ${layer}/")
         endif()
       endif()
     endforeach()
   endforeach()
 endforeach()
 
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD} --target layers_up
-                RESULT_VARIABLE up_failed OUTPUT_VARIABLE up_said ERROR_VARIABLE up_said)
+execute_process(
+  COMMAND ${CMAKE_COMMAND} --build ${BUILD} --target layers_up
+  RESULT_VARIABLE up_failed
+  OUTPUT_VARIABLE up_said
+  ERROR_VARIABLE up_said)
 if(NOT up_failed)
   list(APPEND errors "tests/layers/up.cpp built: draw/ can include lesson/cli.hpp")
 elseif(NOT up_said MATCHES "lesson/cli\\.hpp: No such file")
-  list(APPEND errors "tests/layers/up.cpp failed for another reason than the include:\n${up_said}")
+  list(APPEND errors
+       "tests/layers/up.cpp failed for another reason than the include:\n${up_said}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD} --target layers_down
-                RESULT_VARIABLE down_failed OUTPUT_VARIABLE down_said ERROR_VARIABLE down_said)
+execute_process(
+  COMMAND ${CMAKE_COMMAND} --build ${BUILD} --target layers_down
+  RESULT_VARIABLE down_failed
+  OUTPUT_VARIABLE down_said
+  ERROR_VARIABLE down_said)
 if(down_failed)
   list(APPEND errors "tests/layers/down.cpp did not build:\n${down_said}")
 endif()

@@ -86,10 +86,11 @@ int main(int argc, char** argv) {
     frame.draw("F", F_letter, M, hg::color::white);
     if (u) {  // the frame F S(s) Fᵀ scales along: f^x orange, f^y and f^z grey
       const char* names[3] = {"fˣ", "fʸ", "fᶻ"};
-      for (int k = 0; k < 3; ++k) {
-        frame.arrow(std::string("f") + "xyz"[k], glm::dvec3(0), 1.4 * F[k],
+      for (int k = 0; k < 3; ++k) {  // arrows 1.4 long: clear of the letter
+        const glm::dvec3 tip = 1.4 * F[k];
+        frame.arrow(std::string("f") + "xyz"[k], glm::dvec3(0), tip,
                     k == 0 ? hg::color::accent : hg::color::muted);
-        frame.label(1.4 * F[k], names[k], k == 0 ? hg::color::accent : hg::color::muted);
+        frame.label(tip, names[k], k == 0 ? hg::color::accent : hg::color::muted);
       }
     }
 

@@ -4,15 +4,20 @@
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/goldens)
 
-execute_process(COMMAND ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
-                RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
+execute_process(
+  COMMAND ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
+  RESULT_VARIABLE missing
+  OUTPUT_QUIET ERROR_QUIET)
 if(NOT missing EQUAL 1)
   message(FATAL_ERROR "a missing golden should fail (exit 1), got ${missing}")
 endif()
 
 file(COPY_FILE ${WRONG} ${WORK}/goldens/sample.png)
-execute_process(COMMAND ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
-                RESULT_VARIABLE wrong OUTPUT_VARIABLE measured ERROR_VARIABLE said)
+execute_process(
+  COMMAND ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
+  RESULT_VARIABLE wrong
+  OUTPUT_VARIABLE measured
+  ERROR_VARIABLE said)
 if(NOT wrong EQUAL 1)
   message(FATAL_ERROR "a wrong golden should fail (exit 1), got ${wrong}: ${said}")
 endif()
@@ -34,10 +39,13 @@ foreach(case "CI=false|none|77" "CI=true|none|1" "CI=true|${WORK}/expected_skips
   list(GET case 0 ci)
   list(GET case 1 expected)
   list(GET case 2 code)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env GALLIUM_DRIVER=bogus ${ci}
-                          HOMOGEN_EXPECTED_SKIPS=${expected}
-                          ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  execute_process(
+    COMMAND
+      ${CMAKE_COMMAND} -E env GALLIUM_DRIVER=bogus ${ci} HOMOGEN_EXPECTED_SKIPS=${expected}
+      ${GOLDEN} sample ${LESSON} egl-device ${WORK}/goldens ${WORK}
+    RESULT_VARIABLE rc
+    OUTPUT_VARIABLE out
+    ERROR_VARIABLE err)
   if(NOT rc EQUAL code)
     message(FATAL_ERROR "a missing backend with ${ci}, expected skips '${expected}': exit "
                         "${code} expected, got ${rc}: ${out}${err}")
@@ -49,18 +57,26 @@ endforeach()
 
 # The tests' limit is identical pixels: one level in 255 on 1% of the golden's pixels fails.
 file(COPY_FILE ${RIGHT} ${WORK}/goldens/right.png)
-execute_process(COMMAND ${GOLDEN} right ${LESSON} egl-device ${WORK}/goldens ${WORK}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(
+  COMMAND ${GOLDEN} right ${LESSON} egl-device ${WORK}/goldens ${WORK}
+  RESULT_VARIABLE rc
+  OUTPUT_VARIABLE out
+  ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the right golden should pass: exit ${rc}: ${out}${err}")
 endif()
-execute_process(COMMAND ${CONVERT} ${RIGHT} ${WORK}/goldens/right.png --nudge 1
-                RESULT_VARIABLE rc ERROR_VARIABLE err)
+execute_process(
+  COMMAND ${CONVERT} ${RIGHT} ${WORK}/goldens/right.png --nudge 1
+  RESULT_VARIABLE rc
+  ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "convert_image --nudge: ${err}")
 endif()
-execute_process(COMMAND ${GOLDEN} right ${LESSON} egl-device ${WORK}/goldens ${WORK}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(
+  COMMAND ${GOLDEN} right ${LESSON} egl-device ${WORK}/goldens ${WORK}
+  RESULT_VARIABLE rc
+  OUTPUT_VARIABLE out
+  ERROR_VARIABLE err)
 if(NOT rc EQUAL 1 OR NOT out MATCHES " 576 pixel\\(s\\) over it")
   message(FATAL_ERROR "one level on 1% of the pixels should fail, 576 pixels over: exit "
                       "${rc}: ${out}${err}")

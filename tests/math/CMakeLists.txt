@@ -1,7 +1,8 @@
 # math_tests: the slides' formulas (common/math/slides.hpp) checked without GL, one behaviour
 # per test case; the errata of docs/SLIDE_ERRATA.md each have a regression test.
 
-add_executable(math_tests
+add_executable(
+  math_tests
   main.cpp
   test_basic.cpp
   test_rigid_normals.cpp

@@ -7,14 +7,16 @@ target_link_libraries(homogen_gallery PRIVATE homogen_lesson homogen_warnings)
 # homogen_gallery_pages(TARGET RENDERS): TARGET writes index.html, index.hu.html and
 # gallery.css beside the renders of homogen_renders(RENDERS ...), after all of them.
 function(homogen_gallery_pages target renders)
-  add_custom_target(${target}
+  add_custom_target(
+    ${target}
     COMMAND homogen_gallery ${PROJECT_BINARY_DIR}/lessons/${renders}.json
-    COMMENT "Writing the gallery of ${renders}" VERBATIM)
+    COMMENT "Writing the gallery of ${renders}"
+    VERBATIM)
   add_dependencies(${target} homogen_gallery ${renders} ${renders}-animations)
 endfunction()
 
 # `gallery`: out/index.html and out/index.hu.html (the `render` build preset builds it).
 homogen_gallery_pages(gallery render)
 if(HOMOGEN_TESTS)
-  homogen_gallery_pages(gallery-test render-gallery-test)  # for the browser test
+  homogen_gallery_pages(gallery-test render-gallery-test) # for the browser test
 endif()
