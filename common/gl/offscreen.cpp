@@ -114,18 +114,21 @@ void flip_rows(unsigned char* pixels, int row_bytes, int rows) {
                      pixels + size_t(bottom) * row_bytes);
 }
 
-Image Offscreen::read_rgb() {
+void Offscreen::resolve(unsigned buffers) {
   GLuint source = draw_fbo_;
-  if (samples_ > 0) {
+  if (samples_ > 0) {  // a stencil resolves by taking one sample of each pixel
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, buffers, GL_NEAREST);
     source = resolve_fbo_;
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);  // RGB rows of odd widths are not 4-byte aligned
+}
+
+Image Offscreen::read_rgb() {
+  resolve(GL_COLOR_BUFFER_BIT);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
   Image image(width_, height_);
   unsigned char* pixels = image.pixels.data();
   glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, pixels);
@@ -135,16 +138,7 @@ Image Offscreen::read_rgb() {
 }
 
 Coverage Offscreen::read_coverage() {
-  GLuint source = draw_fbo_;
-  if (samples_ > 0) {  // a stencil resolves by taking one sample of each pixel
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_STENCIL_BUFFER_BIT,
-                      GL_NEAREST);
-    source = resolve_fbo_;
-  }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  resolve(GL_STENCIL_BUFFER_BIT);
   Coverage coverage{width_, height_, std::vector<unsigned char>(size_t(width_) * height_)};
   glReadPixels(0, 0, width_, height_, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
                coverage.covered.data());

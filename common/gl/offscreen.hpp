@@ -25,6 +25,10 @@ class Offscreen {
   int samples() const { return samples_; }
 
  private:
+  // Makes the read framebuffer the one that holds `buffers` (GL_*_BUFFER_BIT) single-
+  // sampled: the draw framebuffer, or the resolve one after a blit into it.
+  void resolve(unsigned buffers);
+
   int width_, height_, samples_;
   unsigned draw_fbo_ = 0, colour_rb_ = 0, depth_rb_ = 0;  // multisampled when samples_ > 0
   unsigned resolve_fbo_ = 0, resolve_rb_ = 0, resolve_depth_rb_ = 0;  // when samples_ > 0
