@@ -1,8 +1,8 @@
 // diagnose_environment.cpp: the environment and the EGL vendor files of a --diagnose report.
 #include "gl/diagnose_environment.hpp"
 
+#include "base/split.hpp"
 #include "gl/diagnose_report.hpp"  // printable
-#include "gl/text_report.hpp"      // split
 
 #include <algorithm>
 #include <cstdlib>
@@ -49,13 +49,18 @@ json::Value vendor_files() {
   json::Value files = json::Value::array();
   std::error_code error;
   if (const auto named = env("__EGL_VENDOR_LIBRARY_FILENAMES")) {
-    for (const std::string& path : split(*named, ':'))
+    for (const std::string_view part : split(*named, ':')) {
+      if (part.empty()) continue;
+      const std::string path(part);
       files.push_back(json::Value::object(
           {{"path", printable(path)}, {"exists", fs::is_regular_file(path, error)}}));
+    }
     return files;
   }
-  for (const std::string& dir :
-       split(env("__EGL_VENDOR_LIBRARY_DIRS").value_or(default_vendor_dirs), ':')) {
+  const std::string dirs = env("__EGL_VENDOR_LIBRARY_DIRS").value_or(default_vendor_dirs);
+  for (const std::string_view part : split(dirs, ':')) {
+    if (part.empty()) continue;
+    const std::string dir(part);
     std::vector<std::string> found;
     for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error))
       if (it->path().extension() == ".json") found.push_back(it->path().string());

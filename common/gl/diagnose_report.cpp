@@ -1,12 +1,12 @@
 // diagnose_report.cpp: the probes of --diagnose run, and what they found as its JSON report.
 #include "gl/diagnose_report.hpp"
 
+#include "base/split.hpp"               // the words of a driver's list
 #include "gl/context.hpp"               // osmesa_available
 #include "gl/context_backends.hpp"      // has_word
 #include "gl/diagnose.hpp"              // diagnosis_hints
 #include "gl/diagnose_environment.hpp"  // environment, vendor_files
 #include "gl/diagnose_probe.hpp"        // query_egl, query_default_display, try_backend
-#include "gl/text_report.hpp"           // split
 
 #include <algorithm>
 #include <charconv>
@@ -27,7 +27,8 @@ constexpr std::chrono::seconds default_display_timeout{5};
 
 json::Value words(const std::string& list) {
   json::Value array = json::Value::array();
-  for (const std::string& word : split(list, ' ')) array.push_back(printable(word));
+  for (const std::string_view word : split(list, ' '))
+    if (!word.empty()) array.push_back(printable(std::string(word)));
   return array;
 }
 

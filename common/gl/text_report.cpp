@@ -5,21 +5,12 @@
 
 namespace hg {
 
-std::vector<std::string> split(std::string_view text, char separator) {
-  std::vector<std::string> parts;
-  for (size_t start = 0; start <= text.size();) {
-    const size_t end = std::min(text.find(separator, start), text.size());
-    if (end > start) parts.emplace_back(text.substr(start, end - start));
-    start = end + 1;
-  }
-  return parts;
-}
-
 void TextReport::wrapped(const std::string& start, const std::string& text, size_t hang) {
   out_ += start;
   size_t column = start.size();
   bool first = true;
-  for (const std::string& word : split(text, ' ')) {
+  for (const std::string_view word : split(text, ' ')) {
+    if (word.empty()) continue;
     if (!first && column + 1 + word.size() > width) {
       out_ += "\n" + std::string(hang, ' ');
       column = hang;

@@ -2,15 +2,14 @@
 // section, then "name   value" lines whose long values wrap under the value, and items.
 #pragma once
 
+#include "base/split.hpp"  // hg::split: the words of a value
+
 #include <algorithm>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace hg {
-
-// The parts of `text` between the separators, empty ones left out.
-std::vector<std::string> split(std::string_view text, char separator);
 
 // A heading per section, then "name   value" lines; long lists wrap under the value.
 class TextReport {

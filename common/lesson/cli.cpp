@@ -1,6 +1,7 @@
 #include "lesson/cli.hpp"
 
 #include "base/error.hpp"
+#include "base/split.hpp"
 #include "draw/layout.hpp"  // hg::captions_refused: the sizes captions can be laid out at
 
 #include <algorithm>
@@ -39,16 +40,6 @@ std::string range_text(Range range) {
 
 bool inside(double value, Range range) {
   return value >= range.lo && value <= range.hi && std::abs(value) >= range.least;
-}
-
-std::vector<std::string_view> split(std::string_view text, char separator) {
-  std::vector<std::string_view> parts;
-  for (size_t start = 0;;) {
-    const size_t end = text.find(separator, start);
-    parts.push_back(text.substr(start, end - start));
-    if (end == std::string_view::npos) return parts;
-    start = end + 1;
-  }
 }
 
 }  // namespace
