@@ -91,7 +91,8 @@ endfunction()
 # homogen_renders(TARGET DIR FRAMES N LESSONS NAMES... [ARGS ...]): into DIR, each
 # lesson's still NN_name.png and NN_name.hu.png (--lang hu) and each of its variants'
 # stills variants/NAME.png (target TARGET), its animation of N frames as NN_name.mp4 and
-# NN_name.gif with the frames in NN_name/ (target TARGET-animations); ARGS (e.g. --size) go into every command.
+# NN_name.gif with the frames in NN_name/ (target TARGET-animations); ARGS (e.g. --size) go
+# into every command.
 # The manifest TARGET.json lists them with their commands, in the slides' order, for
 # tools/gallery.
 function(homogen_renders target dir)

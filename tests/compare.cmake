@@ -78,11 +78,8 @@ foreach(format jpg bmp)
     message(FATAL_ERROR "convert_image could not write ${WORK}/same.${format}")
   endif()
   compare(3 ${SAME} ${WORK}/same.${format})
-  if(NOT
-     err
-     MATCHES
-     "^homogen-compare: [^\n]*same.${format}: a (JPEG|BMP) file, not a PNG \\(only PNG images are compared\\)\n$"
-  )
+  set(refusal "^homogen-compare: [^\n]*same.${format}: a (JPEG|BMP) file, not a PNG ")
+  if(NOT err MATCHES "${refusal}\\(only PNG images are compared\\)\n$")
     message(FATAL_ERROR "a .${format} input should be refused in one line: ${err}")
   endif()
 endforeach()

@@ -44,3 +44,27 @@ if(unformatted)
   message(FATAL_ERROR "${said}${said_out}\nnot in the house style: run cmake-format -i on the "
                       "CMake files named above")
 endif()
+
+# Every C++ file opens with a one-line comment saying what it is; no CMake line is longer
+# than the C++ column limit (cmake-format keeps comments as written, so this checks them).
+foreach(file IN LISTS files)
+  file(STRINGS ${SOURCE}/${file} first LIMIT_COUNT 1)
+  if(NOT first MATCHES "^// ")
+    list(APPEND faults "${file}: does not open with a one-line // comment")
+  endif()
+endforeach()
+foreach(file IN LISTS listfiles)
+  file(READ ${SOURCE}/${file} text)
+  string(REGEX REPLACE "[][;\\]" "." text "${text}") # one character each, no list syntax
+  string(REPLACE "\n" ";" lines "${text}")
+  foreach(line IN LISTS lines)
+    string(LENGTH "${line}" length)
+    if(length GREATER 96)
+      list(APPEND faults "${file}: a line of ${length} columns, over 96: ${line}")
+    endif()
+  endforeach()
+endforeach()
+if(faults)
+  list(JOIN faults "\n" faults)
+  message(FATAL_ERROR "${faults}")
+endif()

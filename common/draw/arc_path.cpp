@@ -1,3 +1,4 @@
+// arc_path.cpp: paths: a point traced under a family of transforms, stroked as a tube, ticked.
 #include "draw/arc_path.hpp"
 
 #include "math/slides.hpp"

@@ -1,3 +1,4 @@
+// arcs.cpp: an arc swept by a rotation about an axis through a point (slide::R_goldman).
 #include "draw/arcs.hpp"
 
 #include "math/slides.hpp"

@@ -1,3 +1,4 @@
+// camera.cpp: cameras: look_at and fit, framing below the caption band.
 #include "draw/camera.hpp"
 
 #include "math/slides.hpp"

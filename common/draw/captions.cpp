@@ -1,3 +1,4 @@
+// captions.cpp: the text on the image: title, formula, headings, labels placed, the panel.
 #include "draw/captions.hpp"
 
 #include "base/error.hpp"

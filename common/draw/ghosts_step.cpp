@@ -1,3 +1,4 @@
+// ghosts_step.cpp: one step of a product in its own view, the object before it as a ghost.
 #include "draw/ghosts_step.hpp"
 
 #include "math/homogeneous.hpp"  // transform_point

@@ -1,3 +1,4 @@
+// ghosts_steps.cpp: a product shown step by step in one view, a ghost after each step.
 #include "draw/ghosts_steps.hpp"
 
 #include "math/concatenation.hpp"  // product_text

@@ -1,3 +1,4 @@
+// layout.cpp: every size on the image, as the 1280x720 design scaled.
 #include "draw/layout.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// mesh.cpp: a mesh and its builders: triangles, boxes, tubes, tori, paths.
 #include "draw/mesh.hpp"
 
 #include "gl/gl.hpp"

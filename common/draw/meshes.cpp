@@ -1,3 +1,4 @@
+// meshes.cpp: the stock meshes: cube, arrow, airplane, sphere, built once.
 #include "draw/meshes.hpp"
 
 #include "draw/palette.hpp"

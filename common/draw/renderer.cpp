@@ -1,3 +1,4 @@
+// renderer.cpp: meshes and lines drawn in the shared look, objects marked in the stencil.
 #include "draw/renderer.hpp"
 
 #include "base/error.hpp"

@@ -1,3 +1,4 @@
+// scene_axes.cpp: the axes of a frame M, and the reference axes with their names.
 #include "draw/scene_axes.hpp"
 
 #include "draw/palette.hpp"  // color::x, y, z

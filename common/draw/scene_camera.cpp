@@ -1,3 +1,4 @@
+// scene_camera.cpp: the camera body a view volume hangs from.
 #include "draw/scene_camera.hpp"
 
 namespace hg::mesh {

@@ -1,3 +1,4 @@
+// scene_dot.cpp: a named point: a small sphere with its label beside it.
 #include "draw/scene_dot.hpp"
 
 #include "draw/meshes.hpp"  // mesh::sphere

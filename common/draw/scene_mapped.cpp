@@ -1,3 +1,4 @@
+// scene_mapped.cpp: a mesh with every vertex moved by a map.
 #include "draw/scene_mapped.hpp"
 
 namespace hg {

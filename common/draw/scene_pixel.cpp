@@ -1,3 +1,4 @@
+// scene_pixel.cpp: a pixel position as the panel prints it.
 #include "draw/scene_pixel.hpp"
 
 #include <cstdio>  // std::snprintf

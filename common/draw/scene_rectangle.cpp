@@ -1,3 +1,4 @@
+// scene_rectangle.cpp: a rectangle's outline as line pairs.
 #include "draw/scene_rectangle.hpp"
 
 #include "math/slides.hpp"  // transform_point

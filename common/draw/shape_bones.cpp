@@ -1,3 +1,4 @@
+// shape_bones.cpp: bones drawn as arrows along their frames, over the skin.
 #include "draw/shape_bones.hpp"
 
 #include "math/homogeneous.hpp"  // transform_point

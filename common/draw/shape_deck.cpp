@@ -1,3 +1,4 @@
+// shape_deck.cpp: a unit cube cut into a deck of cards along one axis.
 #include "draw/shape_deck.hpp"
 
 namespace hg::shape {

@@ -1,3 +1,4 @@
+// shape_letter_f.cpp: the letter F that shows a mirror: cream front, grey back.
 #include "draw/shape_letter_f.hpp"
 
 #include "draw/palette.hpp"

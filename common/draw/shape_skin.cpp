@@ -1,3 +1,4 @@
+// shape_skin.cpp: a two-bone limb's skin tube, coloured by weight, and its posed bounds.
 #include "draw/shape_skin.hpp"
 
 #include "draw/palette.hpp"

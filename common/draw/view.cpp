@@ -1,3 +1,4 @@
+// view.cpp: views: splits, cameras, the reference frame, draws, labels, headings.
 #include "draw/view.hpp"
 
 #include "draw/meshes.hpp"

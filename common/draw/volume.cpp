@@ -1,3 +1,4 @@
+// volume.cpp: a camera's view volume from V and P: edges, planes, near and far labels.
 #include "draw/volume.hpp"
 
 #include "draw/meshes.hpp"  // mesh::cube, the planes' slab

@@ -1,3 +1,4 @@
+// context.cpp: the headless GL context: EGL device, EGL surfaceless, OSMesa, in that order.
 #include "gl/context_backends.hpp"
 #include "gl/gl.hpp"
 

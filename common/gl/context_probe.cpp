@@ -1,3 +1,4 @@
+// context_probe.cpp: a driver call run in a forked child with a time limit.
 #include "gl/context_probe.hpp"
 
 #include "base/error.hpp"

@@ -1,3 +1,4 @@
+// gl.cpp: the GL functions, loaded through the active context's GetProcAddress.
 #include "gl/gl.hpp"
 
 #include "base/error.hpp"

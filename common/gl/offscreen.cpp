@@ -1,3 +1,4 @@
+// offscreen.cpp: the render target: MSAA framebuffer, resolve, colour and stencil readback.
 #include "gl/offscreen.hpp"
 
 #include "base/error.hpp"

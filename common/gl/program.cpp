@@ -1,3 +1,4 @@
+// program.cpp: a GLSL program from the built-in shaders, its errors named.
 #include "gl/program.hpp"
 
 #include "base/error.hpp"

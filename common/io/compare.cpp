@@ -1,3 +1,4 @@
+// compare.cpp: two images compared channel by channel, as the golden tests judge them.
 #include "io/compare.hpp"
 
 #include "io/png_check.hpp"

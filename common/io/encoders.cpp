@@ -1,3 +1,4 @@
+// encoders.cpp: the encoder module opened on a thread of its own, once.
 #include "io/encoders.hpp"
 
 #include "base/error.hpp"

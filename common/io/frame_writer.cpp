@@ -1,3 +1,4 @@
+// frame_writer.cpp: an animation's frames encoded on worker threads while the next is drawn.
 #include "io/frame_writer.hpp"
 
 #include <signal.h>

@@ -1,3 +1,4 @@
+// gif.cpp: an animated GIF: libimagequant palettes, giflib, only changed pixels stored.
 #include "io/gif.hpp"
 
 #include <gif_lib.h>

@@ -1,3 +1,4 @@
+// json.cpp: the lessons' JSON: matrices as rows, vectors, quaternions, strict parsing.
 #include "io/json.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// png.cpp: a picture as a PNG, by OpenImageIO's writer.
 #include "io/png.hpp"
 
 #include <OpenImageIO/filesystem.h>

@@ -1,3 +1,4 @@
+// png_check.cpp: a PNG checked whole with zlib alone: chunks, CRCs, image data.
 #include "io/png_check.hpp"
 
 #include <zlib.h>

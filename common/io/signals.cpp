@@ -1,3 +1,4 @@
+// signals.cpp: an interrupt or crash: the temporaries removed, one line on stderr.
 #include "io/signals.hpp"
 
 #include <dirent.h>

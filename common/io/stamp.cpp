@@ -1,3 +1,4 @@
+// stamp.cpp: the stamp an animation leaves in its frames folder.
 #include "io/stamp.hpp"
 
 #include "io/json.hpp"

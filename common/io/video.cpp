@@ -1,3 +1,4 @@
+// video.cpp: an MP4 (H.264 4:4:4) through FFmpeg's libraries.
 #include "io/video.hpp"
 
 extern "C" {

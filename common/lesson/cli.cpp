@@ -1,3 +1,4 @@
+// cli.cpp: the command line every lesson speaks: the common options and a lesson's own.
 #include "lesson/cli.hpp"
 
 #include "base/error.hpp"

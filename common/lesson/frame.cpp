@@ -1,3 +1,4 @@
+// frame.cpp: one frame: its views, panel and values, rendered and written as JSON.
 #include "lesson/frame.hpp"
 
 namespace hg {

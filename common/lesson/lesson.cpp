@@ -1,3 +1,4 @@
+// lesson.cpp: the lesson skeleton: options, the frame loop, the outputs, --about, --live.
 #include "lesson/lesson.hpp"
 
 #include "base/error.hpp"
