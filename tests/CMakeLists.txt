@@ -133,15 +133,10 @@ endif()
 set(golden_work ${PROJECT_BINARY_DIR}/golden)
 set(golden_updates "")
 
-# homogen_golden(NAME LESSON [ARGS...]): the golden tests/golden/NAME.png of LESSON ARGS.
-function(homogen_golden name lesson)
-  foreach(backend IN LISTS golden_backends)
-    add_test(NAME golden.${name}.${backend}
-             COMMAND golden ${name} $<TARGET_FILE:${lesson}> ${backend} ${HOMOGEN_GOLDEN_DIR}
-                     ${golden_work} -- ${ARGN})
-    set_tests_properties(golden.${name}.${backend} PROPERTIES LABELS "golden;gl"
-                                                              SKIP_RETURN_CODE 77)
-  endforeach()
+# homogen_golden_update(NAME LESSON FLAGS... -- ARGS...): in the caller's golden_updates,
+# the command of `update-goldens` that rewrites golden NAME on every backend (a macro: the
+# list is the calling function's, handed up from there).
+macro(homogen_golden_update name lesson)
   list(JOIN golden_backends "," every_backend)
   set(golden_updates
       ${golden_updates}
@@ -153,9 +148,22 @@ function(homogen_golden name lesson)
       ${HOMOGEN_GOLDEN_DIR}
       ${golden_work}
       --update
-      --
-      ${ARGN}
+      ${ARGN})
+  set(golden_updates
+      ${golden_updates}
       PARENT_SCOPE)
+endmacro()
+
+# homogen_golden(NAME LESSON [ARGS...]): the golden tests/golden/NAME.png of LESSON ARGS.
+function(homogen_golden name lesson)
+  foreach(backend IN LISTS golden_backends)
+    add_test(NAME golden.${name}.${backend}
+             COMMAND golden ${name} $<TARGET_FILE:${lesson}> ${backend} ${HOMOGEN_GOLDEN_DIR}
+                     ${golden_work} -- ${ARGN})
+    set_tests_properties(golden.${name}.${backend} PROPERTIES LABELS "golden;gl"
+                                                              SKIP_RETURN_CODE 77)
+  endforeach()
+  homogen_golden_update(${name} ${lesson} -- ${ARGN})
 endfunction()
 
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
@@ -177,21 +185,7 @@ function(homogen_captioned_golden name lesson)
                    ${golden_work} --captioned -- ${ARGN})
   set_tests_properties(golden.${name}.egl-device PROPERTIES LABELS "golden;gl" SKIP_RETURN_CODE
                                                             77)
-  list(JOIN golden_backends "," every_backend)
-  set(golden_updates
-      ${golden_updates}
-      COMMAND
-      golden
-      ${name}
-      $<TARGET_FILE:${lesson}>
-      ${every_backend}
-      ${HOMOGEN_GOLDEN_DIR}
-      ${golden_work}
-      --update
-      --captioned
-      --
-      ${ARGN}
-      PARENT_SCOPE)
+  homogen_golden_update(${name} ${lesson} --captioned -- ${ARGN})
 endfunction()
 foreach(lesson IN LISTS HOMOGEN_LESSONS)
   homogen_captioned_golden(${lesson}.captioned ${lesson})
