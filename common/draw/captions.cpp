@@ -257,6 +257,7 @@ class CoverageSums {
 void place_labels(std::vector<TextBox>& placed, const std::vector<TextBox>& labels,
                   const std::vector<Label>& of, Area views, int band, int gap, int step,
                   int reach, const Coverage& objects) {
+  if (labels.empty()) return;  // no summed-area table to build
   const TextBox band_box{"band", "", 0, 0, views.right(), band};
   const CoverageSums covered(objects);
   struct Place {

@@ -10,6 +10,7 @@
 #include "io/output.hpp"
 #include "io/signals.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -55,7 +56,11 @@ Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, 
   target.bind();
   frame.render();
   Drawn drawn{target.read_rgb(), {}};
-  const Coverage objects = options.plain ? Coverage{} : target.read_coverage();
+  // Where objects were drawn, for the labels to keep off: read only for a frame that has one.
+  const bool labelled =
+      !options.plain && std::any_of(frame.labels().begin(), frame.labels().end(),
+                                    [](const Label& l) { return !l.heading; });
+  const Coverage objects = labelled ? target.read_coverage() : Coverage{};
   json::Value text = json::Value::array();  // where each piece of text ended up
   Caption text_of_frame = caption(info, frame);
   if (!panel) text_of_frame.panel.clear();
