@@ -130,6 +130,7 @@ homogen_layer(
           scene_mapped.cpp
           scene_pixel.cpp
           scene_rectangle.cpp
+          scene_sphere.cpp
           shape_letter_f.cpp
           shape_skin.cpp
           shape_bones.cpp

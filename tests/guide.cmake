@@ -7,7 +7,7 @@
 #   name as a whole word (the convention stated at the top of the guide);
 # - a link `[erratum N](...)` names an erratum that SLIDE_ERRATA.md does not have;
 # - a command `build/default/lessons/NN_name ...` names a lesson not in the list or an
-#   option that lesson does not declare (lesson.option, .flag or .direction in its
+#   option that lesson does not declare (lesson.option, .flag, .direction or .rotation in its
 #   main.cpp, or a common option of common/lesson/cli.cpp), read from the sources so that no
 #   lesson has to run.
 cmake_minimum_required(VERSION 3.25) # IN_LIST; list(GET) keeps empty lines
@@ -117,10 +117,10 @@ foreach(command IN LISTS commands)
     continue()
   endif()
   file(READ ${SOURCE}/lessons/${lesson}/main.cpp main)
-  string(REGEX MATCHALL "lesson\\.(option|flag|direction)\\([ \n]*\"--[a-z-]+\"" options
-               "${main}")
-  string(REGEX REPLACE "lesson\\.(option|flag|direction)\\([ \n]*\"(--[a-z-]+)\"" "\\2" options
-                       "${options}")
+  string(REGEX MATCHALL "lesson\\.(option|flag|direction|rotations?)\\([ \n]*\"--[a-z-]+\""
+               options "${main}")
+  string(REGEX REPLACE "lesson\\.(option|flag|direction|rotations?)\\([ \n]*\"(--[a-z-]+)\""
+                       "\\2" options "${options}")
   string(REGEX MATCHALL "(^| )--[a-z][a-z-]*" used "${words}")
   foreach(option IN LISTS used)
     string(STRIP "${option}" option)

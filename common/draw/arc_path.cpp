@@ -39,15 +39,10 @@ Mesh stroke(const std::vector<glm::vec3>& points, const Stroke& how) {
       mesh.add_triangle(corner[0], corner[1], corner[2]);
     }
   }
+  for (size_t k = 0; how.ticks.every > 0 && k < points.size(); k += how.ticks.every)
+    mesh.add_box(points[k], glm::vec3(how.ticks.half), how.ticks.colour);
   mesh.finish();
   return mesh;
-}
-
-void add_ticks(Mesh& mesh, const std::vector<glm::vec3>& points, size_t every, float half,
-               glm::vec3 colour) {
-  for (size_t k = 0; k < points.size(); k += every)
-    mesh.add_box(points[k], glm::vec3(half), colour);
-  mesh.finish();
 }
 
 }  // namespace hg

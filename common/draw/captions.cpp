@@ -218,6 +218,11 @@ std::string format_degrees(double radians, int decimals) {
   return text;
 }
 
+std::string format_euler(double h, double p, double r, int decimals) {
+  return "(" + format_degrees(h, decimals) + ", " + format_degrees(p, decimals) + ", " +
+         format_degrees(r, decimals) + ")";
+}
+
 namespace {
 
 // The covered pixels of any box in O(1): a summed-area table of the coverage.
@@ -319,6 +324,39 @@ double fitted(Painter& paint, const std::string& s, const std::string& font, dou
   return size;
 }
 
+// A note in lines that fit `room` pixels at `size`, each after the first `indent` further
+// in. Each line ends at the last break that keeps it inside its room, taken in this order
+// where one lies past the line's middle: after a comma or semicolon (between the
+// formulas of a list), before an operator (" = ", " + ", " − ", " · ", " × "), at any
+// space. A piece with no break that fits stays whole (the caller draws it smaller).
+std::vector<std::string> panel_lines(Painter& paint, std::string text, double size, int room,
+                                     int indent) {
+  static const std::vector<std::string> operators = {" = ", " + ", " − ", " · ", " × "};
+  std::vector<std::string> lines;
+  for (int here = room; paint.width(text, sans, size) > here; here = room - indent) {
+    constexpr size_t none = std::string::npos;
+    size_t after_comma = none, before_operator = none, space = none;
+    for (size_t at = text.find(' ', 1); at != none; at = text.find(' ', at + 1)) {
+      if (paint.width(text.substr(0, at), sans, size) > here) break;
+      space = at;
+      if (text[at - 1] == ',' || text[at - 1] == ';') after_comma = at;
+      for (const std::string& op : operators)
+        if (text.compare(at, op.size(), op) == 0) before_operator = at;
+    }
+    auto past_middle = [&](size_t at) {
+      return at != none && paint.width(text.substr(0, at), sans, size) > here / 2;
+    };
+    const size_t cut = past_middle(after_comma)       ? after_comma
+                       : past_middle(before_operator) ? before_operator
+                                                      : space;
+    if (cut == none) break;
+    lines.push_back(text.substr(0, cut));
+    text = text.substr(cut + 1);
+  }
+  lines.push_back(text);
+  return lines;
+}
+
 // A piece of panel text as it is drawn: its box (x the left end), baseline, font and size.
 struct PanelText {
   TextBox box;
@@ -357,11 +395,23 @@ PanelDrawing lay_out_panel(Painter& paint, const std::vector<PanelItem>& items, 
     const int left = panel.x + column * column_width + paint.px(22);
     const int room = panel.x + (column + 1) * column_width - left - paint.px(10);
     PanelPiece piece;
-    // A line too wide for its column is drawn smaller, down to 15.
-    const double size = fitted(paint, item.label, sans, 21, 15, room);
-    piece.text.push_back(
-        {paint.box_of("panel", item.label, left, y, sans, size), y, &sans, size, item.colour});
-    y += line;
+    // A line a little too wide for its column is drawn smaller, down to 18; a longer one
+    // is broken into lines (panel_lines), and a piece that still will not fit is drawn
+    // smaller, down to 15.
+    const int indent = paint.px(24);
+    const double whole = fitted(paint, item.label, sans, 21, 18, room);
+    const bool breaks = paint.width(item.label, sans, whole) > room;
+    const std::vector<std::string> lines =
+        breaks ? panel_lines(paint, item.label, 21, room, indent)
+               : std::vector<std::string>{item.label};
+    for (size_t k = 0; k < lines.size(); ++k) {
+      const int x = left + (k > 0 ? indent : 0);
+      const double size =
+          breaks ? fitted(paint, lines[k], sans, 21, 15, left + room - x) : whole;
+      piece.text.push_back(
+          {paint.box_of("panel", lines[k], x, y, sans, size), y, &sans, size, item.colour});
+      y += line;
+    }
     if (item.is_matrix) {
       const int top = y - paint.px(22), column_step = paint.px(84), gap = paint.px(8);
       for (int i = 0; i < 4; ++i) {

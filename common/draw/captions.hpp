@@ -79,5 +79,7 @@ std::string format_small(double x, int digits = 1);
 // An angle in radians as the notes print it, in degrees: "40.0°" with one decimal, "25°"
 // with none; halves round away from zero, and there is no "-0.0°".
 std::string format_degrees(double radians, int decimals);
+// Angles h, p, r (radians) as the notes print them: "(150°, 0°, -30°)" with no decimals.
+std::string format_euler(double h, double p, double r, int decimals);
 
 }  // namespace hg

@@ -116,6 +116,11 @@ void View::record(const std::string& name, const Mesh& mesh, const glm::dmat4& m
       {name, &mesh, model, tint, program, std::move(uniforms), camera, on_top_, lo, hi});
 }
 
+void View::path(const std::string& name, const std::vector<glm::vec3>& points,
+                const Stroke& how) {
+  draw(name, canvas_->meshes.emplace_back(stroke(points, how)), glm::dmat4(1.0), color::white);
+}
+
 void View::arrow(const std::string& name, glm::dvec3 from, glm::dvec3 to, glm::vec3 colour) {
   if (glm::length(to - from) < 1e-9) return;  // a zero vector has no arrow
   draw(name, mesh::arrow(), arrow_model(from, to), colour);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "base/text.hpp"
+#include "draw/arc_path.hpp"  // Stroke: how View::path draws
 #include "draw/camera.hpp"
 #include "draw/captions.hpp"
 #include "draw/layout.hpp"
@@ -108,6 +109,9 @@ class View {
             std::optional<std::array<glm::dvec3, 2>> bounds = std::nullopt);
   // The untransformed object: translucent grey, drawn after the opaque objects.
   void ghost(const std::string& name, const Mesh& mesh, const glm::dmat4& model);
+  // A path through world points drawn as `how` says (hg::stroke), as a lesson object
+  // (none when `name` is empty): the way a point goes, an arc, a thin arrow.
+  void path(const std::string& name, const std::vector<glm::vec3>& points, const Stroke& how);
   // An arrow from `from` to `to` (a vector of the slide), as a lesson object.
   void arrow(const std::string& name, glm::dvec3 from, glm::dvec3 to, glm::vec3 colour);
   // Line segments between consecutive pairs of world points (no lighting, not in JSON);

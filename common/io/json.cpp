@@ -8,6 +8,12 @@ namespace hg::json {
 
 Value quat(const slide::Quat& q) { return Value::array({q.v.x, q.v.y, q.v.z, q.w}); }
 
+Value quats(const std::vector<slide::Quat>& qs) {
+  Value list = Value::array();
+  for (const slide::Quat& q : qs) list.push_back(quat(q));
+  return list;
+}
+
 Value rows(const glm::dmat4& m) {
   Value result = Value::array();
   for (int i = 0; i < 4; ++i) result.push_back({m[0][i], m[1][i], m[2][i], m[3][i]});

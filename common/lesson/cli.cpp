@@ -123,6 +123,28 @@ glm::dvec3 parse_direction(std::string_view text, std::string_view option, Range
   return v;
 }
 
+slide::Quat AxisAngle::quat() const {
+  return slide::quat_from_axis_angle(axis, glm::radians(degrees));
+}
+
+AxisAngle parse_axis_angle(std::string_view text, std::string_view option, Range range) {
+  const std::vector<double> v = parse_list(text, option, 4, range);
+  const AxisAngle rotation{{v[0], v[1], v[2]}, v[3]};
+  require_direction(rotation.axis, option, "the axis of " + in_quotes(text));
+  return rotation;
+}
+
+std::vector<AxisAngle> parse_axis_angles(std::string_view text, std::string_view option,
+                                         Range range, size_t at_least) {
+  std::vector<AxisAngle> rotations;
+  for (std::string_view typed : split(text, '/'))
+    rotations.push_back(parse_axis_angle(typed, option, range));
+  if (rotations.size() < at_least)
+    throw UsageError(std::string(option) + ": " + in_quotes(text) + " needs " +
+                     std::to_string(at_least) + " or more rotations");
+  return rotations;
+}
+
 glm::ivec2 parse_size(std::string_view text, std::string_view option) {
   const size_t x = text.find('x');
   if (x == std::string_view::npos)
@@ -268,6 +290,34 @@ void CommandLine::direction(const char* name, const char* help,
           direction_rule() + ")",
       [&value, name, range](std::string_view text) {
         value = parse_direction(text, name, range);
+      });
+}
+
+void CommandLine::rotation(const char* name, const char* help, AxisAngle& value, Range range) {
+  const double* numbers[] = {&value.axis.x, &value.axis.y, &value.axis.z, &value.degrees};
+  auto text = [numbers](auto format) {
+    std::string list;
+    for (const double* x : numbers) list += (list.empty() ? "" : ",") + format(*x);
+    return list;
+  };
+  controlled(add(name, "X,Y,Z,DEG",
+                 std::string(help) + " (default " + text(number_text) + ", each in " +
+                     range_text(range) + "; the axis " + direction_rule() + ")",
+                 [&value, name, range](std::string_view typed) {
+                   value = parse_axis_angle(typed, name, range);
+                 }),
+             Control::list, range, [text] { return text(exact_text); });
+}
+
+void CommandLine::rotations(const char* name, const char* help,
+                            std::optional<std::vector<AxisAngle>>& value, Range range,
+                            size_t at_least) {
+  add(name, "X,Y,Z,DEG/X,Y,Z,DEG/...",
+      std::string(help) + " (default none; " + std::to_string(at_least) +
+          " or more, each number in " + range_text(range) + ", each axis " + direction_rule() +
+          ")",
+      [&value, name, range, at_least](std::string_view typed) {
+        value = parse_axis_angles(typed, name, range, at_least);
       });
 }
 

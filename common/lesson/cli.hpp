@@ -5,7 +5,8 @@
 #pragma once
 
 #include "gl/backend.hpp"
-#include "gl/diagnose.hpp"  // DiagnoseFormat
+#include "gl/diagnose.hpp"      // DiagnoseFormat
+#include "math/quaternion.hpp"  // slide::Quat: AxisAngle::quat
 
 #include <glm/glm.hpp>
 
@@ -50,6 +51,17 @@ void require_direction(const glm::dvec3& v, std::string_view option, const std::
 std::string direction_rule();
 std::vector<double> parse_list(std::string_view text, std::string_view option, size_t count,
                                Range range);
+// A rotation as typed, X,Y,Z,DEG: DEG degrees about the axis X,Y,Z, which must have a
+// direction (require_direction); the lesson makes it a quaternion or a matrix.
+struct AxisAngle {
+  glm::dvec3 axis;
+  double degrees;
+  slide::Quat quat() const;  // its unit quaternion q̂ = (sin(θ/2) u, cos(θ/2))
+};
+AxisAngle parse_axis_angle(std::string_view text, std::string_view option, Range range);
+// Rotations X,Y,Z,DEG/X,Y,Z,DEG/..., at least `at_least` of them.
+std::vector<AxisAngle> parse_axis_angles(std::string_view text, std::string_view option,
+                                         Range range, size_t at_least);
 glm::ivec2 parse_size(std::string_view text, std::string_view option);  // "WxH"
 std::string parse_choice(std::string_view text, std::string_view option,
                          const std::vector<std::string>& choices);
@@ -108,6 +120,11 @@ class CommandLine {
   void direction(const char* name, const char* help, glm::dvec3& value, Range range);
   void direction(const char* name, const char* help, std::optional<glm::dvec3>& value,
                  Range range);  // default none
+  // A rotation X,Y,Z,DEG (parse_axis_angle), each number in `range`; and a list of them,
+  // "/" between, default none (parse_axis_angles).
+  void rotation(const char* name, const char* help, AxisAngle& value, Range range);
+  void rotations(const char* name, const char* help,
+                 std::optional<std::vector<AxisAngle>>& value, Range range, size_t at_least);
   void option(const char* name, const char* help, std::string& value,
               std::vector<std::string> choices);
   void flag(const char* name, const char* help, bool& value);

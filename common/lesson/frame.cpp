@@ -32,6 +32,12 @@ void Frame::matrix(const std::string& key, const Text& label, const glm::dmat4& 
 
 void Frame::value(const std::string& key, json::Value v) { values_[key] = std::move(v); }
 
+void Frame::quat(const std::string& key, const Text& label, const slide::Quat& q,
+                 glm::vec3 colour) {
+  note(label + format_quat(q), colour);
+  value(key, json::quat(q));
+}
+
 void Frame::note(const Text& text, glm::vec3 colour) {
   panel_.push_back({translate(text), false, glm::dmat4(1.0), colour});
 }

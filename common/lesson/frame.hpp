@@ -46,6 +46,9 @@ class Frame : private detail::FrameCanvas, public View {
   // The panel (skipped with --plain) and the JSON "values", in the order given.
   void matrix(const std::string& key, const Text& label, const glm::dmat4& m);
   void value(const std::string& key, json::Value v);
+  // A quaternion: "label (x, y, z, w)" on the panel (format_quat), [x, y, z, w] in the JSON.
+  void quat(const std::string& key, const Text& label, const slide::Quat& q,
+            glm::vec3 colour = color::text);
   void note(const Text& text, glm::vec3 colour = color::text);
 
   // What the lesson does with the frame once its draw function returned.

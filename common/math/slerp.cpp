@@ -3,6 +3,7 @@
 
 #include "math/internal.hpp"  // fail, require_unit
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -44,10 +45,22 @@ Quat squad_control(const Quat& q_prev, const Quat& q_i, const Quat& q_next) {
   return q_i * exp_q(-0.25 * (log_q(q_i_inv * prev) + log_q(q_i_inv * next)));
 }
 
+std::vector<Quat> squad_controls(const std::vector<Quat>& q) {
+  std::vector<Quat> a;
+  for (size_t i = 0, n = q.size(); i < n; ++i)
+    a.push_back(squad_control(q[i == 0 ? 0 : i - 1], q[i], q[std::min(i + 1, n - 1)]));
+  return a;
+}
+
 Quat squad(const Quat& q_i, const Quat& q_ip1, const Quat& a_i, const Quat& a_ip1, double t) {
   // slide: squad = slerp(slerp(q̂_i, q̂_{i+1}, t), slerp(â_i, â_{i+1}, t), 2t(1 − t))
   return slerp_formula(slerp_formula(q_i, q_ip1, t), slerp_formula(a_i, a_ip1, t),
                        2 * t * (1 - t));
+}
+
+Segment segment_at(size_t keys, double along) {
+  const size_t i = std::min(size_t(along * double(keys - 1)), keys - 2);
+  return {i, along * double(keys - 1) - double(i)};
 }
 
 }  // namespace slide

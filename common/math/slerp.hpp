@@ -34,6 +34,9 @@ std::vector<Quat> align_signs(std::vector<Quat> keys);
 // (q̂_i · q̂_{i±1} ≥ 0). Equals glm::intermediate for such keys. At the ends of a
 // sequence pass q̂_prev = q̂_i (or q̂_next = q̂_i).
 Quat squad_control(const Quat& q_prev, const Quat& q_i, const Quat& q_next);
+// â_i of every key q̂_i, the ends taking the end key itself for the missing neighbour
+// (q̂_{−1} = q̂_0, q̂_n = q̂_{n−1}), which the slide leaves open: so â_0 ≠ q̂_0.
+std::vector<Quat> squad_controls(const std::vector<Quat>& keys);
 
 // squad(q̂_i, q̂_{i+1}, â_i, â_{i+1}, t)
 //   = slerp(slerp(q̂_i, q̂_{i+1}, t), slerp(â_i, â_{i+1}, t), 2t(1 − t))
@@ -42,5 +45,13 @@ Quat squad_control(const Quat& q_prev, const Quat& q_i, const Quat& q_next);
 // (align_signs) and build â_i with squad_control. Passes through q̂_i at t = 0 and
 // q̂_{i+1} at t = 1.
 Quat squad(const Quat& q_i, const Quat& q_ip1, const Quat& a_i, const Quat& a_ip1, double t);
+
+// Keys q̂_0 … q̂_{n−1} run through in equal shares as `along` goes from 0 to 1: the segment
+// from q̂_i to q̂_{i+1} that `along` falls on, and its own t (along = 1: the last, t = 1).
+struct Segment {
+  size_t i;
+  double t;
+};
+Segment segment_at(size_t keys, double along);
 
 }  // namespace slide

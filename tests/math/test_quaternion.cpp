@@ -423,6 +423,23 @@ TEST_CASE("squad: passes through its keys at t = 0 and t = 1") {
   }
 }
 
+TEST_CASE("segment_at: equal shares of the keys, each segment's own t from 0 to 1") {
+  struct Case {
+    std::size_t keys;
+    double along;
+    std::size_t i;
+    double t;
+  };
+  for (const Case c :
+       {Case{2, 0.0, 0, 0.0}, Case{2, 0.3, 0, 0.3}, Case{2, 1.0, 0, 1.0}, Case{3, 0.25, 0, 0.5},
+        Case{3, 0.5, 1, 0.0}, Case{3, 1.0, 1, 1.0}, Case{5, 0.6, 2, 0.4}}) {
+    INFO(c.keys << " keys at " << c.along);
+    const Segment s = segment_at(c.keys, c.along);
+    CHECK(s.i == c.i);
+    CHECK(std::abs(s.t - c.t) <= 1e-12);
+  }
+}
+
 TEST_CASE("squad_control, squad: equal glm::intermediate and glm::squad") {
   std::mt19937 rng(629);
   std::vector<Quat> raw;
