@@ -135,6 +135,8 @@ homogen_layer(
           shape_skin.cpp
           shape_bones.cpp
           shape_deck.cpp
+          shape_colonnade.cpp
+          camera_views.cpp
           ghosts_steps.cpp
           ghosts_step.cpp
   LINKS homogen_gl

@@ -15,4 +15,10 @@ std::vector<glm::vec3> rectangle_edges(const glm::dmat4& to, double l, double r,
   return points;
 }
 
+void rectangle(View& view, const glm::dmat4& to, double l, double r, double b, double t,
+               double z, glm::vec3 colour, const Text& name) {
+  view.lines(rectangle_edges(to, l, r, b, t, z), glm::vec4(colour, 1));
+  view.label(slide::transform_point(to, {r, t, z}), name, colour);
+}
+
 }  // namespace hg

@@ -2,6 +2,9 @@
 // cross-section of a view volume.
 #pragma once
 
+#include "base/text.hpp"
+#include "draw/view.hpp"
+
 #include <glm/glm.hpp>
 
 #include <vector>
@@ -13,5 +16,10 @@ namespace hg {
 // at distance D in front of a camera, z = −D.
 std::vector<glm::vec3> rectangle_edges(const glm::dmat4& to, double l, double r, double b,
                                        double t, double z);
+
+// The same rectangle drawn: its outline in `colour` (with --plain too, like View::lines)
+// and its name beside its corner (r, t), e.g. the screen two eyes share.
+void rectangle(View& view, const glm::dmat4& to, double l, double r, double b, double t,
+               double z, glm::vec3 colour, const Text& name);
 
 }  // namespace hg

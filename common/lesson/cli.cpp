@@ -267,6 +267,14 @@ void CommandLine::option(const char* name, const char* metavar, const char* help
       Control::list, range, [&value] { return exact_list(value.data(), value.size()); });
 }
 
+void CommandLine::option(const char* name, const char* metavar, const char* help,
+                         std::optional<std::vector<double>>& value, size_t count, Range range) {
+  add(name, metavar, std::string(help) + " (default none, each in " + range_text(range) + ")",
+      [&value, name, count, range](std::string_view text) {
+        value = parse_list(text, name, count, range);
+      });
+}
+
 std::string direction_rule() {
   return "not 0,0,0: the largest |X|, |Y|, |Z| at least " + number_text(shortest_direction);
 }

@@ -115,6 +115,9 @@ class CommandLine {
               Range range);
   void option(const char* name, const char* metavar, const char* help,
               std::vector<double>& value, Range range);  // fixed count = value.size()
+  void option(const char* name, const char* metavar, const char* help,
+              std::optional<std::vector<double>>& value, size_t count,
+              Range range);  // default none
   // A direction X,Y,Z (parse_direction): any length but too short (shortest_direction),
   // which --help states; the lesson normalises it (slide::unit).
   void direction(const char* name, const char* help, glm::dvec3& value, Range range);

@@ -32,6 +32,10 @@ void Frame::matrix(const std::string& key, const Text& label, const glm::dmat4& 
 
 void Frame::value(const std::string& key, json::Value v) { values_[key] = std::move(v); }
 
+void Frame::values(const json::Value& object) {
+  for (const auto& [key, v] : object.items()) value(key, v);
+}
+
 void Frame::quat(const std::string& key, const Text& label, const slide::Quat& q,
                  glm::vec3 colour) {
   note(label + format_quat(q), colour);

@@ -46,6 +46,7 @@ class Frame : private detail::FrameCanvas, public View {
   // The panel (skipped with --plain) and the JSON "values", in the order given.
   void matrix(const std::string& key, const Text& label, const glm::dmat4& m);
   void value(const std::string& key, json::Value v);
+  void values(const json::Value& object);  // several at once: {{"near", N}, {"far", F}}
   // A quaternion: "label (x, y, z, w)" on the panel (format_quat), [x, y, z, w] in the JSON.
   void quat(const std::string& key, const Text& label, const slide::Quat& q,
             glm::vec3 colour = color::text);

@@ -4,6 +4,7 @@
 // render target, captions, images and JSON.
 #pragma once
 
+#include "base/error.hpp"
 #include "base/image.hpp"
 #include "base/text.hpp"
 #include "draw/meshes.hpp"
@@ -46,6 +47,13 @@ class Lesson : public CommandLine {
   // A check of the options together (e.g. --near < --far), run after parsing and before
   // any GL work; it throws UsageError, so bad values exit 2 even where GL is missing.
   void check(std::function<void()> rule) { checks_.push_back(std::move(rule)); }
+  // One such rule: a UsageError saying `message` unless holds() ("--far: must be greater
+  // than --near").
+  void require(std::function<bool()> holds, std::string message) {
+    check([holds = std::move(holds), message = std::move(message)] {
+      if (!holds()) throw UsageError(message);
+    });
+  }
 
   // Parses argv, renders every frame, writes the image(s) and JSON, and returns the exit
   // code. Errors end here: one line "NN_name: what" on stderr, no output file touched.

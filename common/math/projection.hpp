@@ -81,6 +81,10 @@ double fov(double w, double d);
 struct Frustum {
   double l, r, b, t;
 };
+// The window scaled by k: the frustum's cross-section k times as far, or a box's.
+inline Frustum operator*(double k, const Frustum& f) {
+  return {k * f.l, k * f.r, k * f.b, k * f.t};
+}
 
 // Symmetric frustum from a vertical field of view (radians), aspect = width/height and
 // the POSITIVE near distance N: t = N tan(fovy/2), b = −t, r = aspect·t, l = −r.
