@@ -137,6 +137,7 @@ homogen_layer(
           shape_deck.cpp
           shape_colonnade.cpp
           camera_views.cpp
+          scene_clip_volume.cpp
           ghosts_steps.cpp
           ghosts_step.cpp
   LINKS homogen_gl

@@ -274,7 +274,7 @@ add_test(
   NAME lesson_shape
   COMMAND
     ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} "-DLESSONS=${lesson_names}" -DLIMIT=150
-    "-DLONGER=00_pipeline=217,07_projection=171" -P
+    "-DLONGER=00_pipeline=197,07_projection=172" -P
     ${CMAKE_CURRENT_SOURCE_DIR}/lesson_shape.cmake)
 set_tests_properties(lesson_shape PROPERTIES LABELS docs)
 

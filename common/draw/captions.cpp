@@ -464,17 +464,22 @@ std::vector<TextBox> draw_caption(Image& image, const Caption& caption,
   std::vector<TextBox> labels;
   std::vector<Label> label_of;     // labels[i] is label_of[i]'s text
   std::vector<glm::vec3> colours;  // of placed[2...], in order
+  std::vector<double> sizes;       // the same: a heading too wide for its view is smaller
   for (const Label& label : caption.labels)
     if (label.heading) {
+      const double size =
+          label.room > 0 ? fitted(paint, label.text, bold, 20, 14, label.room) : 20;
       placed.push_back(paint.box_of("heading", label.text, int(label.pixel.x),
-                                    int(label.pixel.y), bold, 20));
+                                    int(label.pixel.y), bold, size));
       colours.push_back(label.colour);
+      sizes.push_back(size);
     }
   for (const Label& label : caption.labels)
     if (!label.heading) {
       labels.push_back(paint.box_of("label", label.text, 0, 0, bold, 20));
       label_of.push_back(label);
       colours.push_back(label.colour);
+      sizes.push_back(20);
     }
   place_labels(placed, labels, label_of, views, layout.band(), paint.px(6), paint.px(6),
                paint.px(120), objects);
@@ -483,9 +488,9 @@ std::vector<TextBox> draw_caption(Image& image, const Caption& caption,
              color::text);
   paint.text(layout.margin(), layout.formula_baseline(), caption.formula, sans, formula_size,
              color::muted);
-  const int ascender = paint.ascender(bold, 20);
   for (size_t i = 2; i < placed.size(); ++i)
-    paint.text(placed[i].x, placed[i].y + ascender, placed[i].text, bold, 20, colours[i - 2]);
+    paint.text(placed[i].x, placed[i].y + paint.ascender(bold, sizes[i - 2]), placed[i].text,
+               bold, sizes[i - 2], colours[i - 2]);
 
   // The panel: one column on a wide image; on a tall one as many as the design's width
   // fits across. A panel too long for its room is drawn smaller (5% at a time, down to

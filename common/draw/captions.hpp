@@ -30,6 +30,7 @@ struct Label {
   glm::vec3 colour;
   bool heading = false;
   glm::dvec2 centre{0, 0};  // of the view it labels: "outward" points away from it
+  int room = 0;             // a heading's width at most (its view's; 0: any): drawn smaller
 };
 
 // Where a piece of text ended up, in pixels (top-left origin): the box from the top of

@@ -169,10 +169,12 @@ void View::heading(const Text& text, glm::vec3 colour) {
   if (plain()) return;
   const Layout& layout = canvas_->layout;
   const int top = layout.height() - (area_.y + area_.height);  // the view's top row
-  canvas_->labels.push_back({{area_.x + layout.margin(), layout.heading_baseline(top, band_)},
-                             translate(text),
-                             colour,
-                             true});
+  Label heading{{area_.x + layout.margin(), layout.heading_baseline(top, band_)},
+                translate(text),
+                colour,
+                true};
+  heading.room = area_.width - layout.margin() - layout.px(8);  // to the next view
+  canvas_->labels.push_back(heading);
 }
 
 std::vector<glm::vec3> cube_edges(const glm::dmat4& to) {

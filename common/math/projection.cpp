@@ -78,7 +78,7 @@ mat4 P_p_printed(double l, double r, double b, double t, double n, double f) {
   // clang-format on
 }
 
-mat4 P_p(double l, double r, double b, double t, double n, double f) {
+mat4 minus_P_p(double l, double r, double b, double t, double n, double f) {
   if (!(n < 0.0 && f < 0.0))
     fail("P_p", "signed planes need 0 > n and 0 > f (n = " + number(n) + ", f = " + number(f) +
                     "); for positive distances use P_p_gl");

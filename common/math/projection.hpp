@@ -53,15 +53,16 @@ mat4 P_simple(double d);
 //   ( 0        0         1            0           )
 // Erratum 4: after the divide z = n → −1 and z = f → +1 as the slide says, but
 // w_clip = z_eye < 0 for every visible point, so OpenGL clipping rejects everything.
-// Kept for the erratum lessons and tests; draw with P_p or P_p_gl. Accepts any non-zero
+// Kept for the erratum lessons and tests; draw with minus_P_p or P_p_gl. Accepts any non-zero
 // n ≠ f (erratum 5 calls it with positive distances); throws if r = l, t = b, f = n,
 // n = 0 or f = 0.
 mat4 P_p_printed(double l, double r, double b, double t, double n, double f);
 
-// The frustum matrix to use with SIGNED planes: P_p = −P_p_printed (last row
-// (0, 0, −1, 0)): the same NDC point, and w_clip = −z_eye > 0 in front of the camera.
+// The frustum matrix to draw with, SIGNED planes: −P_p, the printed P_p negated (erratum 4;
+// last row (0, 0, −1, 0)): the same NDC point, and w_clip = −z_eye > 0 in front of the
+// camera.
 // Throws std::domain_error unless 0 > n, 0 > f, n ≠ f, r ≠ l, t ≠ b.
-mat4 P_p(double l, double r, double b, double t, double n, double f);
+mat4 minus_P_p(double l, double r, double b, double t, double n, double f);
 
 // The frustum matrix with POSITIVE distances N, F (glm::frustum, glFrustum):
 //   ( 2N/(r−l) 0         (r+l)/(r−l)   0           )
@@ -69,7 +70,7 @@ mat4 P_p(double l, double r, double b, double t, double n, double f);
 //   ( 0        0        −(F+N)/(F−N)  −2FN/(F−N)   )
 //   ( 0        0        −1             0           )
 // Erratum 5 ("first multiply by S(1, 1, −1)"), precisely:
-//   P_p_gl(l,r,b,t,N,F) = P_p_printed(l,r,b,t,N,F) · S(1,1,−1) = P_p(l,r,b,t,−N,−F).
+//   P_p_gl(l,r,b,t,N,F) = P_p_printed(l,r,b,t,N,F) · S(1,1,−1) = minus_P_p(l,r,b,t,−N,−F).
 // Throws std::domain_error unless N > 0, F > 0, N ≠ F, r ≠ l, t ≠ b.
 mat4 P_p_gl(double l, double r, double b, double t, double N, double F);
 

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     const slide::Frustum p = frustum ? widen * slide::Frustum{f[0], f[1], f[2], f[3]}
                                      : slide::frustum_from_fovy(phi, aspect, N);
     // Signed planes n = −N, f = −F (erratum 5); drawn as is: it equals glm::frustum.
-    const glm::dmat4 P_p = slide::P_p(p.l, p.r, p.b, p.t, -N, -F);  // POI slide: P_p
+    const glm::dmat4 P_p = slide::minus_P_p(p.l, p.r, p.b, p.t, -N, -F);  // POI slide: P_p
     const double k = d / N;  // the box has the frustum's cross-section at distance d
     const slide::Frustum o = k * p;
     const glm::dmat4 P_o = slide::P_o(o.l, o.r, o.b, o.t, -N, -F);  // POI slide: P_o
@@ -94,8 +94,8 @@ int main(int argc, char** argv) {
       const slide::Frustum e = slide::stereo_frustum(phi, aspect, N, convergence, offset);
       const glm::dmat4 V_e = slide::T(-offset, 0, 0) * V;  // POI slide: the eye moved by offset
       cameras.push_back(
-          {side < 0 ? "left eye" : "right eye", V_e, slide::P_p(e.l, e.r, e.b, e.t, -N, -F),
-           side < 0 ? hg::color::x : hg::color::z,
+          {side < 0 ? "left eye" : "right eye", V_e,
+           slide::minus_P_p(e.l, e.r, e.b, e.t, -N, -F), side < 0 ? hg::color::x : hg::color::z,
            hg::Text("stereo: two asymmetric frusta", "sztereó: két aszimmetrikus csonka gúla"),
            side < 0
                ? hg::Text("left eye (grey: the right eye's)", "bal szem (szürke: a jobb szemé)")
@@ -143,9 +143,10 @@ int main(int argc, char** argv) {
     }
     if (perspective) {
       frame.matrix("P_p",
-                   {"P_p, drawn (= glm::frustum):", "P_p, ezzel rajzolunk (= glm::frustum):"},
+                   {"−P_p, drawn (= glm::frustum):", "−P_p, ezzel rajzolunk (= glm::frustum):"},
                    P_p);
-      frame.matrix("P_p_printed", {"P_p as printed = −P_p:", "P_p, ahogy a dián áll = −P_p:"},
+      frame.matrix("P_p_printed",
+                   {"P_p as printed (erratum 4):", "P_p, ahogy a dián áll (4. hiba):"},
                    slide::P_p_printed(p.l, p.r, p.b, p.t, -N, -F));  // −P_p
       frame.note(
           {"printed: w = z_eye < 0, all clipped", "a dián: w = z_szem < 0, mind levágva"},

@@ -33,7 +33,8 @@ void check_pipeline(const hg::json::Value& frame, glm::dvec3 p, double phi) {
   CHECK(slide::is_rigid(V));  // "eltolás és elforgatás"
   CHECK(slide::test::close(P, glm::perspective(fovy, aspect, N, F), 1e-12));
   const slide::Frustum fr = slide::frustum_from_fovy(fovy, aspect, N);
-  CHECK(slide::test::close(P, slide::P_p(fr.l, fr.r, fr.b, fr.t, -N, -F), 1e-12));  // erratum 4
+  CHECK(slide::test::close(P, slide::minus_P_p(fr.l, fr.r, fr.b, fr.t, -N, -F),
+                           1e-12));  // erratum 4
 
   CHECK(vec3(values.at("p_object")) == p);
   const glm::dvec4 world = M * slide::point(p), eye_p = V * world, q = P * eye_p;

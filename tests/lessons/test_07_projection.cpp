@@ -30,8 +30,8 @@ TEST_CASE(
     CHECK(slide::test::close(value(frame, "P_p"), slide::P_p_gl(p.l, p.r, p.b, p.t, 0.5, 30),
                              1e-12));
     // Erratum 5: the signed-plane form with n = −N, f = −F is the same matrix.
-    CHECK(slide::test::close(value(frame, "P_p"), slide::P_p(p.l, p.r, p.b, p.t, -0.5, -30),
-                             1e-12));
+    CHECK(slide::test::close(value(frame, "P_p"),
+                             slide::minus_P_p(p.l, p.r, p.b, p.t, -0.5, -30), 1e-12));
     CHECK_FALSE(frame.at("values").contains("P_p_slide"));  // one key per matrix
     // An independent oracle: glm::perspective is the symmetric frustum of fovy (errata notes).
     CHECK(slide::test::close(value(frame, "P_p"),

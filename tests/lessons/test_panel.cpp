@@ -83,16 +83,17 @@ glm::dvec4 vec4(const hg::json::Value& v) {
 
 }  // namespace
 
-TEST_CASE("panel: 00_pipeline prints M and P = P_p, and p at every stage") {
+TEST_CASE("panel: 00_pipeline prints M and P = −P_p, and p at every stage") {
   const hg::json::Value frame = panel_of("00_pipeline");
   // The label carries φ, in [0°, 360°) (the JSON's phi runs on past a turn).
   const std::string M_label =
       "M = T(t) Ry(φ),  φ = " + degrees(std::fmod(number(frame, "phi"), 360), 0) + ":";
-  check_matrices(frame, {{M_label, "M"}, {"P = P_p, n = −N, f = −F:", "P"}});
-  // "P = P_p": the signed-plane frustum matrix (last row 0, 0, −1, 0), not the slide's
-  // printed −P_p; from the lesson's constants: fovy 40°, aspect 4:3, N = 0.6, F = 4.2.
+  check_matrices(frame, {{M_label, "M"}, {"P = −P_p, n = −N, f = −F (erratum 4):", "P"}});
+  // "P = −P_p": the slide's printed frustum matrix negated (last row 0, 0, −1, 0), from the
+  // lesson's constants: fovy 40°, aspect 4:3, N = 0.6, F = 4.2.
   const slide::Frustum fr = slide::frustum_from_fovy(glm::radians(40.0), 4.0 / 3, 0.6);
-  CHECK(close(value(frame, "P"), slide::P_p(fr.l, fr.r, fr.b, fr.t, -0.6, -4.2), 1e-12));
+  CHECK(
+      close(value(frame, "P"), -slide::P_p_printed(fr.l, fr.r, fr.b, fr.t, -0.6, -4.2), 1e-12));
   const hg::json::Value& values = frame.at("values");
   const glm::dvec4 p_world(vec3(values.at("p_world")), 1), p_eye(vec3(values.at("p_eye")), 1);
   CHECK(line_starting(frame, "M p = ") == "M p = " + hg::format_vector(p_world));
@@ -246,12 +247,12 @@ void check_fields_of_view(const hg::json::Value& frame) {
 
 }  // namespace
 
-TEST_CASE("panel: 07_projection prints P_o, P_p as drawn and the printed −P_p") {
+TEST_CASE("panel: 07_projection prints P_o, −P_p as drawn and the printed P_p") {
   const hg::json::Value frame = panel_of("07_projection");  // --mode both
   check_matrices(frame, {{"P_o = S(s)T(t), n = −N, f = −F:", "P_o"},
-                         {"P_p, drawn (= glm::frustum):", "P_p"},
-                         {"P_p as printed = −P_p:", "P_p_printed"}});
-  // The label names the sign: the printed matrix is −P_p, entry by entry.
+                         {"−P_p, drawn (= glm::frustum):", "P_p"},
+                         {"P_p as printed (erratum 4):", "P_p_printed"}});
+  // The labels name the sign: what is drawn is the printed matrix negated, entry by entry.
   const glm::dmat4 P_p = value(frame, "P_p");
   CHECK(close(value(frame, "P_p_printed"), -P_p, 1e-15));
   const hg::json::Value& lrbt = frame.at("values").at("frustum");

@@ -63,7 +63,7 @@ TEST_CASE("erratum 3: an orthogonal M has M⁻¹ = Mᵀ, not M = Mᵀ") {
 TEST_CASE("erratum 4: the printed P_p gives w < 0 and fails clipping; −P_p does not") {
   const double l = -1, r = 1.5, b = -0.8, t = 1, n = -1, f = -20;
   const mat4 printed = P_p_printed(l, r, b, t, n, f);
-  const mat4 fixed = P_p(l, r, b, t, n, f);
+  const mat4 fixed = minus_P_p(l, r, b, t, n, f);
   CHECK(close(fixed, -1.0 * printed, 0.0));
   const vec4 visible(0.2, -0.1, -5, 1);  // inside the frustum
   const vec4 c_printed = printed * visible, c_fixed = fixed * visible;

@@ -124,7 +124,7 @@ TEST_CASE("P_p: z = n maps to −1 and z = f to +1, with w > 0") {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   for (int k = 0; k < 30; ++k) {
     const Box v = random_box(rng);
-    const mat4 P = P_p(v.l, v.r, v.b, v.t, v.n, v.f);
+    const mat4 P = minus_P_p(v.l, v.r, v.b, v.t, v.n, v.f);
     for (const double z : {v.n, v.f}) {
       const vec4 clip = P * vec4{U(rng), U(rng), z, 1.0};
       CHECK(clip.w > 0);
@@ -137,7 +137,7 @@ TEST_CASE("P_p: the near rectangle (l, b, n)–(r, t, n) maps to x, y = ±1") {
   std::mt19937 rng(307);
   for (int k = 0; k < 30; ++k) {
     const Box v = random_box(rng);
-    const mat4 P = P_p(v.l, v.r, v.b, v.t, v.n, v.f);
+    const mat4 P = minus_P_p(v.l, v.r, v.b, v.t, v.n, v.f);
     CHECK(close(ndc(P, vec3(v.l, v.b, v.n)), vec3(-1, -1, -1), 1e-10));
     CHECK(close(ndc(P, vec3(v.r, v.t, v.n)), vec3(1, 1, -1), 1e-10));
     // the far corners lie on the same rays, scaled by f/n
@@ -150,7 +150,7 @@ TEST_CASE("P_p: points inside the frustum pass the clip test −w ≤ x, y, z �
   std::mt19937 rng(308);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   const Box v = random_box(rng);
-  const mat4 P = P_p(v.l, v.r, v.b, v.t, v.n, v.f);
+  const mat4 P = minus_P_p(v.l, v.r, v.b, v.t, v.n, v.f);
   for (int k = 0; k < 100; ++k) {
     const double z = v.n + (v.f - v.n) * U(rng);
     const double x = (v.l + (v.r - v.l) * U(rng)) * z / v.n;
@@ -161,9 +161,9 @@ TEST_CASE("P_p: points inside the frustum pass the clip test −w ≤ x, y, z �
 }
 
 TEST_CASE("P_p: signed planes must satisfy 0 > n and 0 > f") {
-  CHECK_THROWS_AS(P_p(-1, 1, -1, 1, 1, 10), std::domain_error);
-  CHECK_THROWS_AS(P_p(-1, 1, -1, 1, -1, -1), std::domain_error);
-  CHECK_THROWS_AS(P_p(-1, -1, -1, 1, -1, -10), std::domain_error);
+  CHECK_THROWS_AS(minus_P_p(-1, 1, -1, 1, 1, 10), std::domain_error);
+  CHECK_THROWS_AS(minus_P_p(-1, 1, -1, 1, -1, -1), std::domain_error);
+  CHECK_THROWS_AS(minus_P_p(-1, -1, -1, 1, -1, -10), std::domain_error);
 }
 
 TEST_CASE("P_p_gl: equals glm::frustum, symmetric and asymmetric") {
@@ -178,11 +178,11 @@ TEST_CASE("P_p_gl: equals glm::frustum, symmetric and asymmetric") {
   }
 }
 
-TEST_CASE("P_p_gl: P_p_gl(l, r, b, t, N, F) = P_p(l, r, b, t, −N, −F)") {
+TEST_CASE("P_p_gl: P_p_gl(l, r, b, t, N, F) = minus_P_p(l, r, b, t, −N, −F)") {
   std::mt19937 rng(310);
   for (int k = 0; k < 30; ++k) {
     const Box v = random_box(rng);
-    CHECK(close(P_p_gl(v.l, v.r, v.b, v.t, -v.n, -v.f), P_p(v.l, v.r, v.b, v.t, v.n, v.f),
+    CHECK(close(P_p_gl(v.l, v.r, v.b, v.t, -v.n, -v.f), minus_P_p(v.l, v.r, v.b, v.t, v.n, v.f),
                 exact));
   }
 }
@@ -277,7 +277,7 @@ TEST_CASE("view_volume: V⁻¹ P⁻¹ takes the NDC cube's corners to the frustu
   // space, the far corner (1, 1, 1) is (r, t, −N)·F/N, each then moved by V⁻¹ = T(e).
   const double l = -0.4, r = 0.6, b = -0.3, t = 0.5, N = 1.0, F = 8.0;
   const vec3 e(1, 2, 3);
-  const mat4 V = T(-e), P = P_p(l, r, b, t, -N, -F);
+  const mat4 V = T(-e), P = minus_P_p(l, r, b, t, -N, -F);
   const mat4 to_world = view_volume(V, P);
   CHECK(close(transform_point(to_world, {-1, -1, -1}), e + vec3(l, b, -N), 1e-12));
   CHECK(close(transform_point(to_world, {1, 1, 1}), e + vec3(r, t, -N) * (F / N), 1e-10));
