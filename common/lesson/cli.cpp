@@ -167,6 +167,40 @@ std::string exact_text(double x) {
   return std::string(text, end);
 }
 
+std::string control_label(std::string_view name, std::string_view help,
+                          const std::vector<std::string>& choices) {
+  std::string_view text = help;
+  // A one-word heading ("stereo: eye separation") stays with what it heads.
+  const size_t colon = text.find(": ");
+  const bool heading = colon != std::string_view::npos &&
+                       text.substr(0, colon).find(' ') == std::string_view::npos;
+  size_t end = text.size();
+  for (std::string_view stop : {"; ", " ("}) end = std::min(end, text.find(stop));
+  if (!heading) end = std::min(end, colon);
+  // ", " ends the clause unless a symbol of a list follows it ("s_x, s_y, s_z", "T, R, S").
+  for (size_t comma = text.find(", "); comma < end; comma = text.find(", ", comma + 2)) {
+    const std::string_view next = text.substr(comma + 2);
+    if (next.substr(0, next.find_first_of(" ,")).size() > 3) end = comma;
+  }
+  text = text.substr(0, end);
+  if (text.rfind("the ", 0) == 0) text.remove_prefix(4);
+  const std::string_view first = text.substr(0, text.find_first_of(" ,"));
+  if (text.empty() || std::find(choices.begin(), choices.end(), first) != choices.end())
+    return std::string(name.substr(std::min(name.find_first_not_of('-'), name.size())));
+  // At most 36 letters (UTF-8: a letter is a byte that does not continue one).
+  constexpr size_t most = 36;
+  size_t letters = 0, cut = text.size(), space = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) continue;
+    if (text[i] == ' ') space = i;
+    if (++letters > most) {
+      cut = space;
+      break;
+    }
+  }
+  return cut == text.size() ? std::string(text) : std::string(text.substr(0, cut)) + "…";
+}
+
 namespace {
 
 std::string exact_list(const double* x, size_t count) {
@@ -183,6 +217,7 @@ CommandLine::Binding& CommandLine::add(const char* name, const char* metavar, st
   Binding& binding = *bindings_.emplace_back(std::make_unique<Binding>());
   binding.name = name;
   binding.metavar = is_flag ? "" : metavar;
+  binding.label = control_label(name, help);
   binding.help = std::move(help);
   binding.assign = std::move(assign);
   // A text option keeps what was given last: its parser's variable is the lesson's own.
@@ -280,6 +315,7 @@ void CommandLine::option(const char* name, const char* help, std::string& value,
                            value = parse_choice(text, name, choices);
                          });
   binding.choices = choices;
+  binding.label = control_label(name, help, choices);
   controlled(binding, Control::choice, {0, 0}, [&value] { return value; });
 }
 
@@ -465,6 +501,14 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
         common.ui_scale = parse_number(text, "--ui-scale", {0.75, 3});
       });
   const Binding& ui_scale = *bindings_.back();
+  add("--live-script", "FILE",
+      "with --live: input events read from FILE, each at a window frame (\"FRAME key NAME\", "
+      "\"FRAME set OPTION VALUE\"; README, Live in class), for a run that is the same every "
+      "time",
+      [&common](std::string_view text) {
+        common.live_script = parse_path(text, "--live-script");
+      });
+  const Binding& live_script = *bindings_.back();
   add(
       "--help", "",
       "print this help and exit, whatever else is given: nothing is rendered or written",
@@ -582,8 +626,9 @@ CommonOptions CommandLine::parse(int argc, const char* const* argv) {
     throw UsageError(
         "--progress draws one frame of the animation as a still; --frames draws "
         "them all: give one of them");
-  if (ui_scale.given && !live.given)
-    throw UsageError("--ui-scale is for the window of --live: give --live too");
+  for (const Binding* live_only : {&ui_scale, &live_script})
+    if (live_only->given && !live.given)
+      throw UsageError(live_only->name + " is for the window of --live: give --live too");
   if (live.given)  // a window renders on request, and saves only what is asked
     for (const char* still_only : {"--frames", "--json"})
       if (find(still_only)->given)

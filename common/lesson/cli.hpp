@@ -79,6 +79,8 @@ struct CommonOptions {
   std::optional<double> progress;          // --progress P: the still at P of the animation
   bool live = false;                       // --live: the lesson in a window (live.cpp)
   double ui_scale = 1.25;                  // --ui-scale: its controls' size
+  std::optional<std::filesystem::path>
+      live_script;  // --live-script: timed input (live_script.hpp)
 };
 
 // What a live window shows for an option (live.hpp): a slider for a number in its range,
@@ -89,6 +91,14 @@ enum class Control { number, integer, vector, list, choice, flag, text };
 // A value as the command line would take it back: the shortest text that reads as the
 // same double ("0.1", "1e-09").
 std::string exact_text(double x);
+
+// A live control's label, read from its option's help: the first clause (up to ":", ";",
+// " (" or a ", " that ends it; "s_x, s_y, s_z" is one list), without a leading "the ", at
+// most 36 letters (cut at a word, "…"): "--phi", "rotation angle φ, counter-clockwise
+// ..." is "rotation angle φ". A choice whose help describes its values ("ortho,
+// perspective, ...") is named by the option: "mode".
+std::string control_label(std::string_view name, std::string_view help,
+                          const std::vector<std::string>& choices = {});
 
 class CommandLine {
  public:
@@ -129,6 +139,7 @@ class CommandLine {
     std::string name;     // "--t"
     std::string metavar;  // "X,Y,Z"; a flag has none
     std::string help;
+    std::string label;  // a live control's: "rotation angle φ" (control_label)
     std::function<void(std::string_view)> assign;  // parses and stores, or throws
     std::optional<std::string> given;              // the text after the option, if given
     int times = 0;                                 // how often it was given

@@ -267,3 +267,44 @@ TEST_CASE("cli: a --diagnose form other than --diagnose=json is a usage error") 
     CHECK_THROWS_AS(cli.parse(2, argv), hg::UsageError);
   }
 }
+
+// The helps below are the lessons' own (lessons/*/main.cpp), as declared.
+TEST_CASE("cli: a control's label is its help's first clause, without \"the\"") {
+  CHECK(hg::control_label("--phi",
+                          "rotation angle φ, counter-clockwise seen from the axis' tip") ==
+        "rotation angle φ");
+  CHECK(hg::control_label("--point", "the vertex p in object space") ==
+        "vertex p in object space");
+  CHECK(hg::control_label("--h", "shear factor h of H_ij(h) (0: no shear) (default 0.5)") ==
+        "shear factor h of H_ij(h)");
+  CHECK(hg::control_label("--t", "second factor t; t ≠ 0 also shears") == "second factor t");
+  CHECK(hg::control_label("--from", "key q0: rotation by DEG about the axis X,Y,Z") ==
+        "key q0");
+}
+
+TEST_CASE("cli: a label keeps a list of symbols and a one-word heading whole") {
+  CHECK(hg::control_label("--s", "scale factors s_x, s_y, s_z, each non-zero; an odd number") ==
+        "scale factors s_x, s_y, s_z");
+  CHECK(hg::control_label("--order", "two orders of T, R, S as products, left and right") ==
+        "two orders of T, R, S as products");
+  CHECK(hg::control_label("--separation", "stereo: eye separation") ==
+        "stereo: eye separation");
+}
+
+TEST_CASE("cli: a choice whose help lists its values is labelled by its name") {
+  CHECK(hg::control_label("--mode", "rigid skin, linear blend, or both side by side",
+                          {"rigid", "blend", "both"}) == "mode");
+  CHECK(hg::control_label("--axis", "the axis of the rotation R_i(φ)", {"x", "y", "z"}) ==
+        "axis of the rotation R_i(φ)");
+}
+
+TEST_CASE("cli: a long label is cut at a word, at most 36 letters with the ellipsis") {
+  // 41 letters before the colon; φ and … are one letter each, two and three bytes.
+  CHECK(hg::control_label("--keys", "three or more keys instead of --from/--to: squad") ==
+        "three or more keys instead of…");
+  const std::string ten = "φφφφφφφφφφ";  // 10 letters, 20 bytes
+  CHECK(hg::control_label("--x", ten + " " + ten + " " + ten + " φφφ") ==
+        ten + " " + ten + " " + ten + " φφφ");  // 36 letters
+  CHECK(hg::control_label("--x", ten + " " + ten + " " + ten + " φφφφ") ==
+        ten + " " + ten + " " + ten + "…");
+}
