@@ -142,7 +142,15 @@ homogen_layer(
 # OpenImageIO and FFmpeg are not linked: the encoders are a module (io/encoders.hpp).
 homogen_layer(
   lesson
-  SOURCES cli.cpp frame.cpp lesson.cpp live.cpp
+  SOURCES cli.cpp
+          frame.cpp
+          lesson.cpp
+          live.cpp
+          live_controls.cpp
+          live_keys.cpp
+          live_save.cpp
+          live_script.cpp
+          live_window.cpp
   LINKS homogen_draw
   PRIVATE PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
 
