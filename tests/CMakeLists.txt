@@ -119,7 +119,15 @@ target_link_libraries(close_window PRIVATE X11::X11)
 add_test(NAME live
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/live/live.sh ${PROJECT_BINARY_DIR}/lessons
                  $<TARGET_FILE:close_window> ${PROJECT_BINARY_DIR}/live_test)
-set_tests_properties(live PROPERTIES LABELS "live;gl")
+# A control driven with the mouse (xdotool moves and clicks through the X server), and a
+# --live-script run twice: the same saves, the same bytes.
+add_test(NAME live.mouse
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/live/mouse.sh ${PROJECT_BINARY_DIR}/lessons
+                 ${PROJECT_BINARY_DIR}/live_mouse_test)
+add_test(NAME live.script
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/live/script.sh ${PROJECT_BINARY_DIR}/lessons
+                 ${PROJECT_BINARY_DIR}/live_script_test)
+set_tests_properties(live live.mouse live.script PROPERTIES LABELS "live;gl")
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)

@@ -136,8 +136,10 @@ void draw_controls(LiveState& state, const std::string& title,
   ImGui::Begin(title.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   const bool hu = state.hungarian();
 
-  float shown = float(state.progress.value_or(1.0));
-  if (ImGui::SliderFloat("##progress", &shown, 0.0f, 1.0f, "%.3f")) {
+  // A double rounded to the three decimals shown: the command reads --progress 0.236.
+  double shown = state.progress.value_or(1.0);
+  static constexpr double start = 0, end = 1;
+  if (ImGui::SliderScalar("##progress", ImGuiDataType_Double, &shown, &start, &end, "%.3f")) {
     state.progress = shown, state.playing = false, state.dirty = true;
   }
   report_place("--progress");
