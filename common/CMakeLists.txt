@@ -148,6 +148,7 @@ homogen_layer(
           live.cpp
           live_controls.cpp
           live_keys.cpp
+          live_pictures.cpp
           live_save.cpp
           live_script.cpp
           live_window.cpp

@@ -50,7 +50,7 @@ Caption caption(const LessonInfo& info, const Frame& frame) {
 
 Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, bool animated,
                    Renderer& renderer, Offscreen& target,
-                   const std::function<void(Frame&)>& draw, bool panel) {
+                   const std::function<void(Frame&)>& draw, bool panel, bool numbers) {
   Frame frame(options, k, animated, renderer);
   draw(frame);
   target.bind();
@@ -66,6 +66,7 @@ Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, 
   if (!panel) text_of_frame.panel.clear();
   if (!options.plain)
     for (const TextBox& box : draw_caption(drawn.image, text_of_frame, objects)) {
+      if (!numbers) continue;
       text.push_back(json::Value::object(
           {{"kind", box.kind},
            {"text", box.text},
@@ -73,6 +74,7 @@ Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, 
       if (box.kind == "label")  // how many of its pixels lie on a drawn object
         text.back()["on_objects"] = objects.count(box.x, box.y, box.width, box.height);
     }
+  if (!numbers) return drawn;
   drawn.numbers = frame.to_json();
   drawn.numbers["text"] = std::move(text);
   return drawn;

@@ -28,14 +28,16 @@ struct LessonInfo {
 
 // One frame k drawn, read back and captioned: the picture and its numbers, with the box
 // of each piece of text (the --json frame). A still or a live window's picture as an
-// animation's frame; `panel` false leaves the panel out (a live window's prediction).
+// animation's frame; `panel` false leaves the panel out (a live window's prediction);
+// `numbers` false builds no JSON (a live window shows only the picture).
 struct Drawn {
   Image image;
   json::Value numbers;
 };
 Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, bool animated,
                    Renderer& renderer, Offscreen& target,
-                   const std::function<void(Frame&)>& draw, bool panel = true);
+                   const std::function<void(Frame&)>& draw, bool panel = true,
+                   bool numbers = true);
 
 // A lesson is its command line (option() and flag() bind the lesson's own options to
 // variables holding their defaults) plus run().

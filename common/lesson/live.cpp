@@ -16,6 +16,7 @@
 #include "lesson/lesson.hpp"
 #include "lesson/live_controls.hpp"
 #include "lesson/live_keys.hpp"
+#include "lesson/live_pictures.hpp"
 #include "lesson/live_save.hpp"
 #include "lesson/live_script.hpp"
 #include "lesson/live_window.hpp"
@@ -78,12 +79,9 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
     throw OutputError("cannot write " + given.out.string() + ": no directory " +
                       out_dir.string());
 
-  // The lesson's own context first: its failure is the same exit 5 as a still's.
-  GLContext context(given.backend, given.device);
-  const int samples =
-      given.samples_given ? given.samples : std::min(given.samples, max_samples());
-  Renderer renderer;
-  std::optional<Offscreen> target;
+  // The lesson's own context first, on the pictures' thread: its failure is the same
+  // exit 5 as a still's.
+  LivePictures pictures(info_, given, draw, [] { glfwPostEmptyEvent(); });
 
   LiveState state;
   state.options = given;
@@ -92,6 +90,7 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
   // A refusal (the option's parser, or a check of the options together) puts the option
   // back and is shown.
   state.apply = [&](Binding& option, const std::string& text) {
+    pictures.wait();  // the picture in flight reads the lesson's options
     const std::string before = option.current();
     try {
       option.assign(text);
@@ -114,8 +113,9 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
   LiveWindow window(given.width, given.height, title(titled), state.ui_scale);
   LiveInput& input = window.input();
 
-  Image picture;
-  bool drawn = false;  // the picture shows every change (else a save would mislead)
+  Image picture;       // the last drawn
+  bool drawn = false;  // the last picture asked for was drawn (else a save would mislead)
+  glm::ivec2 requested = {0, 0};  // the size of the last picture asked for
   int saved = 0;
   long frame = 0;                                   // window frames drawn: a script's clock
   const double fps = given.fps, length = 60 / fps;  // a 60-frame animation at --fps
@@ -185,35 +185,46 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
     if (state.controls) draw_controls(state, info_.id, lesson_options(), width, height);
     if (state.show_keys) draw_keys_help(state, width, height);
 
-    // The picture, drawn again only when something changed it.
-    CommonOptions& options = state.options;
+    // The picture, drawn again only when something changed it, on the pictures' thread
+    // while this one presents the last.
     const glm::ivec2 drawn_in = {std::max(width, 16), std::max(height, 16)};
-    const glm::ivec2 size = options.plain ? drawn_in : captions_size(drawn_in.x, drawn_in.y);
-    if (width > 0 && height > 0 &&
-        (state.dirty || size.x != picture.width || size.y != picture.height)) {
-      context.make_current();
-      options.width = size.x, options.height = size.y;
-      options.progress = state.predicting ? std::optional<double>(0.0) : state.progress;
-      try {
-        if (!target || target->width() != size.x || target->height() != size.y)
-          target.emplace(size.x, size.y, samples);
-        const Clock::time_point start = Clock::now();
-        picture = draw_picture(info_, options, 0, options.progress.has_value(), renderer,
-                               *target, draw, !state.predicting)
-                      .image;
-        drawn = true;
+    const glm::ivec2 size =
+        state.options.plain ? drawn_in : captions_size(drawn_in.x, drawn_in.y);
+    const auto receive = [&] {
+      std::optional<LivePictures::Result> result = pictures.take();
+      if (!result) return;
+      drawn = result->error.empty();
+      if (drawn) {
+        picture = std::move(result->image);
+        window.show(picture);
         ++stats.pictures;
-        if (state.playing) stats.picture_ms.push_back(ms_since(start));
-      } catch (const std::exception& failed) {
-        state.error = one_line(failed.what());
-        drawn = false;
+        if (state.playing) stats.picture_ms.push_back(result->ms);
+      } else {
+        state.error = result->error;
       }
-      if (picture.width > 0) window.show(picture);
-      state.dirty = false;
       input.frames_to_draw = std::max(input.frames_to_draw, 1);
-    }
-    if (state.save) {
+    };
+    const auto request = [&] {
+      LivePictures::Job job{state.options, !state.predicting};
+      job.options.width = size.x, job.options.height = size.y;
+      job.options.progress = state.predicting ? std::optional<double>(0.0) : state.progress;
+      state.options.width = size.x, state.options.height = size.y;  // for the command
+      pictures.draw(std::move(job));
+      requested = size;
+      state.dirty = false;
+    };
+    receive();
+    const bool changed = state.dirty || size != requested;
+    if (width > 0 && height > 0 && changed && !pictures.busy()) request();
+    if (state.save) {  // once the picture shows every change before the key
       state.save = false;
+      pictures.wait();
+      receive();
+      if (state.dirty || size != requested) {
+        request();
+        pictures.wait();
+        receive();
+      }
       if (drawn)
         save_picture(picture, info_.id, still_command(invoked_as_, state, lesson_options()),
                      state, &saved);
@@ -221,7 +232,8 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
         std::cerr << info_.id << ": not saved: " << state.error << "\n";
     }
 
-    const bool draw_window = input.frames_to_draw > 0 || state.playing;
+    // Playing, a frame is drawn when a new picture has come (receive asks for it).
+    const bool draw_window = input.frames_to_draw > 0;
     window.end_frame(draw_window);
     if (draw_window) {
       ++frame;
@@ -230,6 +242,7 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       --input.frames_to_draw;
     }
   }
+  pictures.wait();  // its thread wakes this window when done: not once it is gone
   if (std::getenv("HOMOGEN_LIVE_STATS")) stats.print();
   return 0;
 }
