@@ -196,7 +196,7 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       drawn = result->error.empty();
       if (drawn) {
         picture = std::move(result->image);
-        window.show(picture);
+        window.show(picture.width, picture.height, result->bgra);
         ++stats.pictures;
         if (state.playing) stats.picture_ms.push_back(result->ms);
       } else {

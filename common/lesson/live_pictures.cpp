@@ -5,6 +5,7 @@
 #include "draw/renderer.hpp"
 #include "gl/context.hpp"
 #include "gl/offscreen.hpp"
+#include "lesson/live_window.hpp"  // window_pixels
 
 #include <chrono>
 #include <future>
@@ -92,6 +93,7 @@ void LivePictures::run(std::promise<void>* started) {
       result.image = draw_picture(info_, job.options, 0, job.options.progress.has_value(),
                                   *renderer, *target, lesson_draw_, job.panel, false)
                          .image;
+      window_pixels(result.image, result.bgra);  // here, beside the window's thread
     } catch (const std::exception& failed) {
       result.error = one_line(failed.what());
     }

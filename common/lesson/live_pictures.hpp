@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace hg {
 
@@ -24,9 +25,10 @@ class LivePictures {
     bool panel = true;      // false: a prediction's picture, the panel hidden
   };
   struct Result {
-    Image image;        // empty if it failed
-    std::string error;  // why, one line
-    double ms = 0;      // how long it took
+    Image image;                      // empty if it failed
+    std::vector<unsigned char> bgra;  // the same as the window shows it (window_pixels)
+    std::string error;                // why, one line
+    double ms = 0;                    // how long it took
   };
 
   // Makes the lesson's context (given.backend, given.device) on the thread: its failure

@@ -161,31 +161,32 @@ int LiveWindow::height() const {
   return h;
 }
 
-void LiveWindow::show(const Image& picture) {
-  // BGRA is what the window's own pixels hold (llvmpipe, X11): the upload is then a copy,
-  // and so is the blit to the window in present().
+void window_pixels(const Image& picture, std::vector<unsigned char>& bgra) {
   const int w = picture.width, h = picture.height;
-  bgra_.resize(size_t(w) * size_t(h) * 4);
+  bgra.resize(size_t(w) * size_t(h) * 4);
   for (int y = 0; y < h; ++y) {
     const unsigned char* from = picture.at(0, h - 1 - y);
-    unsigned char* to = bgra_.data() + size_t(y) * size_t(w) * 4;
+    unsigned char* to = bgra.data() + size_t(y) * size_t(w) * 4;
     for (int x = 0; x < w; ++x, from += 3, to += 4)
       to[0] = from[2], to[1] = from[1], to[2] = from[0], to[3] = 255;
   }
+}
+
+void LiveWindow::show(int w, int h, const std::vector<unsigned char>& bgra) {
   make_current();
   gl_->BindTexture(gl_texture_2d, texture_);
   if (w != texture_width_ || h != texture_height_) {
     gl_->TexParameteri(gl_texture_2d, gl_min_filter, int(gl_linear));
     gl_->TexParameteri(gl_texture_2d, gl_mag_filter, int(gl_linear));
     gl_->TexImage2D(gl_texture_2d, 0, int(gl_rgba8), w, h, 0, gl_bgra, gl_unsigned_byte,
-                    bgra_.data());
+                    bgra.data());
     gl_->BindFramebuffer(gl_read_framebuffer, framebuffer_);
     gl_->FramebufferTexture2D(gl_read_framebuffer, gl_color_attachment0, gl_texture_2d,
                               texture_, 0);
     gl_->BindFramebuffer(gl_read_framebuffer, 0);
     texture_width_ = w, texture_height_ = h;
   } else {
-    gl_->TexSubImage2D(gl_texture_2d, 0, 0, 0, w, h, gl_bgra, gl_unsigned_byte, bgra_.data());
+    gl_->TexSubImage2D(gl_texture_2d, 0, 0, 0, w, h, gl_bgra, gl_unsigned_byte, bgra.data());
   }
 }
 

@@ -36,9 +36,9 @@ class LiveWindow {
   int width() const;  // the framebuffer's, in pixels
   int height() const;
 
-  // The picture to show from now on: uploaded into the window's texture, rows turned
-  // bottom-up as GL reads them, so that it is copied to the window as it is.
-  void show(const Image& picture);
+  // The picture to show from now on, as window_pixels() gives it: uploaded into the
+  // window's texture, from which it is copied to the window as it is.
+  void show(int width, int height, const std::vector<unsigned char>& bgra);
   // ImGui's frame begun, then ended; `draw`: the picture and the controls drawn, and
   // swapped onto the screen.
   void begin_frame();
@@ -51,7 +51,10 @@ class LiveWindow {
   GL* gl_ = nullptr;
   unsigned texture_ = 0, framebuffer_ = 0;  // the picture, as a read framebuffer too
   int texture_width_ = 0, texture_height_ = 0;
-  std::vector<unsigned char> bgra_;  // the picture as uploaded: BGRA, bottom row first
 };
+
+// A picture as the window's own pixels hold it (llvmpipe, X11): BGRA, the bottom row
+// first, as GL reads rows, so that the upload and the copy to the window are copies.
+void window_pixels(const Image& picture, std::vector<unsigned char>& bgra);
 
 }  // namespace hg
