@@ -26,7 +26,7 @@ LiveInput& input_of(GLFWwindow* window) {
   return *static_cast<LiveInput*>(glfwGetWindowUserPointer(window));
 }
 
-constexpr unsigned gl_texture_2d = 0x0DE1, gl_rgba8 = 0x8058, gl_bgra = 0x80E1,
+constexpr unsigned gl_texture_2d = 0x0DE1, gl_rgba = 0x1908, gl_bgra = 0x80E1,
                    gl_unsigned_byte = 0x1401, gl_nearest = 0x2600, gl_linear = 0x2601,
                    gl_min_filter = 0x2801, gl_mag_filter = 0x2800, gl_read_framebuffer = 0x8CA8,
                    gl_draw_framebuffer = 0x8CA9, gl_color_attachment0 = 0x8CE0,
@@ -165,7 +165,7 @@ void window_pixels(const Image& picture, std::vector<unsigned char>& bgra) {
   const int w = picture.width, h = picture.height;
   bgra.resize(size_t(w) * size_t(h) * 4);
   for (int y = 0; y < h; ++y) {
-    const unsigned char* from = picture.at(0, h - 1 - y);
+    const unsigned char* from = picture.at(0, y);
     unsigned char* to = bgra.data() + size_t(y) * size_t(w) * 4;
     for (int x = 0; x < w; ++x, from += 3, to += 4)
       to[0] = from[2], to[1] = from[1], to[2] = from[0], to[3] = 255;
@@ -178,7 +178,7 @@ void LiveWindow::show(int w, int h, const std::vector<unsigned char>& bgra) {
   if (w != texture_width_ || h != texture_height_) {
     gl_->TexParameteri(gl_texture_2d, gl_min_filter, int(gl_linear));
     gl_->TexParameteri(gl_texture_2d, gl_mag_filter, int(gl_linear));
-    gl_->TexImage2D(gl_texture_2d, 0, int(gl_rgba8), w, h, 0, gl_bgra, gl_unsigned_byte,
+    gl_->TexImage2D(gl_texture_2d, 0, int(gl_rgba), w, h, 0, gl_bgra, gl_unsigned_byte,
                     bgra.data());
     gl_->BindFramebuffer(gl_read_framebuffer, framebuffer_);
     gl_->FramebufferTexture2D(gl_read_framebuffer, gl_color_attachment0, gl_texture_2d,
@@ -211,7 +211,9 @@ void LiveWindow::end_frame(bool draw) {
   if (texture_width_ > 0) {
     gl_->BindFramebuffer(gl_read_framebuffer, framebuffer_);
     gl_->BindFramebuffer(gl_draw_framebuffer, 0);
-    gl_->BlitFramebuffer(0, 0, texture_width_, texture_height_, 0, 0, w, h, gl_color_buffer_bit,
+    // Rows top first in the texture, turned over here: a window's own pixels are stored top
+    // first too, so that the blit is a plain copy (llvmpipe: no shader drawn).
+    gl_->BlitFramebuffer(0, texture_height_, texture_width_, 0, 0, 0, w, h, gl_color_buffer_bit,
                          same ? gl_nearest : gl_linear);
     gl_->BindFramebuffer(gl_read_framebuffer, 0);
   }

@@ -53,8 +53,8 @@ class LiveWindow {
   int texture_width_ = 0, texture_height_ = 0;
 };
 
-// A picture as the window's own pixels hold it (llvmpipe, X11): BGRA, the bottom row
-// first, as GL reads rows, so that the upload and the copy to the window are copies.
+// A picture as the window's own pixels hold it (llvmpipe, X11): BGRA, rows top first, so
+// that the upload and the copy to the window are copies (LiveWindow::end_frame).
 void window_pixels(const Image& picture, std::vector<unsigned char>& bgra);
 
 }  // namespace hg
