@@ -112,13 +112,18 @@ set_tests_properties(lessons.reliability lessons.reliability.full_disk
                      PROPERTIES LABELS "lessons;gl;reliability")
 
 # The live window (--live) under a private Xvfb, keys pressed through xdotool, the close
-# button through close_window (WM_DELETE_WINDOW).
+# button through close_window (WM_DELETE_WINDOW), the screen read back by same_as_window.
 find_package(X11 REQUIRED)
 add_executable(close_window live/close_window.cpp)
 target_link_libraries(close_window PRIVATE X11::X11)
-add_test(NAME live
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/live/live.sh ${PROJECT_BINARY_DIR}/lessons
-                 $<TARGET_FILE:close_window> ${PROJECT_BINARY_DIR}/live_test)
+add_executable(same_as_window live/same_as_window.cpp)
+target_link_libraries(same_as_window PRIVATE X11::X11)
+add_test(
+  NAME live
+  COMMAND
+    sh ${CMAKE_CURRENT_SOURCE_DIR}/live/live.sh ${PROJECT_BINARY_DIR}/lessons
+    $<TARGET_FILE:close_window> ${PROJECT_BINARY_DIR}/live_test $<TARGET_FILE:same_as_window>
+    $<TARGET_FILE:convert_image>)
 # A control driven with the mouse (xdotool moves and clicks through the X server), and a
 # --live-script run twice: the same saves, the same bytes.
 add_test(NAME live.mouse

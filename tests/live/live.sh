@@ -4,10 +4,11 @@
 # the headless still of the command it prints; `l` and a step of the progress change the
 # picture; Escape and the close button (WM_DELETE_WINDOW) exit 0 and leave no temporary;
 # PageDown and PageUp wrap between the last lesson and the first; every lesson opens live;
-# no display is exit 5, --live with --frames or --json exit 2, nothing written.
-#   live.sh LESSON_DIR CLOSE_WINDOW WORK
+# no display is exit 5, --live with --frames or --json exit 2, nothing written. With the
+# controls hidden (h) the window shows the still's pixels, read back from the X server.
+#   live.sh LESSON_DIR CLOSE_WINDOW WORK SAME_AS_WINDOW CONVERT_IMAGE
 set -eu
-lessons=$1 close_window=$2 work=$3
+lessons=$1 close_window=$2 work=$3 same_as_window=$4 convert_image=$5
 here=$(cd "$(dirname "$0")" && pwd)
 lesson=$lessons/01_translation
 fail() {
@@ -98,6 +99,12 @@ save 1
 same_as_still 1
 case "$command" in *"--t 1,0.5,0"*) ;; *) fail "the command lacks --t 1,0.5,0: $command" ;; esac
 first=$saved
+# The window itself, the controls hidden: the still's pixels, the right way up.
+"$convert_image" still-1.png still-1.ppm
+xdotool key --window "$wid" h
+sleep 1
+shown=$("$same_as_window" "$wid" still-1.ppm) || fail "the window does not show the still: $shown"
+xdotool key --window "$wid" h
 xdotool key --window "$wid" l
 save 2
 same_as_still 2
