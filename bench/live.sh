@@ -1,10 +1,11 @@
 #!/bin/sh
 # bench/live.sh LESSON_DIR [LESSON ...]: the live window's cost, under a private Xvfb.
 # For each lesson (default 01_translation and 12_slerp) at 1280x720 with 4x MSAA: the CPU
-# share while idle (3 s), then playing for 5 s (Space): the CPU share, the pictures drawn
-# per second, and each picture's time (draw, readback, captions, upload), median and 95th
-# percentile, as the window reports them (HOMOGEN_LIVE_STATS). docs/performance.md has
-# the figures.
+# share while idle (3 s), then playing for 5 s (Space): the CPU share (all the process's
+# threads), the pictures drawn per second, each picture's time on the pictures' thread
+# (draw, resolve, readback, captions, the window's pixels) and each window frame's (the
+# upload, the controls, the copy and the swap), median and 95th percentile, as the window
+# reports them (HOMOGEN_LIVE_STATS). docs/performance.md has the figures.
 set -eu
 dir=$1
 shift
