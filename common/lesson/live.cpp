@@ -112,6 +112,12 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
   std::string titled = given.lang;  // the language of the window's title
   LiveWindow window(given.width, given.height, title(titled), state.ui_scale);
   LiveInput& input = window.input();
+  // The picture in flight finished before the window closes, however the loop ends: its
+  // thread wakes the window when done, and must not once the window is gone.
+  struct Settle {
+    LivePictures& pictures;
+    ~Settle() { pictures.wait(); }
+  } settle{pictures};
 
   Image picture;       // the last drawn
   bool drawn = false;  // the last picture asked for was drawn (else a save would mislead)
@@ -242,7 +248,6 @@ int Lesson::live(const CommonOptions& given, const std::function<void(Frame&)>& 
       --input.frames_to_draw;
     }
   }
-  pictures.wait();  // its thread wakes this window when done: not once it is gone
   if (std::getenv("HOMOGEN_LIVE_STATS")) stats.print();
   return 0;
 }

@@ -103,10 +103,10 @@ void LivePictures::run(std::promise<void>* started) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       result_ = std::move(result);
+      done_();  // before wait() returns: the window it wakes may be closed after that
       drawing_ = false;
     }
     changed_.notify_all();
-    done_();
   }
   target.reset();  // GL objects before their context
   renderer.reset();
