@@ -3,7 +3,8 @@
 # anything opens, and without --live it is refused; under a private Xvfb a script that
 # sets --t, saves, switches the language, sets the progress, plays ten frames and saves
 # again gives saves that are byte for byte the stills of their printed commands, and a
-# second run gives the same commands and the same bytes.
+# second run gives the same commands and the same bytes; a lesson option's refused value
+# is named on stderr with FILE:LINE and the window goes on.
 #   script.sh LESSON_DIR WORK
 set -eu
 lessons=$1 work=$2
@@ -62,6 +63,13 @@ for run in 1 2; do
   mkdir "run-$run"
   mv out/* "run-$run/"
 done
+# A lesson option's refused value is shown, as a control's is, and named on stderr.
+printf '0 set --t 9,0,0\n1 key q\n' >refused.txt
+rc=0
+"$lesson" --live --live-script refused.txt >stdout.txt 2>stderr.txt || rc=$?
+[ $rc -eq 0 ] || fail "a refused value ended the window: exit $rc: $(cat stderr.txt)"
+grep -qF 'refused.txt:1: --t: "9" is outside [-4, 4]' stderr.txt ||
+  fail "a refused value was not named with FILE:LINE: $(cat stderr.txt)"
 cmp -s stdout-1.txt stdout-2.txt || fail "two runs printed different commands: $(cat stdout-*.txt)"
 n=0
 sed -n 's/^  the same picture: //p' stdout-1.txt >commands.txt
