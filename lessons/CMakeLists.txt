@@ -29,11 +29,15 @@ function(homogen_add_lesson name)
   # encoder module is in ../lib/homogen/
 endfunction()
 
-# The variants (variants.cmake), kept for the renders below and the goldens (tests/).
-function(homogen_variant name lesson)
+# The variants (variants.cmake), kept for the renders below and the goldens (tests/):
+# homogen_variant(NAME LESSON "english words" "magyar szavak" ARGS...), the words naming
+# the variant in the gallery.
+function(homogen_variant name lesson english hungarian)
   set_property(GLOBAL APPEND PROPERTY HOMOGEN_VARIANTS ${name})
   set_property(GLOBAL PROPERTY HOMOGEN_VARIANT_LESSON_${name} ${lesson})
   set_property(GLOBAL PROPERTY HOMOGEN_VARIANT_ARGS_${name} ${ARGN})
+  set_property(GLOBAL PROPERTY HOMOGEN_VARIANT_EN_${name} "${english}")
+  set_property(GLOBAL PROPERTY HOMOGEN_VARIANT_HU_${name} "${hungarian}")
 endfunction()
 include(variants.cmake)
 
@@ -90,9 +94,10 @@ endfunction()
 
 # homogen_renders(TARGET DIR FRAMES N LESSONS NAMES... [ARGS ...]): into DIR, each
 # lesson's still NN_name.png and NN_name.hu.png (--lang hu) and each of its variants'
-# stills variants/NAME.png (target TARGET), its animation of N frames as NN_name.mp4 and
-# NN_name.gif with the frames in NN_name/ (target TARGET-animations); ARGS (e.g. --size) go
-# into every command.
+# stills variants/NAME.png and variants/NAME.hu.png (target TARGET), its animation of N
+# frames as NN_name.mp4 and NN_name.gif with the frames in NN_name/, and the same in
+# Hungarian as NN_name.hu.mp4, NN_name.hu.gif, NN_name.hu/ (target TARGET-animations); ARGS
+# (e.g. --size) go into every command.
 # The manifest TARGET.json lists them with their commands, in the slides' order, for
 # tools/gallery.
 function(homogen_renders target dir)
@@ -112,10 +117,28 @@ function(homogen_renders target dir)
       get_property(of GLOBAL PROPERTY HOMOGEN_VARIANT_LESSON_${variant})
       if(of STREQUAL lesson)
         get_property(args GLOBAL PROPERTY HOMOGEN_VARIANT_ARGS_${variant})
+        get_property(english GLOBAL PROPERTY HOMOGEN_VARIANT_EN_${variant})
+        get_property(hungarian GLOBAL PROPERTY HOMOGEN_VARIANT_HU_${variant})
         homogen_render(${dir} variants/${variant}.png ${lesson} ${args} ${renders_ARGS})
+        set(variant_still "${render}")
+        homogen_render(
+          ${dir}
+          variants/${variant}.hu.png
+          ${lesson}
+          ${args}
+          --lang
+          hu
+          ${renders_ARGS})
         homogen_json_strings(args ${args})
-        list(APPEND shown
-             "{\"name\": \"${variant}\", \"options\": ${args}, \"still\": ${render}}")
+        homogen_json_string(english "${english}")
+        homogen_json_string(hungarian "${hungarian}")
+        string(
+          CONCAT variant_entry
+                 "{\"name\": \"${variant}\", "
+                 "\"words\": {\"en\": ${english}, \"hu\": ${hungarian}}, "
+                 "\"options\": ${args}, \"still\": ${variant_still}, "
+                 "\"still_hu\": ${render}}")
+        list(APPEND shown "${variant_entry}")
       endif()
     endforeach()
     list(APPEND stills_images ${images})
@@ -131,6 +154,19 @@ function(homogen_renders target dir)
       mp4,gif
       ${renders_ARGS}
       ALSO ${lesson}.gif)
+    set(animation "${render}")
+    homogen_render(
+      ${dir}
+      ${lesson}.hu.mp4
+      ${lesson}
+      --frames
+      ${renders_FRAMES}
+      --anim
+      mp4,gif
+      --lang
+      hu
+      ${renders_ARGS}
+      ALSO ${lesson}.hu.gif)
     list(APPEND animation_images ${images})
     list(JOIN shown ",\n      " shown)
     string(
@@ -140,7 +176,8 @@ function(homogen_renders target dir)
       "{\"id\": \"${lesson}\""
       "\"still\": ${still}"
       "\"still_hu\": ${still_hu}"
-      "\"animation\": ${render}"
+      "\"animation\": ${animation}"
+      "\"animation_hu\": ${render}"
       "\"variants\": [${shown}]}")
     list(APPEND lessons "${entry}")
   endforeach()

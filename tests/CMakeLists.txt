@@ -39,6 +39,7 @@ set(lesson_test_sources
     lessons/test_diagnose.cpp
     lessons/test_captions.cpp
     lessons/test_drivers.cpp
+    lessons/test_hungarian.cpp
     lessons/test_labels.cpp
     lessons/test_panel.cpp
     lessons/test_reliability.cpp)
@@ -80,6 +81,27 @@ if(HOMOGEN_SANITIZE)
                                                                HOMOGEN_LESSON=${lesson})
   endforeach()
 endif()
+# The Hungarian images have no English caption: each lesson's still, its animation's first
+# frame and its variants (HOMOGEN_VARIANTS: each variant's options, "|" between variants).
+get_property(variants GLOBAL PROPERTY HOMOGEN_VARIANTS)
+foreach(lesson IN LISTS HOMOGEN_LESSONS)
+  set(options "")
+  foreach(variant IN LISTS variants)
+    get_property(of GLOBAL PROPERTY HOMOGEN_VARIANT_LESSON_${variant})
+    if(of STREQUAL lesson)
+      get_property(args GLOBAL PROPERTY HOMOGEN_VARIANT_ARGS_${variant})
+      list(JOIN args " " args)
+      list(APPEND options "${args}")
+    endif()
+  endforeach()
+  list(JOIN options "|" options)
+  add_test(NAME lessons.hungarian.${lesson} COMMAND lesson_tests -tc=hungarian*)
+  set_tests_properties(
+    lessons.hungarian.${lesson}
+    PROPERTIES LABELS "lessons;gl" ENVIRONMENT
+               "HOMOGEN_LESSON=${lesson};HOMOGEN_VARIANTS=${options}")
+endforeach()
+
 # Broken and unusual drivers, faked through Mesa's environment variables.
 add_test(NAME lessons.drivers COMMAND lesson_tests -tc=drivers*)
 set_tests_properties(lessons.drivers PROPERTIES LABELS "lessons;gl")
@@ -274,7 +296,7 @@ add_test(
   NAME lesson_shape
   COMMAND
     ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} "-DLESSONS=${lesson_names}" -DLIMIT=150
-    "-DLONGER=00_pipeline=217,07_projection=264,12_slerp=251" -P
+    "-DLONGER=00_pipeline=218,07_projection=265,12_slerp=253" -P
     ${CMAKE_CURRENT_SOURCE_DIR}/lesson_shape.cmake)
 set_tests_properties(lesson_shape PROPERTIES LABELS docs)
 
@@ -301,14 +323,18 @@ add_test(
     ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
 set_tests_properties(install PROPERTIES LABELS "install;gl")
 
-# docs/lessons.md: a section per lesson, every line link, erratum and option still true.
-add_test(
-  NAME guide
-  COMMAND
-    ${CMAKE_COMMAND} -DGUIDE=${PROJECT_SOURCE_DIR}/docs/lessons.md
-    -DSOURCE=${PROJECT_SOURCE_DIR} "-DLESSONS=${lesson_names}" -P
-    ${CMAKE_CURRENT_SOURCE_DIR}/guide.cmake)
-set_tests_properties(guide PROPERTIES LABELS docs)
+# docs/lessons.md and its Hungarian docs/lessons.hu.md: a section per lesson, every line
+# link, erratum and option still true.
+foreach(guide IN ITEMS guide)
+  string(REPLACE "guide" "lessons" file ${guide})
+  add_test(
+    NAME ${guide}
+    COMMAND
+      ${CMAKE_COMMAND} -DGUIDE=${PROJECT_SOURCE_DIR}/docs/${file}.md
+      -DSOURCE=${PROJECT_SOURCE_DIR} "-DLESSONS=${lesson_names}" -P
+      ${CMAKE_CURRENT_SOURCE_DIR}/guide.cmake)
+  set_tests_properties(${guide} PROPERTIES LABELS docs)
+endforeach()
 
 # Guards on the doctest programs' entries: one whose filter selects no case fails (doctest
 # itself exits 0 then, printing "test cases: 0"); one where a case could not run here

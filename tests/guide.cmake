@@ -1,11 +1,13 @@
-# docs/lessons.md stays true to the code. Run by CTest with GUIDE (docs/lessons.md),
-# SOURCE (the repository) and LESSONS (the list, comma-separated). Fails when:
+# A reading guide, docs/lessons.md or its Hungarian docs/lessons.hu.md, stays true to the
+# code. Run by CTest with GUIDE (the guide), SOURCE (the repository) and LESSONS (the
+# list, comma-separated). Fails when:
 # - a lesson of the list has no section `<a id="NN_name"></a>`, or the sections leave the
 #   list's (the slides') order;
 # - a link names a file that does not exist, or an anchor the guide does not have;
 # - a link `[`name`](FILE#Lnn)` points at a line that does not hold the last identifier of
 #   name as a whole word (the convention stated at the top of the guide);
-# - a link `[erratum N](...)` names an erratum that SLIDE_ERRATA.md does not have;
+# - a link `[erratum N](...)` (in Hungarian `[N. hiba](...)`) names an erratum that
+#   SLIDE_ERRATA.md does not have;
 # - a command `build/default/lessons/NN_name ...` names a lesson not in the list or an
 #   option that lesson does not declare (lesson.option, .flag or .direction in its
 #   main.cpp, or a common option of common/lesson/cli.cpp), read from the sources so that no
@@ -54,8 +56,13 @@ foreach(link IN LISTS links)
   if(target MATCHES "^https?:")
     continue()
   endif()
+  set(number "")
   if(text MATCHES "^errat(um|a) ([0-9]+)$")
     set(number ${CMAKE_MATCH_2})
+  elseif(text MATCHES "^([0-9]+)\\. hiba$")
+    set(number ${CMAKE_MATCH_1})
+  endif()
+  if(NOT number STREQUAL "")
     if(NOT errata MATCHES "\n\\| ${number} \\|")
       fail("${link}: SLIDE_ERRATA.md has no erratum ${number}")
     endif()
@@ -132,5 +139,5 @@ endforeach()
 
 if(errors)
   list(JOIN errors "\n  " text)
-  message(FATAL_ERROR "docs/lessons.md is out of date:\n  ${text}")
+  message(FATAL_ERROR "${GUIDE} is out of date:\n  ${text}")
 endif()

@@ -134,12 +134,13 @@ json::Value about(const LessonInfo& info) {
   return json::Value::object({{"id", info.id},
                               {"title", both(info.title)},
                               {"formula", both(info.formula)},
-                              {"summary", info.summary}});
+                              {"summary", both(info.summary)}});
 }
 
 }  // namespace
 
-Lesson::Lesson(LessonInfo info) : CommandLine(info.id, info.summary), info_(std::move(info)) {}
+Lesson::Lesson(LessonInfo info)
+    : CommandLine(info.id, info.summary.en), info_(std::move(info)) {}
 
 int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) {
   signals::install(info_.id.c_str());
@@ -160,7 +161,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
         std::cout << json::dump(about(info_));
       else
         std::cout << info_.id << "  " << info_.title.in("hu") << " (" << info_.title.in("en")
-                  << "): " << info_.summary << "\n";
+                  << "): " << info_.summary.en << "\n";
       if (!std::cout.flush()) throw OutputError("cannot write --about to stdout");
       return 0;
     }

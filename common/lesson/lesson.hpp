@@ -20,10 +20,10 @@
 namespace hg {
 
 struct LessonInfo {
-  std::string id;       // "01_translation": executable, default output and JSON name
-  Text title;           // "Translation" / "Eltolás"
-  Text formula;         // the slide formula in plain text, shown under the title
-  std::string summary;  // one line for --help
+  std::string id;  // "01_translation": executable, default output and JSON name
+  Text title;      // "Translation" / "Eltolás"
+  Text formula;    // the slide formula in plain text, shown under the title
+  Text summary;    // one line: English in --help and --about, both in --about=json
 };
 
 // One frame k drawn, read back and captioned: the picture and its numbers, with the box

@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
       {.id = "00_pipeline",
        .title = {"Transform pipeline", "Transzformációs csővezeték"},
        .formula = {"q = P V M p,   p_ndc = q / q_w,   p_window = viewport(p_ndc)"},
-       .summary = "one vertex from object space to window coordinates"});
+       .summary = {"one vertex from object space to window coordinates",
+                   "egy vertex az objektumtérből az ablakkoordinátákig"}});
   lesson.option("--point", "X,Y,Z", "the vertex p in object space", p, {-1, 1});
 
   return lesson.run(argc, argv, [&](hg::Frame& frame) {

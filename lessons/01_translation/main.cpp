@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
   hg::Lesson lesson({.id = "01_translation",
                      .title = {"Translation", "Eltolás"},
                      .formula = {"p′ = T(t) p = p + t,    T(t)⁻¹ = T(−t)"},
-                     .summary = "a cube moved by the translation matrix T(t)"});
+                     .summary = {"a cube moved by the translation matrix T(t)",
+                                 "egy kocka, amelyet a T(t) eltolási mátrix mozgat el"}});
   lesson.option("--t", "X,Y,Z", "translation vector t", t, {-4, 4});
 
   return lesson.run(argc, argv, [&](hg::Frame& frame) {

@@ -8,17 +8,15 @@
 //                | sin φ  cos φ 0 0 |     x, y, z axes, φ counter-clockwise seen from
 //                | 0      0     1 0 |     the axis' tip (the right-hand rule)
 //                | 0      0     0 1 |
-//   tr(R̄) = 1 + 2 cos φ (R̄ the upper-left 3×3: the 4×4 trace is 2 + 2 cos φ),
-//   R⁻¹ = Rᵀ = R(−φ),  |R| = 1.
+//   tr(R̄) = 1 + 2 cos φ (R̄ the 3×3; the 4×4's is 2 + 2 cos φ), R⁻¹ = Rᵀ = R(−φ), |R| = 1.
 //   About the axis through p parallel to z:  X = T(p) Rz(φ) T(−p)  (here for x and y too).
 // The picture: an airplane (nose −z, wings x, fin +y) turned by R about --axis: Rx pitches
 // the nose up, Ry turns it left, Rz lifts the right wing; the grey ghost is where it starts.
-// The orange arc follows the nose (the wing tip for z) from 0 to φ; a small arc on each axis
-// shows the positive sense. With --pivot p ≠ 0 two views: left the wrong way, R alone, which
-// swings the airplane at p about the ORIGIN; right the slide's X = T(p) R T(−p): T(−p) takes
-// p to the origin, R turns, T(p) takes it back: it turns in place. φ runs from 0 to --phi.
-// Left out on purpose: rotation about an arbitrary axis (lesson 10), Euler angles (08).
-// No erratum applies; the slide's trace is of the 3×3, which the panel prints.
+// The orange arc follows the nose (the wing tip for z) from 0 to φ; small arcs on the axes
+// show the positive sense. With --pivot p ≠ 0 two views: left R alone, which swings the
+// airplane at p about the ORIGIN; right the slide's X = T(p) R T(−p): T(−p) takes p to the
+// origin, R turns, T(p) takes it back: it turns in place. φ runs from 0 to --phi.
+// Left out on purpose: an arbitrary axis (lesson 10), Euler angles (08). No erratum applies.
 #include "draw/arcs.hpp"      // hg::Arc, hg::stroke: an arc swept by a rotation, its head
 #include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"    // slide::Rx, Ry, Rz, T, inverse, det4, trace, upper3x3
@@ -40,8 +38,10 @@ int main(int argc, char** argv) {
       {.id = "02_rotation",
        .title = {"Rotation", "Forgatás"},
        .formula = {"Rx(φ), Ry(φ), Rz(φ):   R⁻¹ = Rᵀ,   |R| = 1,   tr(R) = 1 + 2 cos φ"},
-       .summary = "an airplane turned by Rx, Ry or Rz(φ), about the origin or "
-                  "about the axis through p: X = T(p) R T(−p)"});
+       .summary = {"an airplane turned by Rx, Ry or Rz(φ), about the origin or "
+                   "about the axis through p: X = T(p) R T(−p)",
+                   "egy repülő Rx, Ry vagy Rz(φ) forgatással, az origó vagy a p-n átmenő "
+                   "tengely körül: X = T(p) R T(−p)"}});
   lesson.option("--axis", "the axis of the rotation R_i(φ)", axis, {"x", "y", "z"});
   lesson.option("--phi", "DEG", "rotation angle φ, counter-clockwise seen from the axis' tip",
                 phi_deg, {-360, 360});
@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
     frame.note("|R| = " + hg::format_entry(det));
     frame.note("tr (3×3) = 1 + 2 cos φ = " + hg::format_entry(trace));
     frame.note(
-        hg::Text{"orange: the way of the ", "narancs: "} +
+        hg::Text{"orange: the way of the ", "narancssárga: "} +
             (wing ? hg::Text{"wing tip", "a szárnyvég útja"} : hg::Text{"nose", "az orr útja"}),
         hg::color::accent);
     frame.note({"arcs: positive φ, right-hand rule", "ívek: pozitív φ, jobbkéz-szabály"},

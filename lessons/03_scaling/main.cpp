@@ -38,8 +38,10 @@ int main(int argc, char** argv) {
       {.id = "03_scaling",
        .title = {"Scaling, reflection", "Skálázás, tükrözés"},
        .formula = {"p′ = S(s) p = (s_x p_x, s_y p_y, s_z p_z),   S(s)⁻¹ = S(1/s)"},
-       .summary = "a letter F scaled by S(s): non-uniform, uniform, mirrored, "
-                  "or along a frame F S(s) Fᵀ"});
+       .summary = {"a letter F scaled by S(s): non-uniform, uniform, mirrored, "
+                   "or along a frame F S(s) Fᵀ",
+                   "egy F betű S(s) skálázással: nem egyenletes, egyenletes, tükrözés, vagy "
+                   "egy keret mentén F S(s) Fᵀ"}});
   lesson.option("--s", "X,Y,Z",
                 "scale factors s_x, s_y, s_z, each non-zero; an odd number of negatives "
                 "mirrors",
@@ -98,7 +100,8 @@ int main(int argc, char** argv) {
     if (u) {
       frame.matrix("F", "F = (fˣ fʸ fᶻ) =", slide::to_mat4(F));
       frame.matrix("F_S_Ft", "X = F S(s) Fᵀ =", M);
-      frame.formula("X = F S(s) Fᵀ,   F = (fˣ fʸ fᶻ) orthonormal,   Fᵀ = F⁻¹");
+      frame.formula({"X = F S(s) Fᵀ,   F = (fˣ fʸ fᶻ) orthonormal,   Fᵀ = F⁻¹",
+                     "X = F S(s) Fᵀ,   F = (fˣ fʸ fᶻ) ortonormált,   Fᵀ = F⁻¹"});
     }
     frame.value("det", det);
     frame.value("mirror", mirror);
@@ -139,7 +142,8 @@ int main(int argc, char** argv) {
       frame.note({"same point, not the same matrix", "ugyanaz a pont, más mátrix"},
                  hg::color::accent);
     }
-    frame.note({"cream: front face, grey: back face", "krém: elülső lap, szürke: hátsó lap"},
-               hg::color::muted);
+    frame.note(
+        {"cream: front face, grey: back face", "krémszínű: elülső lap, szürke: hátsó lap"},
+        hg::color::muted);
   });
 }

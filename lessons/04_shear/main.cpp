@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   hg::Lesson lesson({.id = "04_shear",
                      .title = {"Shear", "Nyírás"},
                      .formula = {"H_ij(s): i′ = i + s·j,   H_ij(s)⁻¹ = H_ij(−s),   |H| = 1"},
-                     .summary = "a deck of cards sheared by H_ij(s): i slides by s·j"});
+                     .summary = {"a deck of cards sheared by H_ij(s): i slides by s·j",
+                                 "egy pakli kártya H_ij(s) nyírással: i elcsúszik s·j-vel"}});
   lesson.option("--shear", "IJ of H_ij(s): coordinate i changes by s times coordinate j", shear,
                 {"xy", "xz", "yx", "yz", "zx", "zy"});
   lesson.option("--s", "S", "shear factor s", s, {-3, 3});

@@ -54,11 +54,13 @@ int main(int argc, char** argv) {
   glm::dvec3 s{1.5, 1, 0.7};                           // scale factors s_x, s_y, s_z
   std::array<std::string, 2> orders = {"TRS", "RTS"};  // left, right
 
-  hg::Lesson lesson({.id = "05_composition",
-                     .title = {"Composition of transformations", "Transzformációk összefűzése"},
-                     .formula = {"T R S p = T(R(S p)),    in general  N M ≠ M N",
-                                 "T R S p = T(R(S p)),    általában  N M ≠ M N"},
-                     .summary = "the same T, R, S multiplied in two orders, step by step"});
+  hg::Lesson lesson(
+      {.id = "05_composition",
+       .title = {"Composition of transformations", "Transzformációk összefűzése"},
+       .formula = {"T R S p = T(R(S p)),    in general  N M ≠ M N",
+                   "T R S p = T(R(S p)),    általában  N M ≠ M N"},
+       .summary = {"the same T, R, S multiplied in two orders, step by step",
+                   "ugyanaz a T, R, S két sorrendben összeszorozva, lépésről lépésre"}});
   lesson.option("--t", "X,Y,Z", "translation vector t of T(t)", t, {-4, 4});
   lesson.option("--phi", "DEG", "rotation angle φ of R", phi, {-180, 180});
   lesson.option("--axis", "the axis R turns about (R = Rx, Ry or Rz)", axis, {"x", "y", "z"});

@@ -38,10 +38,12 @@ int main(int argc, char** argv) {
 
   hg::Lesson lesson(
       {.id = "06_rigid_normals",
-       .title = {"Rigid-body transform, normals, inverse", "Merevtest, normálvektorok, inverz"},
+       .title = {"Rigid-body transform, normals, inverse",
+                 "Merevtest-transzformáció, normálvektorok, inverz"},
        .formula = {"X⁻¹ = (T(t) R)⁻¹ = Rᵀ T(−t),    N = (M⁻¹)ᵀ"},
-       .summary =
-           "normals of a squashed sphere by M (wrong) and by (M⁻¹)ᵀ; the rigid inverse"});
+       .summary = {"normals of a squashed sphere by M (wrong) and by (M⁻¹)ᵀ; the rigid inverse",
+                   "egy lapított gömb normálvektorai M-mel (hibás) és (M⁻¹)ᵀ-vel; a "
+                   "merevtest-transzformáció inverze"}});
   lesson.option("--s", "X,Y,Z", "scale factors of S(s), each at least 0.1 in size", s, {-3, 3});
   lesson.option("--shear", "IJ of H_ij(h): coordinate i changes by h times coordinate j", shear,
                 {"xy", "xz", "yx", "yz", "zx", "zy"});

@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
                    "P_p, then ÷ w: frustum → [−1,1]³",
                    "P_o = S(s)T(t): téglatest → [−1,1]³     "
                    "P_p, majd ÷ w: csonka gúla → [−1,1]³"},
-       .summary = "the view volumes of P_o and P_p, from outside and through"});
+       .summary = {"the view volumes of P_o and P_p, from outside and through",
+                   "P_o és P_p nézeti térfogata kívülről és a kamerán át"}});
   lesson.option("--mode", "ortho, perspective, both side by side, or a stereo pair", mode,
                 {"ortho", "perspective", "both", "stereo"});
   lesson.option("--fovy", "DEG", "vertical field of view φ", fovy, {1, 179});

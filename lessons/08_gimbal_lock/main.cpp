@@ -8,11 +8,10 @@
 // The picture: the airplane (nose -z, wings x, fin +y) in three nested gimbal rings, read
 // from E's left: the OUTER ring turns about world z by r, carries the MIDDLE ring (about
 // its x by p), which carries the INNER ring (about its y by h); the airplane rides the
-// inner ring, drawn with E. Rings in the axis colours (r blue, p red, h green), each
-// letter at the end of its ring's pins; orange, the nose tip's way so far. At p = ±90°
-// the inner ring's pins (h) line up with the outer ones (r): both turn about world z
-// (orange), and the nose keeps to one circle. One degree of freedom is lost: no ring
-// turns about the third axis, Rz(r) y (erratum 10).
+// inner ring, drawn with E. Rings in the axis colours (r blue, p red, h green); orange, the
+// nose tip's way. At p = ±90° the inner ring's pins (h) line up with the outer ones (r):
+// both turn about world z (orange), and the nose keeps to one circle. One degree of freedom
+// is lost: no ring turns about the third axis, Rz(r) y (erratum 10).
 // The panel: the angles, E, the angles extracted back from E, the lock branch. Animation:
 // h from 0 to --h, then r from 0 to --r (p stays); with --p 0 the nose's way turns a corner.
 // Left out on purpose: other Euler orders, interpolating Euler angles (lesson 12 slerp).
@@ -51,7 +50,8 @@ int main(int argc, char** argv) {
       {.id = "08_gimbal_lock",
        .title = {"Euler transform, gimbal lock", "Euler-transzformáció, gimbal lock"},
        .formula = {"E(h, p, r) = Rz(r) Rx(p) Ry(h);   p = ±90°:  E = Rz(r ± h) Rx(±90°)"},
-       .summary = "an airplane in three gimbal rings: E(h, p, r) and its lock"});
+       .summary = {"an airplane in three gimbal rings: E(h, p, r) and its lock",
+                   "egy repülő három kardángyűrűben: E(h, p, r) és a gimbal lock"}});
   lesson.option("--h", "DEG", "head h, about y, applied first", h, {-180, 180});
   lesson.option("--p", "DEG", "pitch p, about x; ±90 locks the gimbal", p, {-90, 90});
   lesson.option("--r", "DEG", "roll r, about z, applied last", r, {-180, 180});

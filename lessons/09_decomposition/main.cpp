@@ -20,8 +20,7 @@
 // factors as steps, right to left (S, R S, T R S); with --shear H, S H, R S H, T R S H.
 // Grey ghost: the box before the step; blue: after it, its arrows the images of its x, y, z
 // axes (a reflection: left-handed); orange: t. An animation grows each factor from I.
-// Left out on purpose: the polar and singular value decompositions (exact for any shear),
-// and projections (their last row is not 0 0 0 1).
+// Left out on purpose: the polar and SVD decompositions, projections (last row ≠ 0 0 0 1).
 #include "draw/ghosts_step.hpp"  // hg::draw_step: one step, the box before and after
 #include "lesson/lesson.hpp"     // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"       // slide::translation_of, rotation_without_shear, product_text
@@ -43,7 +42,8 @@ int main(int argc, char** argv) {
                                  "S H = Rᵀ M̄",
                                  "M = T R S H:   t: utolsó oszlop,   det M̄ < 0: tükrözés,   "
                                  "S H = Rᵀ M̄"},
-                     .summary = "a composed matrix T R S H taken apart into its factors"});
+                     .summary = {"a composed matrix T R S H taken apart into its factors",
+                                 "egy összefűzött T R S H mátrix felbontása a tényezőire"}});
   lesson.option("--t", "X,Y,Z", "translation t", t, {-4, 4});
   lesson.direction("--axis", "rotation axis r (normalised)", axis, {-10, 10});
   lesson.option("--phi", "DEG", "rotation angle φ about r", phi, {-360, 360});
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
     frame.value("M_rebuilt", hg::json::rows(M_rebuilt));
     frame.value("same_factors", same);
     frame.value("column_lengths", hg::json::vec(slide::scale_of(M)));
-    frame.matrix("M", {"M (composed) ="}, M);
+    frame.matrix("M", {"M (composed) =", "M (összefűzött) ="}, M);
     frame.matrix("R", {"R (Gram–Schmidt) =", "R (Gram–Schmidt) ="}, R);
     if (sheared) frame.matrix("H", {"H = S⁻¹ Rᵀ M̄ ="}, H);
     frame.note(hg::Text{"t = last column = ", "t = utolsó oszlop = "} +

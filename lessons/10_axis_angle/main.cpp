@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
   hg::Lesson lesson(
       {.id = "10_axis_angle",
        .title = {"Rotation about an arbitrary axis", "Forgatás tetszőleges tengely körül"},
-       .formula = {"X = Mᵀ Rx(α) M,   M = (rᵀ; sᵀ; tᵀ)   =   R(r, φ) (Goldman), α = φ"},
-       .summary = "the basis method Mᵀ Rx(α) M in its three stages, beside Goldman's matrix"});
+       .formula = {"X = Mᵀ Rx(α) M = R(r, φ) (Goldman), α = φ;   M = (rᵀ; sᵀ; tᵀ)"},
+       .summary = {"the basis method Mᵀ Rx(α) M in its three stages, beside Goldman's matrix",
+                   "az Mᵀ Rx(α) M bázismódszer három lépésben, Goldman mátrixa mellett"}});
   lesson.direction("--axis", "rotation axis r (normalised)", axis, {-10, 10});
   lesson.option("--phi", "DEG", "rotation angle φ (the slide's α)", phi, {-360, 360});
 

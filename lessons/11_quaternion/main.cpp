@@ -38,8 +38,10 @@ int main(int argc, char** argv) {
   hg::Lesson lesson({.id = "11_quaternion",
                      .title = {"Quaternions", "Kvaterniók"},
                      .formula = {"p′ = q p q⁻¹,   q = (sin(φ/2) u, cos(φ/2)),   n(q) = 1"},
-                     .summary = "a vector turned by a unit quaternion, q p q^-1, beside the "
-                                "matrix M^q turning an airplane"});
+                     .summary = {"a vector turned by a unit quaternion, q p q^-1, beside the "
+                                 "matrix M^q turning an airplane",
+                                 "egy vektor egységkvaternióval forgatva, q p q⁻¹, mellette az "
+                                 "M^q mátrix egy repülőt forgat"}});
   lesson.direction("--axis", "rotation axis u (normalised)", axis, {-10, 10});
   lesson.option("--phi", "DEG", "rotation angle φ; q = (sin(φ/2) u, cos(φ/2))", phi,
                 {-720, 720});
@@ -116,7 +118,7 @@ int main(int argc, char** argv) {
     frame.value("M_q_p", hg::json::vec(M_q_p));
     frame.note("u = " + hg::format_point(u));
     frame.note("φ = " + hg::format_degrees(phi_now, 1));
-    frame.note(hg::Text{"slide's half angle φ/2 = ", "a fólia félszöge: φ/2 = "} +
+    frame.note(hg::Text{"slide's half angle φ/2 = ", "a dia félszöge: φ/2 = "} +
                hg::format_degrees(phi_now / 2, 1));
     frame.note("q = " + hg::format_quat(q) + ",  n(q) = " + hg::format_entry(slide::n(q)));
     frame.note("q⁻¹ = q* = " + hg::format_quat(q_inv));
@@ -126,9 +128,9 @@ int main(int argc, char** argv) {
     frame.note(hg::Text{"(−q) p (−q)⁻¹ = p′: the same rotation",
                         "(−q) p (−q)⁻¹ = p′: ugyanaz a forgatás"});
     frame.note(hg::Text{"q⁻¹ p′ q = p: q⁻¹ turns back (erratum 12)",
-                        "q⁻¹ p′ q = p: q⁻¹ visszaforgat (erratum 12)"});
+                        "q⁻¹ p′ q = p: q⁻¹ visszaforgat (12. hiba)"});
     frame.matrix("M_q", "M^q =", M_q);
     frame.note("M^q p = " + hg::format_point(M_q_p), hg::color::accent);
-    frame.note(hg::Text{"s = 2/n(q)² = 2 (errata 13, 15)", "s = 2/n(q)² = 2 (errata 13, 15)"});
+    frame.note(hg::Text{"s = 2/n(q)² = 2 (errata 13, 15)", "s = 2/n(q)² = 2 (13., 15. hiba)"});
   });
 }

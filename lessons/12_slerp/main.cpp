@@ -76,8 +76,10 @@ int main(int argc, char** argv) {
       {.id = "12_slerp",
        .title = {"Spherical linear interpolation", "Gömbi lineáris interpoláció"},
        .formula = {"slerp(q, r, t) = sin(φ(1−t))/sin φ · q + sin(φt)/sin φ · r,   cos φ = q·r"},
-       .summary = "an airplane turned by slerp beside a naive interpolation, "
-                  "or by squad through three or more keys"});
+       .summary = {"an airplane turned by slerp beside a naive interpolation, "
+                   "or by squad through three or more keys",
+                   "egy repülő slerp-pel forgatva egy naiv interpoláció mellett, vagy squad "
+                   "három vagy több kulcson át"}});
   const std::string axis_rule = "; its axis X,Y,Z " + hg::direction_rule();
   lesson.option("--from", "X,Y,Z,DEG",
                 ("key q0: rotation by DEG about the axis X,Y,Z" + axis_rule).c_str(), from,
@@ -236,7 +238,7 @@ int main(int argc, char** argv) {
                    hg::format_degrees(e.p, 0) + ", " + hg::format_degrees(e.r, 0) + ")");
     }
     // The legend, in the colours it names.
-    frame.note({"orange: the nose's path, t = 0 → 1", "narancs: az orr útja, t = 0 → 1"},
+    frame.note({"orange: the nose's path, t = 0 → 1", "narancssárga: az orr útja, t = 0 → 1"},
                hg::color::accent);
     frame.note({"ticks: Δt = 0.1", "jelek: Δt = 0.1"}, hg::color::muted);
     frame.note(

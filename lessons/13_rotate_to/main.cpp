@@ -8,22 +8,18 @@
 //     R(s, t) = | h v_x v_y + v_z   e + h v_y²        h v_y v_z − v_x   0 |,  v = s × t,
 //              | h v_x v_z − v_y   h v_y v_z + v_x   e + h v_z²        0 |   h = 1/(1 + e)
 //              | 0                 0                 0                 1 |
-// The picture: the unit sphere (grey outline), s (grey), t (blue) and the orange arc
-// from s to t on their great circle, fanned in to the centre, and the axis u (dark),
-// perpendicular to both. The animation runs t along the arc from s to --t (t = q^k s q^−k),
-// so e falls from 1 and the panel counts. --s and --t are normalised first (the panel
-// says so).
+// The picture: the unit sphere (grey), s (grey), t (blue), the orange arc from s to t on
+// their great circle fanned in to the centre, and the axis u (dark). The animation runs t
+// along the arc from s to --t (t = q^k s q^−k); --s and --t are normalised first.
 // Numerics, as slides.hpp does them (slide::rotation_between, slide::R_between):
 //   - e → −1 (s, t nearly opposite): 1 + e taken from e = s·t keeps few digits (1 + e is
 //     about δ²/2 for an angle π − δ), so the printed q is no longer a unit quaternion. The
-//     lesson computes √(2(1 + e)) as ‖s + t‖ instead, which stays exact, and shows the
-//     printed formula's error beside it on the panel.
+//     lesson takes √(2(1 + e)) as ‖s + t‖, exact, and prints the formula's error beside.
+//   - s = t (‖s − t‖ < 1e-8): no rotation, q = (0, 0, 0, 1); t alone is drawn, named s = t.
 //   - s = −t exactly (‖s + t‖ < 1e-8): s × t = 0 and q is 0/0. The slide: any axis
-//     perpendicular to s will do. The fallback is u = s̄/‖s̄‖ of the stable basis of
-//     "Forgatás tetszőleges tengely körül" (slide::orthonormal_basis(s).s, lesson 10):
-//     q = (u, 0), a half turn, and R = 2uuᵀ − I.
-// Left out on purpose: which of the many rotations taking s to t this one is (the one
-// about s × t, the shortest arc); an up vector kept fixed (a camera's look-at).
+//     perpendicular to s will do; here u = s̄/‖s̄‖ of lesson 10's stable basis
+//     (slide::orthonormal_basis(s).s): q = (u, 0), a half turn, and R = 2uuᵀ − I.
+// Left out on purpose: other rotations taking s to t (this is the shortest arc); look-at.
 #include "draw/arcs.hpp"      // hg::Arc, hg::stroke: s turned about u, as a path
 #include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"    // slide::rotation_between, R_between, to_matrix_unit, pow_q
@@ -39,8 +35,10 @@ int main(int argc, char** argv) {
       {.id = "13_rotate_to",
        .title = {"Rotating one vector onto another", "Egy vektor forgatása egy másikba"},
        .formula = {"q = ((s × t)/√(2(1+e)), √(2(1+e))/2),   e = s·t = cos 2φ"},
-       .summary = "the quaternion q and matrix R(s, t) that turn direction s "
-                  "onto direction t, near-opposite and opposite included"});
+       .summary = {"the quaternion q and matrix R(s, t) that turn direction s "
+                   "onto direction t, near-opposite and opposite included",
+                   "az s irányt a t irányba forgató q kvaternió és R(s, t) mátrix, közel "
+                   "ellentétes és ellentétes irányokra is"}});
   lesson.direction("--s", "direction s (normalised)", s_given, {-10, 10});
   lesson.direction("--t", "direction t (normalised)", t_given, {-10, 10});
 
@@ -56,6 +54,7 @@ int main(int argc, char** argv) {
     const Quat q = slide::rotation_between(s, t);  // POI slide: q = (v/√(2(1+e)), √(2(1+e))/2)
     const slide::mat4 R = slide::R_between(s, t);     // POI slide: R(s, t)
     const bool opposite = glm::length(s + t) < 1e-8;  // slides.hpp's test: the fallback axis
+    const bool same = glm::length(s - t) < 1e-8;      // s = t: no rotation, q = (0, 0, 0, 1)
     // u: the unit axis q turns about, (s × t)/‖s × t‖; for s = ±t, where s × t = 0, the
     // fallback axis of rotation_between.
     const glm::dvec3 u =
@@ -88,13 +87,15 @@ int main(int argc, char** argv) {
       frame.label(0.5 * arc.middle(), "2φ = " + hg::format_degrees(two_phi, 0),
                   hg::color::accent);
     }
-    frame.arrow("s", {0, 0, 0}, s, hg::color::ghost);
+    if (!same) {  // s = t: the t arrow alone, named for both; no axis to turn about
+      frame.arrow("s", {0, 0, 0}, s, hg::color::ghost);
+      frame.arrow("axis u", {0, 0, 0}, 0.8 * u, hg::color::text);
+      frame.label(s, "s", hg::color::muted);
+      frame.label(u, hg::Text{"u", "u"} +
+                         (opposite ? hg::Text{" (fallback)", " (tetszőleges)"} : hg::Text()));
+    }
     frame.arrow("t", {0, 0, 0}, t, hg::color::object);
-    frame.arrow("axis u", {0, 0, 0}, 0.8 * u, hg::color::text);
-    frame.label(s, "s", hg::color::muted);
-    frame.label(t, "t = R(s, t) s", hg::color::object);
-    frame.label(u, hg::Text{"u", "u"} +
-                       (opposite ? hg::Text{" (fallback)", " (tetszőleges)"} : hg::Text()));
+    frame.label(t, same ? "s = t = R(s, t) s" : "t = R(s, t) s", hg::color::object);
 
     frame.value("s", hg::json::vec(s));
     frame.value("t", hg::json::vec(t));
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
     frame.value("angle", glm::degrees(two_phi));
     frame.value("q", hg::json::quat(q));
     frame.value("opposite", opposite);
+    frame.value("same", same);
     frame.value("error", error);
     frame.value("q_printed", printed ? hg::json::quat(q_printed) : hg::json::Value());
     frame.value("error_printed", printed ? hg::json::Value(error_printed) : hg::json::Value());
@@ -113,8 +115,11 @@ int main(int argc, char** argv) {
     frame.note("t = " + hg::format_point(t), hg::color::object);
     frame.note("e = s·t = cos 2φ = " + hg::format_entry(e) +
                ",  2φ = " + hg::format_degrees(two_phi, 1));
-    frame.note((opposite ? "u = " : "u = (s × t)/‖s × t‖ = ") + hg::format_point(u));
-    frame.note("q = " + hg::format_quat(q));
+    if (same)
+      frame.note(
+          {"s = t: no rotation, q = (0, 0, 0, 1)", "s = t: nincs forgatás, q = (0, 0, 0, 1)"});
+    if (!same) frame.note((opposite ? "u = " : "u = (s × t)/‖s × t‖ = ") + hg::format_point(u));
+    if (!same) frame.note("q = " + hg::format_quat(q));
     frame.matrix("R", "R(s, t) =", R);
     frame.note("|M^q − R(s, t)| = " +
                hg::format_small(slide::max_abs_diff(slide::to_matrix_unit(q), R)) +
@@ -127,13 +132,13 @@ int main(int argc, char** argv) {
                  hg::color::accent);
       frame.note({"u = s̄/‖s̄‖ of the axis–angle basis", "u = s̄/‖s̄‖, a tetszőleges tengely"},
                  hg::color::accent);
-      frame.note({"(lesson 10), a half turn", "körüli forgatás bázisából (10.)"},
+      frame.note({"(lesson 10), a half turn", "körüli forgatás bázisából (10.): félfordulat"},
                  hg::color::accent);
     } else {
       frame.note(hg::Text{"here 1 + e = ‖s + t‖²/2 = ", "itt 1 + e = ‖s + t‖²/2 = "} +
                  hg::format_small(glm::dot(s + t, s + t) / 2, 2));
       frame.note(
-          hg::Text{"as printed, 1 + e = 1 + s·t = ", "a fólia szerint 1 + e = 1 + s·t = "} +
+          hg::Text{"as printed, 1 + e = 1 + s·t = ", "a dia szerint 1 + e = 1 + s·t = "} +
               hg::format_small(1 + e, 2) + (printed ? "" : ": 0/0"),
           warn);
       if (printed)

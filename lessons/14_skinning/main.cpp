@@ -59,7 +59,9 @@ int main(int argc, char** argv) {
   hg::Lesson lesson({.id = "14_skinning",
                      .title = {"Vertex blending (skinning)", "Vertex keveredés"},
                      .formula = {"u(t) = Σ wᵢ Bᵢ(t) Mᵢ⁻¹ p,    Σ wᵢ = 1,  wᵢ ≥ 0"},
-                     .summary = "a two-bone arm skinned rigidly and by linear blending"});
+                     .summary = {"a two-bone arm skinned rigidly and by linear blending",
+                                 "egy kétcsontú kar bőre merevtest-transzformációval és "
+                                 "lineáris vertex keveredéssel"}});
   lesson.option("--bend", "DEG", "elbow bend θ about z", bend, {0, 150});
   lesson.option("--twist", "DEG", "forearm twist τ about its own axis", twist, {-180, 180});
   lesson.option("--mode", "rigid skin, linear blend, or both side by side", mode,
@@ -139,6 +141,6 @@ int main(int argc, char** argv) {
                rotation ? hg::color::text : hg::color::x);
     frame.note("M₀ = B₀ = I,  M₁ = T(l₀),  l₀ = 1.6");
     frame.note({"blue: w₀ = 1 (upper arm)", "kék: w₀ = 1 (felkar)"}, hg::color::object);
-    frame.note({"orange: w₁ = 1 (forearm)", "narancs: w₁ = 1 (alkar)"}, hg::color::accent);
+    frame.note({"orange: w₁ = 1 (forearm)", "narancssárga: w₁ = 1 (alkar)"}, hg::color::accent);
   });
 }

@@ -159,14 +159,31 @@ TEST_CASE("browser: each page shows every render of the manifest, in the slides'
       last = at;
       std::vector<std::string> files = {
           lesson.at(page == "index.hu.html" ? "still_hu" : "still").at("file"),
-          lesson.at("animation").at("file")};
+          lesson.at(page == "index.hu.html" ? "animation_hu" : "animation").at("file")};
       for (const hg::json::Value& variant : lesson.at("variants"))
-        files.push_back(variant.at("still").at("file"));
+        files.push_back(variant.at(page == "index.hu.html" ? "still_hu" : "still").at("file"));
       for (const std::string& file : files)
         CHECK_MESSAGE((html.find("<img src=\"" + file + "\"") != std::string::npos ||
                        html.find("<video src=\"" + file + "\"") != std::string::npos),
                       page << " does not show " << file);
     }
+  }
+}
+
+TEST_CASE("browser: the Hungarian page's summaries and captions are not the English ones") {
+  const auto all = [](const std::string& html, const std::string& start, const char* end) {
+    std::vector<std::string> found;
+    for (size_t at = html.find(start); at != std::string::npos; at = html.find(start, at + 1))
+      found.push_back(html.substr(at, html.find(end, at) - at));
+    return found;
+  };
+  for (const auto& [start, end] : {std::pair{std::string("<p class=\"summary\">"), "</p>"},
+                                   {"<figcaption>", "</figcaption>"}}) {
+    const std::vector<std::string> en = all(dom("index.html"), start, end),
+                                   hu = all(dom("index.hu.html"), start, end);
+    REQUIRE(en.size() == hu.size());
+    CHECK_FALSE(en.empty());
+    for (size_t k = 0; k < en.size(); ++k) CHECK_MESSAGE(en[k] != hu[k], hu[k]);
   }
 }
 

@@ -28,7 +28,7 @@ function(manifest path file animation)
     WRITE ${path}
     "{\"root\": \"/\", \"dir\": \"${WORK}/pages\", \"lessons\": [{\"id\": "
     "\"01_translation\", \"still\": ${render}, \"still_hu\": ${render}, "
-    "\"animation\": ${video}, \"variants\": []}]}")
+    "\"animation\": ${video}, \"animation_hu\": ${video}, \"variants\": []}]}")
 endfunction()
 
 # Runs the gallery with ARGN (the manifest) and checks the exit code and the one line.

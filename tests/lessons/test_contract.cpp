@@ -180,9 +180,12 @@ TEST_CASE(
   // The text form says the same: "NN_name  Hungarian title (English title): summary".
   CHECK(run({lesson(first_lesson()), "--about"}).out ==
         first_lesson() + "  " + text("title", "hu") + " (" + text("title", "en") +
-            "): " + about.at("summary").get<std::string>() + "\n");
+            "): " + text("summary", "en") + "\n");
   CHECK_FALSE(text("formula", "en").empty());
   CHECK_FALSE(text("formula", "hu").empty());
+  // The summary in both languages, as the title (the Hungarian gallery shows it).
+  CHECK_FALSE(text("summary", "hu").empty());
+  CHECK(text("summary", "hu") != text("summary", "en"));
 }
 
 TEST_CASE("common contract: --about to a full stdout, or --about=xml, exits with one line") {

@@ -331,6 +331,9 @@ TEST_CASE("panel: 09_decomposition with shear prints M, R and H = S⁻¹ Rᵀ M�
 
 TEST_CASE("panel: 10_axis_angle prints M, X = Mᵀ Rx(α) M and Goldman's R") {
   const hg::json::Value frame = panel_of("10_axis_angle");
+  // The formula line says X = R, not M = R (issue 22).
+  CHECK(text_of(frame, "formula") ==
+        "X = Mᵀ Rx(α) M = R(r, φ) (Goldman), α = φ;   M = (rᵀ; sᵀ; tᵀ)");
   // The JSON calls X = Mᵀ Rx(α) M "R" (docs/LESSON_CONTRACT.md); the panel prints the
   // slide's name X beside Goldman's R.
   check_matrices(frame, {{"M = (rᵀ; sᵀ; tᵀ) =", "M"},
@@ -411,6 +414,17 @@ TEST_CASE("panel: 13_rotate_to prints R(s, t) = M^q, and e, u and q") {
   CHECK(line_starting(frame, "u = ") ==
         "u = (s × t)/‖s × t‖ = " + hg::format_point(vec3(values.at("u"))));
   CHECK(line_starting(frame, "q = ") == "q = " + hg::format_quat(q));
+}
+
+TEST_CASE("panel: 13_rotate_to with t along s says no rotation, not a u of 0/0") {
+  const hg::json::Value frame = panel_of("13_rotate_to", {"--s", "1,0,0", "--t", "2,0,0"});
+  CHECK(frame.at("values").at("same").get<bool>());
+  CHECK(line_starting(frame, "s = t") == "s = t: no rotation, q = (0, 0, 0, 1)");
+  CHECK(line_starting(frame, "u = ").empty());  // (s × t)/‖s × t‖ is 0/0 here
+  // The t arrow is not hidden under s: it alone is drawn, named for both.
+  CHECK(has_object(frame, "t"));
+  CHECK_FALSE(has_object(frame, "s"));
+  CHECK(has_text(frame, "s = t = R(s, t) s"));
 }
 
 TEST_CASE("panel: 14_skinning prints B₁, B₁ M₁⁻¹ and their blend with the identity") {

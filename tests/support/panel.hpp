@@ -56,6 +56,20 @@ inline std::string line_starting(const hg::json::Value& frame, const std::string
   return "";
 }
 
+// The text of the first box of `kind` ("title", "formula", ...); "" when there is none.
+inline std::string text_of(const hg::json::Value& frame, const std::string& kind) {
+  for (const hg::TextBox& box : boxes(frame))
+    if (box.kind == kind) return box.text;
+  return "";
+}
+
+// Whether any box of the frame, of any kind, holds `part` in its text.
+inline bool has_text(const hg::json::Value& frame, const std::string& part) {
+  for (const hg::TextBox& box : boxes(frame))
+    if (box.text.find(part) != std::string::npos) return true;
+  return false;
+}
+
 // Runs `lesson` captioned at `size` with `args`; returns its JSON (--out none: the
 // captions are drawn, the picture is not encoded).
 inline hg::json::Value captioned(const std::string& lesson, const std::string& size,

@@ -8,9 +8,11 @@
 // root, DIR, and for each lesson in the slides' order its pictures (relative to DIR), each
 // with the command that made it, as typed from the repository root. Each lesson's
 // --about=json gives its slide section's titles, its formula and its summary. Per lesson
-// a page shows the slide section (Hungarian and English), the formula, the still and the
-// animation, the commands, links to the source and the reading guide (docs/lessons.md,
-// where present), and the variants with their options. Nothing is fetched from a network;
+// a page shows the slide section (Hungarian and English), the formula, the summary, the
+// still and the animation, the commands, links to the source and the reading guide
+// (docs/lessons.md, on the Hungarian page docs/lessons.hu.md, where present), and the
+// variants named in words, with their options; the Hungarian page's pictures, animations
+// and variants are the ones captioned in Hungarian. Nothing is fetched from a network;
 // the arrow keys step between lessons, and the links under each lesson do the same.
 //
 // The three files are one transaction (common/io/output.hpp): all are written, or none
@@ -61,7 +63,8 @@ int run(int argc, char** argv) {
                             " or a lesson's --about=json: " + e.what());
   }
   const Links links{fs::relative(root, dir).generic_string(),
-                    fs::exists(root / "docs" / "lessons.md")};
+                    fs::exists(root / "docs" / "lessons.md"),
+                    fs::exists(root / "docs" / "lessons.hu.md")};
 
   hg::OutputPlan plan;
   for (const char* file : {"index.html", "index.hu.html", "gallery.css"})

@@ -73,10 +73,13 @@ std::vector<LessonEntry> read_lessons(const Value& manifest, const fs::path& roo
     lesson.still = picture(entry.at("still"), dir);
     lesson.still_hu = picture(entry.at("still_hu"), dir);
     lesson.animation = animation(entry.at("animation"), dir);
+    lesson.animation_hu = animation(entry.at("animation_hu"), dir);
     for (const Value& variant : entry.at("variants"))
-      lesson.variants.push_back({variant.at("name").get<std::string>(),
-                                 shell_line(variant.at("options")),
-                                 picture(variant.at("still"), dir)});
+      lesson.variants.push_back(
+          {variant.at("name").get<std::string>(), shell_line(variant.at("options")),
+           Text{variant.at("words").at("en").get<std::string>(),
+                variant.at("words").at("hu").get<std::string>()},
+           picture(variant.at("still"), dir), picture(variant.at("still_hu"), dir)});
     const Value info = abouts[lessons.size()]->read();
     if (info.at("id") != lesson.id)
       throw hg::ResourceError("the --about=json of " + lesson.id + " names " +
@@ -87,7 +90,7 @@ std::vector<LessonEntry> read_lessons(const Value& manifest, const fs::path& roo
     };
     lesson.title = both("title");
     lesson.formula = both("formula");
-    lesson.summary = info.at("summary").get<std::string>();
+    lesson.summary = both("summary");
     lessons.push_back(std::move(lesson));
   }
   return lessons;

@@ -24,15 +24,15 @@ struct Picture {
 
 struct Variant {
   std::string name, options;  // "02_rotation.pivot", "--axis z --pivot 1.8,1,0"
-  Picture still;
+  Text words;  // what it shows: "a mirror: one negative factor" / "tükrözés: ..."
+  Picture still, still_hu;  // captioned in English, in Hungarian
 };
 
 struct LessonEntry {
   std::string id;  // "01_translation"
-  Text title, formula;
-  std::string summary;                 // English only, as --help says it
-  Picture still, still_hu, animation;  // the animation's captions are English
-  std::vector<Variant> variants;       // English captions
+  Text title, formula, summary;
+  Picture still, still_hu, animation, animation_hu;  // each captioned in its page's language
+  std::vector<Variant> variants;
 };
 
 // Every lesson of the manifest, in its order, each picture there and readable: the

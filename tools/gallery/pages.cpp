@@ -16,11 +16,13 @@ const Text intro{
     "it (run from the repository root). ",
     "A leckék képe és animációja a diák sorrendjében, alattuk a parancs, amely készítette "
     "(a tároló gyökeréből futtatva). "};
+// The reading guide in the page's language.
+const Text guide_file{"docs/lessons.md", "docs/lessons.hu.md"};
 const Text other_page{"Magyarul", "In English"};
 const Text keys{"← → previous / next lesson", "← → előző / következő lecke"};
 const Text still_word{"Still", "Állókép"};
-const Text animation_word{"Animation", "Animáció (angol feliratokkal)"};
-const Text variants_word{"Variants", "Változatok (angol feliratokkal)"};
+const Text animation_word{"Animation", "Animáció"};
+const Text variants_word{"Variants", "Változatok"};
 const Text source_word{"Source", "Forráskód"};
 const Text guide_word{"Reading guide", "Olvasási útmutató"};
 const Text previous_word{"previous", "előző"}, next_word{"next", "következő"};
@@ -93,25 +95,25 @@ std::string section(const std::vector<LessonEntry>& lessons, size_t k, const std
                      escape(name) + " <span class=\"other\" lang=\"" + other + "\">" +
                      escape(lesson.title.in(other)) + "</span></h2>\n";
   html += "<p class=\"formula\">" + escape(lesson.formula.in(lang)) + "</p>\n";
-  html += "<p class=\"summary\" lang=\"en\">" + escape(lesson.summary) + "</p>\n";
+  html += "<p class=\"summary\">" + escape(lesson.summary.in(lang)) + "</p>\n";
   html += "<div class=\"pictures\">\n";
   html += figure(lang == "hu" ? lesson.still_hu : lesson.still,
                  name + ": " + still_word.in(lang), escape(still_word.in(lang)));
-  html += figure(lesson.animation, name + ": " + animation_word.in(lang),
-                 escape(animation_word.in(lang)));
+  html += figure(lang == "hu" ? lesson.animation_hu : lesson.animation,
+                 name + ": " + animation_word.in(lang), escape(animation_word.in(lang)));
   html += "</div>\n<p class=\"links\">";
   const std::string source = "lessons/" + lesson.id + "/main.cpp";
   html += escape(source_word.in(lang)) + ": <a href=\"" + url(links.root + "/" + source) +
           "\">" + escape(source) + "</a>";
-  if (links.guide)
-    html += " · <a href=\"" + url(links.root + "/docs/lessons.md") + "#" + url(lesson.id) +
-            "\">" + escape(guide_word.in(lang)) + "</a>";
+  if (lang == "hu" ? links.guide_hu : links.guide)
+    html += " · <a href=\"" + url(links.root + "/" + guide_file.in(lang)) + "#" +
+            url(lesson.id) + "\">" + escape(guide_word.in(lang)) + "</a>";
   html += "</p>\n";
   if (!lesson.variants.empty()) {
     html += "<h3>" + escape(variants_word.in(lang)) + "</h3>\n<div class=\"variants\">\n";
     for (const Variant& v : lesson.variants)
-      html +=
-          figure(v.still, name + ": " + v.options, "<code>" + escape(v.options) + "</code>");
+      html += figure(lang == "hu" ? v.still_hu : v.still, name + ": " + v.words.in(lang),
+                     escape(v.words.in(lang)) + " · <code>" + escape(v.options) + "</code>");
     html += "</div>\n";
   }
   html += "<nav class=\"step\">";

@@ -11,7 +11,8 @@ namespace gallery {
 // Where the repository's files are, seen from the page: source and reading guide.
 struct Links {
   std::string root;  // "..": DIR to the repository root
-  bool guide;        // docs/lessons.md is there
+  bool guide;        // docs/lessons.md is there (the English page links it)
+  bool guide_hu;     // docs/lessons.hu.md is there (the Hungarian page links it)
 };
 
 // The page in `lang` ("en" or "hu"): a header with the contents, a section per lesson with
