@@ -325,7 +325,7 @@ set_tests_properties(install PROPERTIES LABELS "install;gl")
 
 # docs/lessons.md and its Hungarian docs/lessons.hu.md: a section per lesson, every line
 # link, erratum and option still true.
-foreach(guide IN ITEMS guide)
+foreach(guide IN ITEMS guide guide.hu)
   string(REPLACE "guide" "lessons" file ${guide})
   add_test(
     NAME ${guide}
