@@ -210,6 +210,15 @@ std::string format_small(double x, int digits) {
   return text;
 }
 
+std::string format_number(double x) {
+  if (!(std::abs(x) >= 0.01 && std::abs(x) < 999.5)) return format_small(x, 2);
+  char text[32];
+  std::snprintf(text, sizeof text, "%#.3g", x);
+  std::string plain = text;
+  if (plain.back() == '.') plain.pop_back();  // "123." from 123.4
+  return plain;
+}
+
 std::string format_degrees(double radians, int decimals) {
   const double scale = std::pow(10.0, decimals);
   const double steps = std::round(glm::degrees(radians) * scale);

@@ -76,6 +76,9 @@ std::string format_vector(const glm::dvec4& v);
 std::string format_quat(const slide::Quat& q);
 // A rounding error or another tiny number: "4e-16" (digits = 0), "3.1e-04"; exactly 0 is "0".
 std::string format_small(double x, int digits = 1);
+// A number as a plain decimal of three significant digits where one fits (|x| in [0.01,
+// 1000)): "0.894", "2.00", "-0.0123", "123"; otherwise as format_small(x, 2): "4.49e-14".
+std::string format_number(double x);
 // An angle in radians as the notes print it, in degrees: "40.0°" with one decimal, "25°"
 // with none; halves round away from zero, and there is no "-0.0°".
 std::string format_degrees(double radians, int decimals);

@@ -7,14 +7,14 @@
 //   M^q =  | s(q_x q_y + q_w q_z)  1 − s(q_x² + q_z²)  s(q_y q_z − q_w q_x)  0 |,  s = 2/n(q)²
 //          | s(q_x q_z − q_w q_y)  s(q_y q_z + q_w q_x)  1 − s(q_x² + q_y²)  0 |
 //          | 0                     0                     0                   1 |
-//   The slide's φ is HALF the rotation angle. Here --phi is the whole angle φ, as in the
-//   other lessons and glm::angleAxis: q = (sin(φ/2) u, cos(φ/2)) turns by φ; the panel
-//   gives the slide's half angle φ/2 too.
+//   The slide's φ is HALF the rotation angle θ = 2φ (as in lesson 13). --phi is the full
+//   turn θ, as glm::angleAxis takes it; the image says so and prints both θ and φ = θ/2.
 // The picture, two views. Left, q p̂ q⁻¹ on one vector: the axis u (dark), p (grey), p′
 // (orange), and the orange arc p's tip runs along on its circle about u (grey). Right,
 // M^q on a whole object: the airplane in object space (grey ghost) and turned by M^q
-// (coloured), with p and M^q p = p′ again. The animation turns φ from 0 to --phi; at
-// φ = 360° the quaternion is −1 = (0, 0, 0, −1) and M^q = I: q and −q turn alike.
+// (coloured), with p and M^q p = p′ again. The animation turns θ from 0 to --phi; at
+// θ = 360° the quaternion is −1 = (0, 0, 0, −1) and M^q = I: q and −q turn alike. With p
+// along u (p ∥ u) p′ = p: one arrow, and the panel says so.
 // Errata: 12 (the slide says q and q⁻¹ give the same rotation: it is q and −q; q⁻¹ turns
 // back, shown as q⁻¹ p′ q = p), 13 (s = 2/n(q)², not 2/n(q)) and 15 (entry (1,1) of the
 // unit form is 1 − 2(q_x² + q_z²), not 1 − s(...)): M^q is slide::to_matrix_unit, which
@@ -31,27 +31,27 @@
 int main(int argc, char** argv) {
   using slide::Quat;
   glm::dvec3 axis{0.25, 1.0, 0.35};  // rotation axis u (normalised by the lesson)
-  double phi = 120;                  // rotation angle φ, degrees: the slide's 2φ
+  double theta = 120;                // the full rotation angle θ = 2φ, degrees (--phi)
   glm::dvec3 p{1.2, -0.2, 1.0};      // the vector p that q turns
   constexpr double airplane = 1.0;   // the airplane's scale: about as long as p
 
   hg::Lesson lesson({.id = "11_quaternion",
                      .title = {"Quaternions", "Kvaterniók"},
-                     .formula = {"p′ = q p q⁻¹,   q = (sin(φ/2) u, cos(φ/2)),   n(q) = 1"},
+                     .formula = {"p̂′ = q̂ p̂ q̂⁻¹,   q̂ = (sin φ u, cos φ),   θ = 2φ,   n(q̂) = 1"},
                      .summary = {"a vector turned by a unit quaternion, q p q^-1, beside the "
                                  "matrix M^q turning an airplane",
                                  "egy vektor egységkvaternióval forgatva, q p q⁻¹, mellette az "
                                  "M^q mátrix egy repülőt forgat"}});
   lesson.direction("--axis", "rotation axis u (normalised)", axis, {-10, 10});
-  lesson.option("--phi", "DEG", "rotation angle φ; q = (sin(φ/2) u, cos(φ/2))", phi,
+  lesson.option("--phi", "DEG", "the full turn θ = 2φ; q = (sin φ u, cos φ)", theta,
                 {-720, 720});
   lesson.option("--p", "X,Y,Z", "the vector p turned by q p q^-1", p, {-3, 3});
 
   return lesson.run(argc, argv, [&](hg::Frame& frame) {
     const glm::dvec3 u = slide::unit(axis);
-    const double phi_now = frame.progress * glm::radians(phi);  // the animation turns φ from 0
-    // POI slide: q = (sin(φ/2) u, cos(φ/2)), the slide's (sin φ u_q, cos φ) with half of φ
-    const Quat q = slide::quat_from_axis_angle(u, phi_now);
+    const double theta_now = frame.progress * glm::radians(theta);  // θ = 2φ grows from 0
+    // POI slide: q = (sin φ u_q, cos φ), φ = θ/2
+    const Quat q = slide::quat_from_axis_angle(u, theta_now);
     const Quat q_inv = slide::inverse(q);                // slide: q⁻¹ = q*/n(q)² = q*
     const Quat p_hat{p, 0.0};                            // slide: p̂ = (p, 0)
     const glm::dvec3 p_rotated = (q * p_hat * q_inv).v;  // POI slide: p′ = q p̂ q⁻¹
@@ -81,22 +81,22 @@ int main(int argc, char** argv) {
       view.label(reach * u, "u");
     };
     auto [left, right] = frame.columns<2>();
-    left.heading({"q p q⁻¹ turns one vector", "q p q⁻¹ egy vektort forgat"});
+    left.heading({"q̂ p̂ q̂⁻¹ turns one vector", "q̂ p̂ q̂⁻¹ egy vektort forgat"});
     left.fit(seen, from);
     draw_axis(left);
     if (!left.plain() && !on_axis) left.lines(circle.edges(48), glm::vec4(hg::color::grid, 1));
-    if (!on_axis && std::abs(phi_now) > 1e-9) {
-      const hg::Arc arc{{0, 0, 0}, u, p, phi_now};  // p's tip from 0 to φ: 2° steps
-      const std::vector<glm::vec3> way = arc.points(hg::steps_of(phi_now, glm::radians(2.0)));
+    if (!on_axis && std::abs(theta_now) > 1e-9) {
+      const hg::Arc arc{{0, 0, 0}, u, p, theta_now};  // p's tip from 0 to θ: 2° steps
+      const std::vector<glm::vec3> way = arc.points(hg::steps_of(theta_now, glm::radians(2.0)));
       left.draw("arc of p", frame.mesh(hg::stroke(way, {0.02f, hg::color::accent})),
                 glm::dmat4(1.0), hg::color::white);
-      left.label((centre + arc.middle()) / 2.0, "φ = " + hg::format_degrees(phi_now, 0),
+      left.label((centre + arc.middle()) / 2.0, "θ = 2φ = " + hg::format_degrees(theta_now, 0),
                  hg::color::accent);
     }
-    left.arrow("p", {0, 0, 0}, p, hg::color::ghost);
+    if (!on_axis) left.arrow("p", {0, 0, 0}, p, hg::color::ghost);  // p ∥ u: p′ = p, one arrow
+    if (!on_axis) left.label(p, "p̂ = q̂⁻¹ p̂′ q̂", hg::color::muted);
     left.arrow("p′", {0, 0, 0}, p_rotated, hg::color::accent);
-    left.label(p, "p = q⁻¹ p′ q", hg::color::muted);
-    left.label(p_rotated, "p′ = q p q⁻¹", hg::color::accent);
+    left.label(p_rotated, on_axis ? "p′ = p" : "p̂′ = q̂ p̂ q̂⁻¹", hg::color::accent);
 
     right.heading({"M^q turns every point", "M^q minden pontot forgat"});
     right.fit(seen, from);
@@ -107,7 +107,8 @@ int main(int argc, char** argv) {
     right.arrow("M^q p", {0, 0, 0}, M_q_p, hg::color::accent);
     right.label(M_q_p, "M^q p = p′", hg::color::accent);
 
-    frame.value("phi", glm::degrees(phi_now));
+    frame.value("phi", glm::degrees(theta_now / 2));  // the slide's φ
+    frame.value("theta", glm::degrees(theta_now));    // the full turn θ = 2φ
     frame.value("u", hg::json::vec(u));
     frame.value("q", hg::json::quat(q));
     frame.value("q_inv", hg::json::quat(q_inv));
@@ -117,20 +118,20 @@ int main(int argc, char** argv) {
     frame.value("p_back", hg::json::vec(p_back));
     frame.value("M_q_p", hg::json::vec(M_q_p));
     frame.note("u = " + hg::format_point(u));
-    frame.note("φ = " + hg::format_degrees(phi_now, 1));
-    frame.note(hg::Text{"slide's half angle φ/2 = ", "a dia félszöge: φ/2 = "} +
-               hg::format_degrees(phi_now / 2, 1));
-    frame.note("q = " + hg::format_quat(q) + ",  n(q) = " + hg::format_entry(slide::n(q)));
-    frame.note("q⁻¹ = q* = " + hg::format_quat(q_inv));
-    frame.note("−q = " + hg::format_quat(-q));
+    frame.note("θ = 2φ = " + hg::format_degrees(theta_now, 1) +
+               " (--phi),  φ = " + hg::format_degrees(theta_now / 2, 1));
+    frame.note("q̂ = " + hg::format_quat(q) + ",  n(q̂) = " + hg::format_entry(slide::n(q)));
+    frame.note("q̂⁻¹ = q̂* = " + hg::format_quat(q_inv));
+    frame.note("−q̂ = " + hg::format_quat(-q));
     frame.note("p = " + hg::format_point(p), hg::color::muted);
-    frame.note("p′ = q p q⁻¹ = " + hg::format_point(p_rotated), hg::color::accent);
-    frame.note(hg::Text{"(−q) p (−q)⁻¹ = p′: the same rotation",
-                        "(−q) p (−q)⁻¹ = p′: ugyanaz a forgatás"});
-    frame.note(hg::Text{"q⁻¹ p′ q = p: q⁻¹ turns back (erratum 12)",
-                        "q⁻¹ p′ q = p: q⁻¹ visszaforgat (12. hiba)"});
+    frame.note("p′ = q̂ p̂ q̂⁻¹ = " + hg::format_point(p_rotated), hg::color::accent);
+    if (on_axis) frame.note({"p ∥ u: unchanged, p′ = p", "p ∥ u: nem mozdul, p′ = p"});
+    frame.note(hg::Text{"(−q̂) p̂ (−q̂)⁻¹ = p̂′: the same rotation",
+                        "(−q̂) p̂ (−q̂)⁻¹ = p̂′: ugyanaz a forgatás"});
+    frame.note(hg::Text{"q̂⁻¹ p̂′ q̂ = p̂: q̂⁻¹ turns back (erratum 12)",
+                        "q̂⁻¹ p̂′ q̂ = p̂: q̂⁻¹ visszaforgat (12. hiba)"});
     frame.matrix("M_q", "M^q =", M_q);
     frame.note("M^q p = " + hg::format_point(M_q_p), hg::color::accent);
-    frame.note(hg::Text{"s = 2/n(q)² = 2 (errata 13, 15)", "s = 2/n(q)² = 2 (13., 15. hiba)"});
+    frame.note(hg::Text{"s = 2/n(q̂)² = 2 (errata 13, 15)", "s = 2/n(q̂)² = 2 (13., 15. hiba)"});
   });
 }

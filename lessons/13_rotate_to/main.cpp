@@ -1,7 +1,7 @@
 // 13 Egy vektor forgatása egy másikba (Rotating one vector onto another)
 //
 // Slide: s and t normalised; u = (s × t)/‖s × t‖ the unit rotation axis, e = s·t = cos 2φ
-//   and ‖s × t‖ = sin 2φ, 2φ the angle between s and t (erratum 18: printed e = a·t);
+//   and ‖s × t‖ = sin 2φ, θ = 2φ the angle between s and t (erratum 18: printed e = a·t);
 //     q = (q_v, q_w) = ( (s × t)/√(2(1 + e)),  √(2(1 + e))/2 )
 //   and the same rotation as a matrix (erratum 18: printed "from s to r"):
 //              | e + h v_x²        h v_x v_y − v_z   h v_x v_z + v_y   0 |
@@ -12,9 +12,9 @@
 // their great circle fanned in to the centre, and the axis u (dark). The animation runs t
 // along the arc from s to --t (t = q^k s q^−k); --s and --t are normalised first.
 // Numerics, as slides.hpp does them (slide::rotation_between, slide::R_between):
-//   - e → −1 (s, t nearly opposite): 1 + e taken from e = s·t keeps few digits (1 + e is
-//     about δ²/2 for an angle π − δ), so the printed q is no longer a unit quaternion. The
-//     lesson takes √(2(1 + e)) as ‖s + t‖, exact, and prints the formula's error beside.
+//   - e → −1 (s, t nearly opposite): 1 + e from e = s·t keeps few digits (about δ²/2 at
+//     π − δ), so the printed q is not a unit quaternion; the lesson takes √(2(1 + e)) as
+//     ‖s + t‖, exact, prints the formula's error beside, and e as −1 + (1 + e).
 //   - s = t (‖s − t‖ < 1e-8): no rotation, q = (0, 0, 0, 1); t alone is drawn, named s = t.
 //   - s = −t exactly (‖s + t‖ < 1e-8): s × t = 0 and q is 0/0. The slide: any axis
 //     perpendicular to s will do; here u = s̄/‖s̄‖ of lesson 10's stable basis
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   hg::Lesson lesson(
       {.id = "13_rotate_to",
        .title = {"Rotating one vector onto another", "Egy vektor forgatása egy másikba"},
-       .formula = {"q = ((s × t)/√(2(1+e)), √(2(1+e))/2),   e = s·t = cos 2φ"},
+       .formula = {"q̂ = ((s × t)/√(2(1+e)), √(2(1+e))/2),   e = s·t = cos 2φ = cos θ"},
        .summary = {"the quaternion q and matrix R(s, t) that turn direction s "
                    "onto direction t, near-opposite and opposite included",
                    "az s irányt a t irányba forgató q kvaternió és R(s, t) mátrix, közel "
@@ -44,8 +44,7 @@ int main(int argc, char** argv) {
 
   return lesson.run(argc, argv, [&](hg::Frame& frame) {
     const glm::dvec3 s = slide::unit(s_given), t_end = slide::unit(t_given);
-    // The animation runs t along the arc: t = q^k s (q^k)* for k = 0 → 1; the last frame
-    // (and a still) is --t itself.
+    // The animation runs t along the arc, t = q^k s (q^k)* for k = 0 → 1; a still is --t.
     const Quat q_end = slide::rotation_between(s, t_end);
     const glm::dvec3 t =
         frame.progress < 1 ? slide::rotate(slide::pow_q(q_end, frame.progress), s) : t_end;
@@ -55,14 +54,12 @@ int main(int argc, char** argv) {
     const slide::mat4 R = slide::R_between(s, t);     // POI slide: R(s, t)
     const bool opposite = glm::length(s + t) < 1e-8;  // slides.hpp's test: the fallback axis
     const bool same = glm::length(s - t) < 1e-8;      // s = t: no rotation, q = (0, 0, 0, 1)
-    // u: the unit axis q turns about, (s × t)/‖s × t‖; for s = ±t, where s × t = 0, the
-    // fallback axis of rotation_between.
+    // u = (s × t)/‖s × t‖, the axis q turns about; for s = ±t rotation_between's fallback.
     const glm::dvec3 u =
         glm::length(q.v) > 0 ? glm::normalize(q.v) : slide::orthonormal_basis(s).s;
     const double two_phi = slide::rotation_angle(q);  // 2φ, the angle between s and t
     const double error = glm::length(slide::transform_direction(R, s) - t);  // |R s − t|
-    // The formula as printed, 1 + e taken from e: exact far from e = −1, not near it, and
-    // 0/0 where 1 + e rounds to 0 or below.
+    // The printed formula, 1 + e taken from e: exact far from e = −1, 0/0 where 1 + e ≤ 0.
     const bool printed = 1 + e > 0;
     const double root = std::sqrt(printed ? 2 * (1 + e) : 1.0);
     const Quat q_printed{v / root, root / 2};
@@ -84,7 +81,7 @@ int main(int argc, char** argv) {
                  glm::dmat4(1.0), hg::color::white);
       if (!frame.plain())
         frame.lines(fan, glm::vec4(glm::mix(hg::color::accent, hg::color::background, .5f), 1));
-      frame.label(0.5 * arc.middle(), "2φ = " + hg::format_degrees(two_phi, 0),
+      frame.label(0.5 * arc.middle(), "θ = 2φ = " + hg::format_degrees(two_phi, 0),
                   hg::color::accent);
     }
     if (!same) {  // s = t: the t arrow alone, named for both; no axis to turn about
@@ -102,48 +99,51 @@ int main(int argc, char** argv) {
     frame.value("e", e);
     frame.value("v", hg::json::vec(v));
     frame.value("u", hg::json::vec(u));
-    frame.value("angle", glm::degrees(two_phi));
+    frame.value("theta", glm::degrees(two_phi));    // the full turn θ = 2φ, as in lesson 11
+    frame.value("phi", glm::degrees(two_phi / 2));  // the slide's φ
     frame.value("q", hg::json::quat(q));
     frame.value("opposite", opposite);
     frame.value("same", same);
     frame.value("error", error);
     frame.value("q_printed", printed ? hg::json::quat(q_printed) : hg::json::Value());
     frame.value("error_printed", printed ? hg::json::Value(error_printed) : hg::json::Value());
-
     frame.note({"s, t normalised:", "s és t normalizálva:"});
     frame.note("s = " + hg::format_point(s), hg::color::muted);
     frame.note("t = " + hg::format_point(t), hg::color::object);
-    frame.note("e = s·t = cos 2φ = " + hg::format_entry(e) +
-               ",  2φ = " + hg::format_degrees(two_phi, 1));
-    if (same)
-      frame.note(
-          {"s = t: no rotation, q = (0, 0, 0, 1)", "s = t: nincs forgatás, q = (0, 0, 0, 1)"});
+    const bool near = 1 + e > 0 && 1 + e < 1e-6;  // e rounds to −1: the digits that matter
+    frame.note("e = s·t = cos 2φ = " +
+               (near ? "−1 + " + hg::format_small(1 + e) : hg::format_entry(e)));
+    frame.note("θ = 2φ = " +
+               (near ? "180° − " + hg::format_small(180 - glm::degrees(two_phi)) + "°"
+                     : hg::format_degrees(two_phi, 1)));
+    if (same) frame.note({"s = t: no rotation", "s = t: nincs forgatás"});  // q̂ = (0, 0, 0, 1)
     if (!same) frame.note((opposite ? "u = " : "u = (s × t)/‖s × t‖ = ") + hg::format_point(u));
-    if (!same) frame.note("q = " + hg::format_quat(q));
+    frame.note("q̂ = " + hg::format_quat(q));
     frame.matrix("R", "R(s, t) =", R);
     frame.note("|M^q − R(s, t)| = " +
                hg::format_small(slide::max_abs_diff(slide::to_matrix_unit(q), R)) +
                ",  |R s − t| = " + hg::format_small(error));
     const glm::vec3 warn = e < -0.999 ? hg::color::accent : hg::color::muted;
     if (opposite) {
-      frame.note({"s = −t: s × t = 0 and q = 0/0;", "ellentétes s és t: s × t = 0, q = 0/0;"},
-                 hg::color::accent);
-      frame.note({"any axis perpendicular to s will do:", "bármely s-re merőleges tengely jó:"},
-                 hg::color::accent);
-      frame.note({"u = s̄/‖s̄‖ of the axis–angle basis", "u = s̄/‖s̄‖, a tetszőleges tengely"},
-                 hg::color::accent);
-      frame.note({"(lesson 10), a half turn", "körüli forgatás bázisából (10.): félfordulat"},
-                 hg::color::accent);
+      for (const hg::Text& line :
+           {hg::Text{"s = −t: s × t = 0 and q̂ = 0/0;",
+                     "ellentétes s és t: s × t = 0, q̂ = 0/0;"},
+            hg::Text{"any axis perpendicular to s will do:",
+                     "bármely s-re merőleges tengely jó:"},
+            hg::Text{"u = s̄/‖s̄‖ of the axis–angle basis", "u = s̄/‖s̄‖, a tetszőleges tengely"},
+            hg::Text{"(lesson 10), a half turn",
+                     "körüli forgatás bázisából (10.): félfordulat"}})
+        frame.note(line, hg::color::accent);
     } else {
       frame.note(hg::Text{"here 1 + e = ‖s + t‖²/2 = ", "itt 1 + e = ‖s + t‖²/2 = "} +
-                 hg::format_small(glm::dot(s + t, s + t) / 2, 2));
+                 hg::format_number(glm::dot(s + t, s + t) / 2));
       frame.note(
           hg::Text{"as printed, 1 + e = 1 + s·t = ", "a dia szerint 1 + e = 1 + s·t = "} +
-              hg::format_small(1 + e, 2) + (printed ? "" : ": 0/0"),
+              hg::format_number(1 + e) + (printed ? "" : ": 0/0"),
           warn);
       if (printed)
-        frame.note("  n(q) − 1 = " + hg::format_small(slide::n(q_printed) - 1) +
-                       ",  |q s q* − t| = " + hg::format_small(error_printed),
+        frame.note("  n(q̂) − 1 = " + hg::format_small(slide::n(q_printed) - 1) +
+                       ",  |q̂ s q̂* − t| = " + hg::format_small(error_printed),
                    warn);
     }
   });

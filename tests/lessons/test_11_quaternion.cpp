@@ -16,14 +16,17 @@ using slide::Quat;
 namespace {
 
 // Every identity of one frame, for the axis and the vector p given on the command line.
+// `phi_degrees` is --phi, the full turn θ = 2φ: the JSON names it theta, and phi is the
+// slide's φ = θ/2 (issue 22: one convention with lesson 13).
 void check_frame(const hg::json::Value& values, glm::dvec3 axis, double phi_degrees,
                  glm::dvec3 p) {
   const double phi = glm::radians(phi_degrees);
   const glm::dvec3 u = glm::normalize(axis);
   INFO("phi = " << phi_degrees);
-  CHECK(values.at("phi").get<double>() == doctest::Approx(phi_degrees).epsilon(1e-12));
+  CHECK(values.at("theta").get<double>() == doctest::Approx(phi_degrees).epsilon(1e-12));
+  CHECK(values.at("phi").get<double>() == doctest::Approx(phi_degrees / 2).epsilon(1e-12));
   const Quat q = quat(values.at("q"));
-  // The slide's q = (sin(φ/2) u, cos(φ/2)); GLM's angleAxis is the same quaternion.
+  // The slide's q = (sin φ u, cos φ) with φ = θ/2; GLM's angleAxis(θ, u) is the same.
   CHECK(slide::test::close(q, slide::quat_from_axis_angle(axis, phi), 1e-15));
   CHECK(slide::test::close(q, slide::from_glm(glm::angleAxis(phi, u)), 1e-15));
   CHECK(slide::n(q) == doctest::Approx(1.0).epsilon(1e-15));

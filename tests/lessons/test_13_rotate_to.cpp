@@ -44,8 +44,10 @@ TEST_CASE("13_rotate_to: every frame's s, t, e, u, q, R; t runs along the arc") 
     check_rotation(values, 1e-14);
     const glm::dvec3 t = vec3(values.at("t"));
     CHECK(slide::test::close(vec3(values.at("s")), s, 1e-15));
-    // The animation: t turned by k/2 of the whole angle, on the arc from s to --t.
-    CHECK(values.at("angle").get<double>() == doctest::Approx(angle_end * k / 2));
+    // The animation: t turned by k/2 of the whole angle θ = 2φ, on the arc from s to --t;
+    // phi is the slide's φ, half of it (as in lesson 11).
+    CHECK(values.at("phi").get<double>() == values.at("theta").get<double>() / 2);
+    CHECK(values.at("theta").get<double>() == doctest::Approx(angle_end * k / 2));
     CHECK(glm::dot(t, glm::cross(s, t_end)) == doctest::Approx(0.0).epsilon(1e-14));
     if (k == 2) CHECK(slide::test::close(t, t_end, 1e-15));
     // The slide's quantities: e = s·t, v = s × t, u = v/‖v‖ (k = 0: t = s, u = fallback).
@@ -100,7 +102,7 @@ TEST_CASE("13_rotate_to: opposite s and t turn by 180 degrees about the fallback
   check_rotation(values, 1e-15);
   CHECK(values.at("opposite").get<bool>());
   CHECK(values.at("e").get<double>() == -1.0);
-  CHECK(values.at("angle").get<double>() == doctest::Approx(180.0));
+  CHECK(values.at("theta").get<double>() == doctest::Approx(180.0));
   // Expected: u = s̄/‖s̄‖ of the stable basis (slides.hpp), perpendicular to s; q = (u, 0);
   // R = 2uuᵀ − I.
   const glm::dvec3 u = slide::orthonormal_basis({0, 1, 0}).s;
@@ -122,7 +124,7 @@ TEST_CASE("13_rotate_to: t along s is no rotation: q = 1, R = I") {
           .at("values");
   check_rotation(values, 1e-15);
   CHECK(slide::test::close(quat(values.at("q")), slide::identity_quat(), 1e-15));
-  CHECK(values.at("angle").get<double>() == 0.0);
+  CHECK(values.at("theta").get<double>() == 0.0);
 }
 
 TEST_CASE("13_rotate_to: a zero or too long vector exits 2") {
@@ -149,6 +151,6 @@ TEST_CASE("13_rotate_to: e = s·t stays in [-1, 1] where rounding takes it past 
   const double e = values.at("e").get<double>();
   CHECK(e == -1.0);
   CHECK(std::isfinite(std::acos(e)));
-  CHECK(values.at("angle").get<double>() == doctest::Approx(180.0));
+  CHECK(values.at("theta").get<double>() == doctest::Approx(180.0));
   CHECK(values.at("opposite").get<bool>());
 }

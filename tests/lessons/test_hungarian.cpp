@@ -3,7 +3,8 @@
 // and no caption of the Hungarian image (title, formula, heading, label, panel line) is the
 // English text unless it is language-free, like a formula: no word of three letters or
 // more but the symbols and names both languages write alike (max, det, Goldman, slerp, …;
-// in an identifier such as q_w or p_ndc each part counts as a word).
+// in an identifier such as q_w or p_ndc each part counts as a word; an option, --phi, is
+// free).
 // One CTest entry per lesson (HOMOGEN_LESSON names it; HOMOGEN_VARIANTS lists its variants'
 // options, one set per "|", words split at spaces).
 #include "../support/lesson.hpp"
@@ -25,7 +26,8 @@ const std::set<std::string> language_free = {
     "Gram", "Schmidt", "Euler", "gimbal", "lock",  "NaN",     "inf",   "u_bones"};
 
 // The words of three ASCII letters or more in `text` that are not language-free; an
-// identifier (letters joined by "_") is free as a whole or else word by word.
+// identifier (letters joined by "_") is free as a whole or else word by word, and a
+// command-line option ("--phi") is free.
 std::vector<std::string> words_of(const std::string& text) {
   std::vector<std::string> found;
   const auto check = [&found](const std::string& word) {
@@ -38,7 +40,9 @@ std::vector<std::string> words_of(const std::string& text) {
       token += c;
       continue;
     }
-    if (!language_free.count(token)) {
+    const bool option =
+        k >= token.size() + 2 && text.compare(k - token.size() - 2, 2, "--") == 0;
+    if (!option && !language_free.count(token)) {
       std::stringstream parts(token);
       for (std::string part; std::getline(parts, part, '_');) check(part);
     }

@@ -356,15 +356,29 @@ TEST_CASE("panel: 11_quaternion prints M^q of q, and q, q⁻¹ and p′") {
   const hg::json::Value& values = frame.at("values");
   const slide::Quat q = quat(values.at("q"));
   CHECK(close(value(frame, "M_q"), slide::to_matrix(q), 1e-12));
-  CHECK(line_starting(frame, "φ = ") == "φ = " + degrees(number(frame, "phi"), 1));
-  CHECK(line_starting(frame, "q = ") ==
-        "q = " + hg::format_quat(q) + ",  n(q) = " + hg::format_entry(slide::n(q)));
-  CHECK(line_starting(frame, "q⁻¹ = ") ==
-        "q⁻¹ = q* = " + hg::format_quat(quat(values.at("q_inv"))));
+  // The slide's φ, half the turn θ = 2φ that --phi gives (issue 22: as in lesson 13).
+  CHECK(text_of(frame, "formula") ==
+        "p̂′ = q̂ p̂ q̂⁻¹,   q̂ = (sin φ u, cos φ),   θ = 2φ,   n(q̂) = 1");
+  CHECK(number(frame, "theta") == 2 * number(frame, "phi"));
+  CHECK(line_starting(frame, "θ = ") ==
+        "θ = 2φ = " + degrees(number(frame, "theta"), 1) +
+            " (--phi),  φ = " + degrees(number(frame, "phi"), 1));
+  CHECK(line_starting(frame, "q̂ = ") ==
+        "q̂ = " + hg::format_quat(q) + ",  n(q̂) = " + hg::format_entry(slide::n(q)));
+  CHECK(line_starting(frame, "q̂⁻¹ = ") ==
+        "q̂⁻¹ = q̂* = " + hg::format_quat(quat(values.at("q_inv"))));
   CHECK(line_starting(frame, "p′ = ") ==
-        "p′ = q p q⁻¹ = " + hg::format_point(vec3(values.at("p_rotated"))));
+        "p′ = q̂ p̂ q̂⁻¹ = " + hg::format_point(vec3(values.at("p_rotated"))));
+  CHECK(line_starting(frame, "p ∥ u").empty());
   CHECK(line_starting(frame, "M^q p = ") ==
         "M^q p = " + hg::format_point(vec3(values.at("M_q_p"))));
+}
+
+TEST_CASE("panel: 11_quaternion with p along u says p is unchanged, one arrow") {
+  const hg::json::Value frame = panel_of("11_quaternion", {"--p", "0.5,2,0.7"});
+  CHECK(line_starting(frame, "p ∥ u") == "p ∥ u: unchanged, p′ = p");
+  CHECK_FALSE(has_object(frame, "p"));  // p′ = p: the arrows would lie on each other
+  CHECK(has_object(frame, "p′"));
 }
 
 namespace {
@@ -399,6 +413,8 @@ TEST_CASE("panel: 12_slerp against Euler angles prints M(q) beside E of the mixe
 
 TEST_CASE("panel: 13_rotate_to prints R(s, t) = M^q, and e, u and q") {
   const hg::json::Value frame = panel_of("13_rotate_to");
+  CHECK(text_of(frame, "formula") ==
+        "q̂ = ((s × t)/√(2(1+e)), √(2(1+e))/2),   e = s·t = cos 2φ = cos θ");
   check_matrices(frame, {{"R(s, t) =", "R"}});
   const hg::json::Value& values = frame.at("values");
   const slide::Quat q = quat(values.at("q"));
@@ -409,17 +425,33 @@ TEST_CASE("panel: 13_rotate_to prints R(s, t) = M^q, and e, u and q") {
   CHECK(line_starting(frame, "s = ") == "s = " + hg::format_point(s));
   CHECK(line_starting(frame, "t = ") == "t = " + hg::format_point(t));
   CHECK(line_starting(frame, "e = ") ==
-        "e = s·t = cos 2φ = " + hg::format_entry(number(frame, "e")) +
-            ",  2φ = " + degrees(number(frame, "angle"), 1));
+        "e = s·t = cos 2φ = " + hg::format_entry(number(frame, "e")));
+  CHECK(line_starting(frame, "θ = ") == "θ = 2φ = " + degrees(number(frame, "theta"), 1));
   CHECK(line_starting(frame, "u = ") ==
         "u = (s × t)/‖s × t‖ = " + hg::format_point(vec3(values.at("u"))));
-  CHECK(line_starting(frame, "q = ") == "q = " + hg::format_quat(q));
+  CHECK(line_starting(frame, "q̂ = ") == "q̂ = " + hg::format_quat(q));
+  // A plain number where one fits (issue 22): 0.896, not 8.96e-01.
+  const double one_plus_e = 1 + number(frame, "e");
+  CHECK(line_starting(frame, "here 1 + e") ==
+        "here 1 + e = ‖s + t‖²/2 = " + hg::format_number(one_plus_e));
+  CHECK(hg::format_number(one_plus_e).find('e') == std::string::npos);
+}
+
+TEST_CASE("panel: 13_rotate_to nearly opposite prints the digits that tell it from opposite") {
+  const hg::json::Value frame = panel_of("13_rotate_to", {"--s", "1,0,0", "--t", "-1,3e-7,0"});
+  const double e = number(frame, "e");
+  CHECK(line_starting(frame, "t = ") == "t = (-1.00, 3.0e-07, 0.00)");
+  CHECK(line_starting(frame, "e = ") == "e = s·t = cos 2φ = −1 + " + hg::format_small(1 + e));
+  CHECK(line_starting(frame, "e = ") == "e = s·t = cos 2φ = −1 + 4.5e-14");
+  CHECK(line_starting(frame, "θ = ") ==
+        "θ = 2φ = 180° − " + hg::format_small(180 - number(frame, "theta")) + "°");
 }
 
 TEST_CASE("panel: 13_rotate_to with t along s says no rotation, not a u of 0/0") {
   const hg::json::Value frame = panel_of("13_rotate_to", {"--s", "1,0,0", "--t", "2,0,0"});
   CHECK(frame.at("values").at("same").get<bool>());
-  CHECK(line_starting(frame, "s = t") == "s = t: no rotation, q = (0, 0, 0, 1)");
+  CHECK(line_starting(frame, "s = t") == "s = t: no rotation");
+  CHECK(line_starting(frame, "q̂ = ") == "q̂ = [0.00, 0.00, 0.00, 1.00]");
   CHECK(line_starting(frame, "u = ").empty());  // (s × t)/‖s × t‖ is 0/0 here
   // The t arrow is not hidden under s: it alone is drawn, named for both.
   CHECK(has_object(frame, "t"));

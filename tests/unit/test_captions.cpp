@@ -44,6 +44,16 @@ hg::Image caption_image(const std::string& title) {
 
 }  // namespace
 
+TEST_CASE("captions: a number reads plain where a plain number fits, in exponents where not") {
+  CHECK(hg::format_number(0.8944) == "0.894");
+  CHECK(hg::format_number(2.0) == "2.00");
+  CHECK(hg::format_number(-0.01234) == "-0.0123");
+  CHECK(hg::format_number(123.4) == "123");
+  CHECK(hg::format_number(4.4948e-14) == "4.49e-14");
+  CHECK(hg::format_number(0.0) == "0");
+  CHECK(hg::format_number(2.5e6) == "2.50e+06");
+}
+
 TEST_CASE("captions: a Hungarian letter is drawn as itself, not as its last UTF-8 byte") {
   // OIIO 2.4's render_text drew "á" (C3 A1) as "!" (0x21): the captions must not.
   const auto differ = [](const hg::Image& a, const hg::Image& b) {
