@@ -1,5 +1,4 @@
-// 06 Merevtest-transzformáció, normálvektorok, inverz (Rigid-body transform, normals,
-//    inverse)
+// 06 Merevtest-transzformáció, normálvektorok, inverz (Rigid body, normals, inverse)
 //
 // Slide: X = T(t) R = | r00 r01 r02 t_x |    X⁻¹ = (T(t) R)⁻¹ = R⁻¹ T(t)⁻¹ = Rᵀ T(−t)
 //                     | r10 r11 r12 t_y |
@@ -8,19 +7,16 @@
 // Here R = Ry(φ), and the sphere is placed by M = X S(s) H_ij(h) = T(t) Ry(φ) S(s) H_ij(h).
 // The picture: the unit sphere squashed by M, twice, with small arrows for normals on its
 // outline. Left: normals multiplied by M̄ itself (shaders/lit.* handed M̄ as their normal
-// matrix; no shader of its own): the arrows lean off the surface and light and shade do
-// not follow the shape. (The headings write M n: M takes a direction (n, 0) by M̄ alone.)
-// Right: normals by N = (M̄⁻¹)ᵀ: the arrows stand perpendicular to the outline and the
-// light falls as on a real ellipsoid. The panel checks the rigid-body inverse Rᵀ T(−t)
-// against the general one (adjoint method) and prints N.
-// The animation squashes the sphere from S(1, 1, 1) to S(s) (and shears from h = 0): the
-// left arrows drift off the surface, the right ones stay perpendicular. A negative factor
-// is a mirror from the first frame on (S passes no zero).
+// matrix): the arrows lean off the surface, light and shade do not follow the shape (the
+// headings write M n: M takes a direction (n, 0) by M̄ alone). Right: normals by
+// N = (M̄⁻¹)ᵀ, perpendicular to the outline, lit as a real ellipsoid. The panel checks the
+// rigid-body inverse Rᵀ T(−t) against the general one (adjoint method) and prints N.
+// A similarity M̄ (a uniform scale, M̄ᵀ M̄ = k² I) keeps n's direction: "normalise", not wrong.
+// The animation squashes from I to S(s), shears from h = 0 (a mirror from the first frame).
 // Erratum 20: adj(M̄)ᵀ = det(M̄) (M̄⁻¹)ᵀ, so "no division needed" flips every normal inward
 // when det M̄ < 0 (a mirror, an odd number of negative s): then the right view also shows
 // adj(M̄)ᵀ n as red arrows over the sphere, pointing in; N uses adj(M̄)ᵀ · sign(det M̄).
-// Left out on purpose: normals under a singular M (a flattened sphere has none), and the
-// other inverses of the slide (LU, Gauss elimination).
+// Left out on purpose: a singular M (a flat sphere has no normals); LU, Gauss elimination.
 #include "base/error.hpp"     // hg::UsageError: a factor too small for N to exist
 #include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"    // slide::rigid_inverse, inverse_adjoint, normal_matrix, adjoint
@@ -74,6 +70,8 @@ int main(int argc, char** argv) {
     const glm::dmat3 N_wrong = M_bar;              // what the left view does: n′ = M̄ n
     const double det = slide::det3(M_bar);
     const glm::dmat3 adj_t = glm::transpose(slide::adjoint(M_bar));  // "no division needed"
+    const glm::dmat3 MtM = glm::transpose(M_bar) * M_bar;            // k² I for a similarity
+    const bool similar = slide::max_abs_diff(MtM, glm::dmat3(slide::trace(MtM) / 3)) < 1e-12;
 
     // Normals at 16 points of the sphere's great circle z = 0, which the cameras see as
     // the outline: a normal there lies in the picture, so a wrong one visibly leans.
@@ -82,8 +80,7 @@ int main(int argc, char** argv) {
       n.push_back(
           {std::cos(k * glm::pi<double>() / 8), std::sin(k * glm::pi<double>() / 8), 0});
     constexpr double length = 0.45;  // of a normal arrow, scene units
-    // The cameras look at that circle face on, and keep the shape of every frame in view.
-    const glm::dvec3 from = slide::transform_direction(R, {0.2, 0.35, 1});
+    const glm::dvec3 from = slide::transform_direction(R, {0.2, 0.35, 1});  // face on to it
     std::vector<glm::dvec3> seen;  // the sphere and both arrows, 26 ways out, every frame
     for (const double u : {0.0, 0.5, 1.0})
       for (int k = 0; k < 27; ++k) {
@@ -97,7 +94,10 @@ int main(int argc, char** argv) {
       }
 
     auto [left, right] = frame.columns<2>();
-    left.heading({"n′ = M n: wrong", "n′ = M n: hibás"}, hg::color::x);
+    left.heading(similar ? hg::Text{"n′ = M n: same direction; normalise",  // N's, longer
+                                    "n′ = M n: jó irány; normalizáljuk"}
+                         : hg::Text{"n′ = M n: wrong", "n′ = M n: hibás"},
+                 similar ? hg::color::text : hg::color::x);
     right.heading({"n′ = (M⁻¹)ᵀ n: right", "n′ = (M⁻¹)ᵀ n: helyes"});
     // The lit shader with M̄ as its normal matrix: the same program, the wrong uniform.
     const hg::Program& lit = frame.program("lit.vert", "lit.frag");
@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
     frame.value("N", rows3(N));
     frame.value("N_wrong", rows3(N_wrong));
     frame.value("det", det);
+    frame.value("similarity", similar);
     frame.note("adj(M̄)ᵀ = det(M̄) N,  det M̄ = " + hg::format_entry(det));
     if (det < 0)
       frame.note(

@@ -246,6 +246,17 @@ void check_fields_of_view(const hg::json::Value& frame) {
 
 }  // namespace
 
+TEST_CASE("panel: 06_rigid_normals under a uniform scale says M n keeps the direction") {
+  // Issue 22: with --s 1.5,1.5,1.5 both views are the same; the left was headed "wrong".
+  const hg::json::Value uniform = panel_of("06_rigid_normals", {"--s", "1.5,1.5,1.5"});
+  CHECK(uniform.at("values").at("similarity").get<bool>());
+  CHECK(has_text(uniform, "n′ = M n: same direction; normalise"));
+  CHECK_FALSE(has_text(uniform, "n′ = M n: wrong"));
+  const hg::json::Value squashed = panel_of("06_rigid_normals");
+  CHECK_FALSE(squashed.at("values").at("similarity").get<bool>());
+  CHECK(has_text(squashed, "n′ = M n: wrong"));
+}
+
 TEST_CASE("panel: 07_projection prints P_o, P_p as drawn and the printed −P_p") {
   const hg::json::Value frame = panel_of("07_projection");  // --mode both
   check_matrices(frame, {{"P_o = S(s)T(t), n = −N, f = −F:", "P_o"},
