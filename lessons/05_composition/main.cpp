@@ -4,17 +4,14 @@
 //   NM ≠ MN, and a product acts right to left:
 //     T R S p = T(R(S p))      S first, then R, then T.
 //   Here T = T(t), R = Ry(φ) (or Rx, Rz with --axis), S = S(s), each as on its own slide.
-// The picture: the same T, R and S multiplied in two orders, side by side (--order; by
-// default T R S beside R T S, so the only difference is T R against R T). The airplane
-// is shown after each step as a grey ghost, labelled with the product so far (S, R S,
-// T R S), and drawn blue after the last; the orange path is its nose through the steps:
-// straight for S and T, an arc about the axis through the ORIGIN for R. So R after T
-// swings the moved airplane around the origin, while R before T turns it in place.
-// The animation applies the three steps one after another, a third of the frames each.
+// The picture: the same T, R, S in two orders side by side (--order; default T R S beside
+// R T S: T R against R T). The airplane after each step is a grey ghost labelled with the
+// product so far (S, R S, T R S), blue after the last; the orange path is its nose: straight
+// for S and T, an arc about the axis through the ORIGIN for R. R after T swings the moved
+// airplane round the origin, R before T turns it in place. The animation: a step a third.
 // Erratum 2: the slide's "NM ≠ MN for any N, M" holds only in general; the panel shows two
 // rotations about the same axis commuting, Ry(φ) Ry(30°) = Ry(30°) Ry(φ), beside T R ≠ R T.
-// Left out on purpose: rotation about a point (lesson 02, X = T(p) Rz(φ) T(−p)) and
-// taking a product apart again (lesson 09).
+// Left out on purpose: rotation about a point (lesson 02), taking a product apart (09).
 #include "base/error.hpp"         // hg::UsageError: a bad --order names its option
 #include "draw/ghosts_steps.hpp"  // hg::draw_steps: a product shown step by step
 #include "lesson/lesson.hpp"      // hg::Lesson, hg::Frame: options, drawing, images, JSON
@@ -93,7 +90,6 @@ int main(int argc, char** argv) {
       return M;
     };
     const double steps = 3 * frame.progress;  // the animation: S, R, T (or the given order)
-
     // The airplane's nose is the traced point; the camera keeps both orders' every step.
     const glm::dvec3 nose{0, 0, -0.9};
     const std::vector<glm::dvec3> box = hg::corners({-1, -0.4, -0.9}, {1, 0.5, 0.9});
@@ -120,7 +116,6 @@ int main(int argc, char** argv) {
       view.label(nose, "p", hg::color::accent);
       hg::draw_steps(view, "airplane", hg::mesh::airplane(), M, which);
     }
-
     frame.value("T", hg::json::rows(T));
     frame.value("R", hg::json::rows(R));
     frame.value("S", hg::json::rows(S));
@@ -130,13 +125,22 @@ int main(int argc, char** argv) {
     frame.note("t = " + hg::format_point(t) +
                ",  φ = " + hg::format_degrees(glm::radians(phi), 0) + "  (R" + axis + ")");
     frame.note("s = " + hg::format_point(s));
-    // The slide's claim, T R ≠ R T, and erratum 2: about one axis, rotations commute.
+    // T R ≠ R T; erratum 2: about one axis rotations commute; the two orders shown compared.
     const double TR_RT = slide::max_abs_diff(T * R, R * T);
     const glm::dmat4 R_30 = R_of(glm::radians(30.0));
     const double R_R30 = slide::max_abs_diff(R * R_30, R_30 * R);
     frame.value("TR_RT_max_diff", TR_RT);
     frame.value("same_axis_max_diff", R_R30);
-    frame.note("max |T R − R T| = " + hg::format_entry(TR_RT), hg::color::accent);
+    const double apart = slide::max_abs_diff(product(orders[0], 3), product(orders[1], 3));
+    frame.value("orders_max_diff", apart);  // left against right: 0 where they commute
+    frame.note("max |" + slide::product_text(orders[0]) + " − " +
+                   slide::product_text(orders[1]) + "| = " + hg::format_entry(apart) +
+                   (apart < 1e-12 ? hg::Text{": the same", ": ugyanaz"} : hg::Text()),
+               hg::color::accent);
+    const bool shear = !slide::keeps_right_angles(slide::upper3x3(S * R));  // S after R
+    for (const std::string& o : orders)
+      if (shear && o.find('S') < o.find('R'))
+        frame.note(slide::product_text(o) + hg::Text{": S after R shears", ": R után S nyír"});
     frame.note("R" + axis + "(φ) R" + axis + "(30°) = R" + axis + "(30°) R" + axis + "(φ):");
     frame.note(
         {"same axis: they commute (erratum 2)", "azonos tengely: felcserélhetők (2. hiba)"});

@@ -209,10 +209,28 @@ TEST_CASE("panel: 05_composition prints each order's product under its own order
   const glm::dmat4 T = value(frame, "T"), R = value(frame, "R"), S = value(frame, "S");
   CHECK(close(value(frame, "TRS"), T * R * S, 1e-15));
   CHECK(close(value(frame, "RTS"), R * T * S, 1e-15));
-  CHECK(line_starting(frame, "max |T R − R T| = ") ==
-        "max |T R − R T| = " + hg::format_entry(number(frame, "TR_RT_max_diff")));
+  // The orders shown, left against right (issue 22: it printed T R − R T whatever they were).
+  CHECK(line_starting(frame, "max |T R S − R T S| = ") ==
+        "max |T R S − R T S| = " + hg::format_entry(number(frame, "orders_max_diff")));
+  CHECK(number(frame, "orders_max_diff") == slide::max_abs_diff(T * R * S, R * T * S));
   CHECK(line_starting(frame, "max |difference| = ") ==
         "max |difference| = " + hg::format_entry(number(frame, "same_axis_max_diff")));
+  CHECK(line_starting(frame, "T R S: S after R").empty());  // S acts first: no shear
+}
+
+TEST_CASE("panel: 05_composition compares the orders shown, and says where S after R shears") {
+  // Uniform S commutes with R: T R S and T S R are the same matrix.
+  const hg::json::Value same =
+      panel_of("05_composition", {"--order", "TRS,TSR", "--s", "1.5,1.5,1.5"});
+  CHECK(number(same, "orders_max_diff") < 1e-12);
+  CHECK(line_starting(same, "max |T R S − T S R| = ") ==
+        "max |T R S − T S R| = 0.00: the same");
+  CHECK(line_starting(same, "T S R: S after R").empty());  // a uniform S keeps right angles
+  // The gallery's SRT variant: a non-uniform S after R shears the airplane.
+  const hg::json::Value srt =
+      panel_of("05_composition", {"--order", "TRS,SRT", "--phi", "60", "--t", "1.5,0,1"});
+  CHECK(line_starting(srt, "S R T: ") == "S R T: S after R shears");
+  CHECK(line_starting(srt, "T R S: ").empty());
 }
 
 TEST_CASE("panel: 06_rigid_normals prints X⁻¹, M and N = (M̄⁻¹)ᵀ") {

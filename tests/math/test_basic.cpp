@@ -312,3 +312,10 @@ TEST_CASE("composition: T R S p = T(R(S p))") {
 TEST_CASE("composition: the order matters in general, T R ≠ R T") {
   CHECK_FALSE(close(T(1, 0, 0) * Rz(pi / 2), Rz(pi / 2) * T(1, 0, 0), 1e-3));
 }
+
+TEST_CASE("composition: a non-uniform S after a rotation shears, before it does not") {
+  const mat3 R = upper3x3(Ry(std::numbers::pi / 3)), S = upper3x3(slide::S({1.5, 1, 0.7}));
+  CHECK(keeps_right_angles(R * S));        // S first: the axes scaled, then turned
+  CHECK_FALSE(keeps_right_angles(S * R));  // S after R: the turned axes no longer at 90°
+  CHECK(keeps_right_angles(upper3x3(slide::S({2, 2, 2})) * R));  // a uniform S commutes
+}
