@@ -67,10 +67,10 @@ int main(int argc, char** argv) {
     const glm::dmat3 unit(1.0);                  // its columns: the axes' unit vectors
     const glm::dvec3 e = unit[slide::index(i)];  // the axis of R
     const bool wing = i == slide::Axis::z;       // Rz spins the nose: follow the right wing tip
+    const bool on_axis = glm::length(glm::cross(p, e)) < 1e-12;  // p on R's axis: X = R
     const glm::dvec3 q = p + airplane * (wing ? 0.95 * unit[0] : -0.9 * unit[2]);
     const glm::vec3 colours[3] = {hg::color::x, hg::color::y, hg::color::z};
-    // Each view: the axis the airplane turns about (through `c`), the ghost where it
-    // starts, the airplane turned by M_of(φ) = T(c) R T(−c), and the arc of its tracked point.
+    // Each view: the axis through c, the ghost at the start, M_of(φ) = T(c) R T(−c), the arc.
     const hg::Mesh& plane = hg::mesh::airplane();
     auto show = [&](hg::View& view, const std::string& which, glm::dvec3 c) {
       auto M_of = [&](double a) { return slide::T(c) * R_i(i, a) * slide::T(-c); };
@@ -113,8 +113,10 @@ int main(int argc, char** argv) {
     if (pivot) {
       auto [left, right] = frame.columns<2>();
       left.heading(
-          R_name + hg::Text{"(φ) alone: about the origin", "(φ) egyedül: az origó körül"},
-          hg::color::x);
+          R_name + (on_axis ? hg::Text{"(φ) alone: the same here", "(φ) egyedül: itt ugyanaz"}
+                            : hg::Text{"(φ) alone: about the origin",
+                                       "(φ) egyedül: az origó körül"}),
+          on_axis ? hg::color::text : hg::color::x);
       right.heading({"X: about the axis through p", "X: a p ponton átmenő tengely körül"});
       show(left, " (about the origin)", glm::dvec3(0));
       show(right, "", p);
@@ -122,9 +124,7 @@ int main(int argc, char** argv) {
     } else {
       show(frame, "", glm::dvec3(0));
     }
-
     frame.matrix("R", R_name + "(φ) =", R);
-    // With a pivot the panel has room for two matrices: R and X; R⁻¹ = Rᵀ is then a note.
     const std::string inverse = R_name + "(φ)⁻¹ = " + R_name + "(φ)ᵀ = " + R_name + "(−φ)";
     if (pivot) {
       frame.matrix("X", "X = T(p) " + R_name + "(φ) T(−p) =", X);
@@ -135,15 +135,15 @@ int main(int argc, char** argv) {
       frame.value("X", hg::json::rows(X));  // p = 0: X = R
     }
     frame.value("det", det);
+    frame.value("pivot_on_axis", on_axis);
     frame.value("trace", trace);
     frame.value("phi", glm::degrees(phi));
     frame.note("φ = " + hg::format_degrees(phi, 1));
     frame.note("|R| = " + hg::format_entry(det));
     frame.note("tr (3×3) = 1 + 2 cos φ = " + hg::format_entry(trace));
-    frame.note(
-        hg::Text{"orange: the way of the ", "narancssárga: "} +
-            (wing ? hg::Text{"wing tip", "a szárnyvég útja"} : hg::Text{"nose", "az orr útja"}),
-        hg::color::accent);
+    const hg::Text way =
+        wing ? hg::Text{"wing tip", "a szárnyvég útja"} : hg::Text{"nose", "az orr útja"};
+    frame.note(hg::Text{"orange: the way of the ", "narancssárga: "} + way, hg::color::accent);
     frame.note({"arcs: positive φ, right-hand rule", "ívek: pozitív φ, jobbkéz-szabály"},
                hg::color::muted);
   });

@@ -151,6 +151,17 @@ TEST_CASE("panel: 02_rotation with a pivot prints Rz(φ) and X = T(p) Rz(φ) T(�
   CHECK(close(R, slide::Rz(glm::radians(number(frame, "phi"))), 1e-12));
   CHECK(close(value(frame, "X"), slide::T(p) * R * slide::T(-p), 1e-12));
   check_rotation_numbers(frame);
+  CHECK_FALSE(frame.at("values").at("pivot_on_axis").get<bool>());
+  CHECK(has_text(frame, "Rz(φ) alone: about the origin"));
+}
+
+TEST_CASE("panel: 02_rotation with the pivot on the axis: X = R, and the left says the same") {
+  // Issue 22: --axis y --pivot 0,1.5,0 gives X = R, but the left was headed as if wrong.
+  const hg::json::Value frame = panel_of("02_rotation", {"--axis", "y", "--pivot", "0,1.5,0"});
+  CHECK(frame.at("values").at("pivot_on_axis").get<bool>());
+  CHECK(close(value(frame, "X"), value(frame, "R"), 1e-12));
+  CHECK(has_text(frame, "Ry(φ) alone: the same here"));
+  CHECK_FALSE(has_text(frame, "Ry(φ) alone: about the origin"));
 }
 
 TEST_CASE("panel: 03_scaling prints S(s) and its determinant, a product of the options") {
