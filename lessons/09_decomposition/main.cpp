@@ -92,9 +92,7 @@ int main(int argc, char** argv) {
       return F == 'R' ? slide::to_matrix_unit(slide::slerp(slide::identity_quat(), q, p))
                       : I + p * (factor(F) - I);
     };
-
-    // One camera for every view: every stage's box and frame stay in the picture.
-    std::vector<glm::dvec3> seen;
+    std::vector<glm::dvec3> seen;  // one camera for every stage's box and frame
     for (const glm::dmat4& X : stage)
       for (const glm::dvec3& c : hg::corners(glm::dvec3(-0.5), glm::dvec3(0.5)))
         seen.push_back(slide::transform_point(X, 1.6 * c));
@@ -107,10 +105,12 @@ int main(int argc, char** argv) {
       const glm::dmat4 before = at_once ? I : stage[k - 1];
       const glm::dmat4 after = at_once ? M : grown(F, frame.progress) * before;
       const std::string which = " (" + std::to_string(v) + ")";
-      view.heading(at_once
-                       ? hg::Text{"M, at once", "M, egyszerre"}
-                       : std::to_string(k) + ". " + slide::product_text(order.substr(n - k)) +
-                             (k == n ? " = M" : ""));
+      const bool mirrored = slide::det3(slide::upper3x3(after)) < 0;  // a left-handed frame
+      view.heading((at_once
+                        ? hg::Text{"M, at once", "M, egyszerre"}
+                        : std::to_string(k) + ". " + slide::product_text(order.substr(n - k)) +
+                              (k == n ? " = M" : "")) +
+                   (mirrored ? hg::Text{": left-handed", ": balsodrású"} : hg::Text()));
       view.fit(seen, {.fill = 0.95});
       hg::draw_step(view, "box", hg::mesh::cube(), before, after, 0.85, which);
       if (F == 'T' || at_once) {  // the translation: the box's centre moves by t

@@ -357,6 +357,15 @@ TEST_CASE("panel: 09_decomposition prints the composed M and the recovered R") {
   check_decomposition_numbers(frame);
 }
 
+TEST_CASE("panel: 09_decomposition names a left-handed frame where a step mirrors") {
+  // Issue 22: the mirror variant's steps drew a left-handed frame and did not say so.
+  const hg::json::Value mirror = panel_of("09_decomposition", {"--s", "1.2,-0.8,1"});
+  for (const char* heading : {"M, at once: left-handed", "1. S: left-handed",
+                              "2. R S: left-handed", "3. T R S = M: left-handed"})
+    CHECK_MESSAGE(has_text(mirror, heading), heading);
+  CHECK_FALSE(has_text(panel_of("09_decomposition"), "left-handed"));
+}
+
 TEST_CASE("panel: 09_decomposition with shear prints M, R and H = S⁻¹ Rᵀ M̄") {
   const hg::json::Value frame = panel_of("09_decomposition", {"--shear", "yx", "--h", "0.7"});
   check_matrices(
