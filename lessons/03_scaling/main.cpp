@@ -142,8 +142,8 @@ int main(int argc, char** argv) {
       frame.note({"same point, not the same matrix", "ugyanaz a pont, más mátrix"},
                  hg::color::accent);
     }
-    frame.note(
-        {"cream: front face, grey: back face", "krémszínű: elülső lap, szürke: hátsó lap"},
-        hg::color::muted);
+    frame.note({"cream: front, grey: back; see-through: before S",  // the ghost is no face
+                "krémszínű: elöl, szürke: hátul; áttetsző: S előtt"},
+               hg::color::muted);
   });
 }

@@ -173,6 +173,8 @@ TEST_CASE("panel: 03_scaling prints S(s) and its determinant, a product of the o
   // Printed with noise 0: the determinant is never rounding error (lessons/03_scaling).
   CHECK(line_starting(frame, "|S| = ") ==
         "|S| = s_x s_y s_z = " + hg::format_entry(number(frame, "det"), 0));
+  // The legend tells the see-through ghost from the grey back face (issue 22).
+  CHECK(line_starting(frame, "cream: ") == "cream: front, grey: back; see-through: before S");
 }
 
 TEST_CASE("panel: 03_scaling along a frame prints S(s), F and X = F S(s) Fᵀ") {
