@@ -130,10 +130,13 @@ homogen_layer(
           scene_mapped.cpp
           scene_pixel.cpp
           scene_rectangle.cpp
+          scene_sphere.cpp
           shape_letter_f.cpp
           shape_skin.cpp
           shape_bones.cpp
           shape_deck.cpp
+          shape_colonnade.cpp
+          camera_views.cpp
           ghosts_steps.cpp
           ghosts_step.cpp
   LINKS homogen_gl
