@@ -8,17 +8,15 @@
 //                | sin φ  cos φ 0 0 |     x, y, z axes, φ counter-clockwise seen from
 //                | 0      0     1 0 |     the axis' tip (the right-hand rule)
 //                | 0      0     0 1 |
-//   tr(R̄) = 1 + 2 cos φ (R̄ the upper-left 3×3: the 4×4 trace is 2 + 2 cos φ),
-//   R⁻¹ = Rᵀ = R(−φ),  |R| = 1.
+//   tr(R̄) = 1 + 2 cos φ (R̄ the 3×3; the 4×4's is 2 + 2 cos φ), R⁻¹ = Rᵀ = R(−φ), |R| = 1.
 //   About the axis through p parallel to z:  X = T(p) Rz(φ) T(−p)  (here for x and y too).
 // The picture: an airplane (nose −z, wings x, fin +y) turned by R about --axis: Rx pitches
 // the nose up, Ry turns it left, Rz lifts the right wing; the grey ghost is where it starts.
-// The orange arc follows the nose (the wing tip for z) from 0 to φ; a small arc on each axis
-// shows the positive sense. With --pivot p ≠ 0 two views: left the wrong way, R alone, which
-// swings the airplane at p about the ORIGIN; right the slide's X = T(p) R T(−p): T(−p) takes
-// p to the origin, R turns, T(p) takes it back: it turns in place. φ runs from 0 to --phi.
-// Left out on purpose: rotation about an arbitrary axis (lesson 10), Euler angles (08).
-// No erratum applies; the slide's trace is of the 3×3, which the panel prints.
+// The orange arc follows the nose (the wing tip for z) from 0 to φ; small arcs on the axes
+// show the positive sense. With --pivot p ≠ 0 two views: left R alone, which swings the
+// airplane at p about the ORIGIN; right the slide's X = T(p) R T(−p): T(−p) takes p to the
+// origin, R turns, T(p) takes it back: it turns in place. φ runs from 0 to --phi.
+// Left out on purpose: an arbitrary axis (lesson 10), Euler angles (08). No erratum applies.
 #include "draw/arcs.hpp"      // hg::Arc, hg::stroke: an arc swept by a rotation, its head
 #include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"    // slide::Rx, Ry, Rz, T, inverse, det4, trace, upper3x3
@@ -40,8 +38,10 @@ int main(int argc, char** argv) {
       {.id = "02_rotation",
        .title = {"Rotation", "Forgatás"},
        .formula = {"Rx(φ), Ry(φ), Rz(φ):   R⁻¹ = Rᵀ,   |R| = 1,   tr(R) = 1 + 2 cos φ"},
-       .summary = "an airplane turned by Rx, Ry or Rz(φ), about the origin or "
-                  "about the axis through p: X = T(p) R T(−p)"});
+       .summary = {"an airplane turned by Rx, Ry or Rz(φ), about the origin or "
+                   "about the axis through p: X = T(p) R T(−p)",
+                   "egy repülő Rx, Ry vagy Rz(φ) forgatással, az origó vagy a p-n átmenő "
+                   "tengely körül: X = T(p) R T(−p)"}});
   lesson.option("--axis", "the axis of the rotation R_i(φ)", axis, {"x", "y", "z"});
   lesson.option("--phi", "DEG", "rotation angle φ, counter-clockwise seen from the axis' tip",
                 phi_deg, {-360, 360});
@@ -67,10 +67,10 @@ int main(int argc, char** argv) {
     const glm::dmat3 unit(1.0);                  // its columns: the axes' unit vectors
     const glm::dvec3 e = unit[slide::index(i)];  // the axis of R
     const bool wing = i == slide::Axis::z;       // Rz spins the nose: follow the right wing tip
+    const bool on_axis = glm::length(glm::cross(p, e)) < 1e-12;  // p on R's axis: X = R
     const glm::dvec3 q = p + airplane * (wing ? 0.95 * unit[0] : -0.9 * unit[2]);
     const glm::vec3 colours[3] = {hg::color::x, hg::color::y, hg::color::z};
-    // Each view: the axis the airplane turns about (through `c`), the ghost where it
-    // starts, the airplane turned by M_of(φ) = T(c) R T(−c), and the arc of its tracked point.
+    // Each view: the axis through c, the ghost at the start, M_of(φ) = T(c) R T(−c), the arc.
     const hg::Mesh& plane = hg::mesh::airplane();
     auto show = [&](hg::View& view, const std::string& which, glm::dvec3 c) {
       auto M_of = [&](double a) { return slide::T(c) * R_i(i, a) * slide::T(-c); };
@@ -113,8 +113,10 @@ int main(int argc, char** argv) {
     if (pivot) {
       auto [left, right] = frame.columns<2>();
       left.heading(
-          R_name + hg::Text{"(φ) alone: about the origin", "(φ) egyedül: az origó körül"},
-          hg::color::x);
+          R_name + (on_axis ? hg::Text{"(φ) alone: the same here", "(φ) egyedül: itt ugyanaz"}
+                            : hg::Text{"(φ) alone: about the origin",
+                                       "(φ) egyedül: az origó körül"}),
+          on_axis ? hg::color::text : hg::color::x);
       right.heading({"X: about the axis through p", "X: a p ponton átmenő tengely körül"});
       show(left, " (about the origin)", glm::dvec3(0));
       show(right, "", p);
@@ -122,9 +124,7 @@ int main(int argc, char** argv) {
     } else {
       show(frame, "", glm::dvec3(0));
     }
-
     frame.matrix("R", R_name + "(φ) =", R);
-    // With a pivot the panel has room for two matrices: R and X; R⁻¹ = Rᵀ is then a note.
     const std::string inverse = R_name + "(φ)⁻¹ = " + R_name + "(φ)ᵀ = " + R_name + "(−φ)";
     if (pivot) {
       frame.matrix("X", "X = T(p) " + R_name + "(φ) T(−p) =", X);
@@ -135,15 +135,15 @@ int main(int argc, char** argv) {
       frame.value("X", hg::json::rows(X));  // p = 0: X = R
     }
     frame.value("det", det);
+    frame.value("pivot_on_axis", on_axis);
     frame.value("trace", trace);
     frame.value("phi", glm::degrees(phi));
     frame.note("φ = " + hg::format_degrees(phi, 1));
     frame.note("|R| = " + hg::format_entry(det));
     frame.note("tr (3×3) = 1 + 2 cos φ = " + hg::format_entry(trace));
-    frame.note(
-        hg::Text{"orange: the way of the ", "narancs: "} +
-            (wing ? hg::Text{"wing tip", "a szárnyvég útja"} : hg::Text{"nose", "az orr útja"}),
-        hg::color::accent);
+    const hg::Text way =
+        wing ? hg::Text{"wing tip", "a szárnyvég útja"} : hg::Text{"nose", "az orr útja"};
+    frame.note(hg::Text{"orange: the way of the ", "narancssárga: "} + way, hg::color::accent);
     frame.note({"arcs: positive φ, right-hand rule", "ívek: pozitív φ, jobbkéz-szabály"},
                hg::color::muted);
   });

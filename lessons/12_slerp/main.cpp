@@ -6,8 +6,7 @@
 //     a_i = q_i exp[−(log(q_i⁻¹ q_{i−1}) + log(q_i⁻¹ q_{i+1}))/4]
 //     squad(q_i, q_{i+1}, a_i, a_{i+1}, t)
 //       = slerp(slerp(q_i, q_{i+1}, t), slerp(a_i, a_{i+1}, t), 2t(1−t)).
-//   The slide leaves the ends open; here q_{−1} = q_0, q_n = q_{n−1} (so a_0 ≠ q_0), and
-//   as the slide says, squad passes through every q_i but through no a_i.
+//   The ends, open on the slide: q_{−1} = q_0, q_n = q_{n−1}; squad passes every q_i, no a_i.
 // The picture: an airplane in a sphere, twice; an orientation is where it turns the nose
 // on the sphere: the orange path for t in [0, 1], the red dot for this t, grey airplanes
 // for the keys (green dots: a_i). Left slerp; right --naive matrix, the entries mixed (the
@@ -34,7 +33,8 @@ int main(int argc, char** argv) {
       {.id = "12_slerp",
        .title = {"Spherical linear interpolation", "Gömbi lineáris interpoláció"},
        .formula = {"slerp(q, r, t) = sin(φ(1−t))/sin φ · q + sin(φt)/sin φ · r,   cos φ = q·r"},
-       .summary = "an airplane turned by slerp beside a naive interpolation, or by squad"});
+       .summary = {"an airplane turned by slerp beside a naive interpolation, or by squad",
+                   "egy repülő slerp-pel forgatva egy naiv interpoláció mellett, vagy squad"}});
   lesson.rotation("--from", "key q0: rotation by DEG about the axis X,Y,Z", from, {-720, 720});
   lesson.rotation("--to", "key q1 (DEG + 360: -q1, the same orientation)", to, {-720, 720});
   lesson.option("--t", "T", "slerp's t of a still (--keys: how far along the keys)", t, {0, 1});
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
       for (const auto& [k, e] : {std::pair{0, e_0}, std::pair{1, e_1}})  // what was mixed
         frame.note("(h,p,r)" + hg::subscript(k) + " = " + hg::format_euler(e.h, e.p, e.r, 0));
     }
-    frame.note({"orange: the nose's path, t = 0 → 1", "narancs: az orr útja, t = 0 → 1"},
+    frame.note({"orange: the nose's path, t = 0 → 1", "narancssárga: az orr útja, t = 0 → 1"},
                hg::color::accent);
     frame.note({"ticks: Δt = 0.1", "jelek: Δt = 0.1"}, hg::color::muted);
     frame.note(

@@ -152,6 +152,17 @@ TEST_CASE("panel: 02_rotation with a pivot prints Rz(φ) and X = T(p) Rz(φ) T(�
   CHECK(close(R, slide::Rz(glm::radians(number(frame, "phi"))), 1e-12));
   CHECK(close(value(frame, "X"), slide::T(p) * R * slide::T(-p), 1e-12));
   check_rotation_numbers(frame);
+  CHECK_FALSE(frame.at("values").at("pivot_on_axis").get<bool>());
+  CHECK(has_text(frame, "Rz(φ) alone: about the origin"));
+}
+
+TEST_CASE("panel: 02_rotation with the pivot on the axis: X = R, and the left says the same") {
+  // Issue 22: --axis y --pivot 0,1.5,0 gives X = R, but the left was headed as if wrong.
+  const hg::json::Value frame = panel_of("02_rotation", {"--axis", "y", "--pivot", "0,1.5,0"});
+  CHECK(frame.at("values").at("pivot_on_axis").get<bool>());
+  CHECK(close(value(frame, "X"), value(frame, "R"), 1e-12));
+  CHECK(has_text(frame, "Ry(φ) alone: the same here"));
+  CHECK_FALSE(has_text(frame, "Ry(φ) alone: about the origin"));
 }
 
 TEST_CASE("panel: 03_scaling prints S(s) and its determinant, a product of the options") {
@@ -163,6 +174,10 @@ TEST_CASE("panel: 03_scaling prints S(s) and its determinant, a product of the o
   // Printed with noise 0: the determinant is never rounding error (lessons/03_scaling).
   CHECK(line_starting(frame, "|S| = ") ==
         "|S| = s_x s_y s_z = " + hg::format_entry(number(frame, "det"), 0));
+  // The legend tells the see-through ghost from the grey back face (issue 22).
+  // (The panel breaks the line after the ";".)
+  CHECK(line_starting(frame, "cream: ") == "cream: front, grey: back;");
+  CHECK(has_text(frame, "see-through: before S"));
 }
 
 TEST_CASE("panel: 03_scaling along a frame prints S(s), F and X = F S(s) Fᵀ") {
@@ -210,10 +225,28 @@ TEST_CASE("panel: 05_composition prints each order's product under its own order
   const glm::dmat4 T = value(frame, "T"), R = value(frame, "R"), S = value(frame, "S");
   CHECK(close(value(frame, "TRS"), T * R * S, 1e-15));
   CHECK(close(value(frame, "RTS"), R * T * S, 1e-15));
-  CHECK(line_starting(frame, "max |T R − R T| = ") ==
-        "max |T R − R T| = " + hg::format_entry(number(frame, "TR_RT_max_diff")));
+  // The orders shown, left against right (issue 22: it printed T R − R T whatever they were).
+  CHECK(line_starting(frame, "max |T R S − R T S| = ") ==
+        "max |T R S − R T S| = " + hg::format_entry(number(frame, "orders_max_diff")));
+  CHECK(number(frame, "orders_max_diff") == slide::max_abs_diff(T * R * S, R * T * S));
   CHECK(line_starting(frame, "max |difference| = ") ==
         "max |difference| = " + hg::format_entry(number(frame, "same_axis_max_diff")));
+  CHECK(line_starting(frame, "T R S: S after R").empty());  // S acts first: no shear
+}
+
+TEST_CASE("panel: 05_composition compares the orders shown, and says where S after R shears") {
+  // Uniform S commutes with R: T R S and T S R are the same matrix.
+  const hg::json::Value same =
+      panel_of("05_composition", {"--order", "TRS,TSR", "--s", "1.5,1.5,1.5"});
+  CHECK(number(same, "orders_max_diff") < 1e-12);
+  CHECK(line_starting(same, "max |T R S − T S R| = ") ==
+        "max |T R S − T S R| = 0.00: the same");
+  CHECK(line_starting(same, "T S R: S after R").empty());  // a uniform S keeps right angles
+  // The gallery's SRT variant: a non-uniform S after R shears the airplane.
+  const hg::json::Value srt =
+      panel_of("05_composition", {"--order", "TRS,SRT", "--phi", "60", "--t", "1.5,0,1"});
+  CHECK(line_starting(srt, "S R T: ") == "S R T: S after R shears");
+  CHECK(line_starting(srt, "T R S: ").empty());
 }
 
 TEST_CASE("panel: 06_rigid_normals prints X⁻¹, M and N = (M̄⁻¹)ᵀ") {
@@ -246,6 +279,17 @@ void check_fields_of_view(const hg::json::Value& frame) {
 }
 
 }  // namespace
+
+TEST_CASE("panel: 06_rigid_normals under a uniform scale says M n keeps the direction") {
+  // Issue 22: with --s 1.5,1.5,1.5 both views are the same; the left was headed "wrong".
+  const hg::json::Value uniform = panel_of("06_rigid_normals", {"--s", "1.5,1.5,1.5"});
+  CHECK(uniform.at("values").at("similarity").get<bool>());
+  CHECK(has_text(uniform, "n′ = M n: same direction; normalise"));
+  CHECK_FALSE(has_text(uniform, "n′ = M n: wrong"));
+  const hg::json::Value squashed = panel_of("06_rigid_normals");
+  CHECK_FALSE(squashed.at("values").at("similarity").get<bool>());
+  CHECK(has_text(squashed, "n′ = M n: wrong"));
+}
 
 TEST_CASE("panel: 07_projection prints P_o, −P_p as drawn and the printed P_p") {
   const hg::json::Value frame = panel_of("07_projection");  // --mode both
@@ -318,6 +362,15 @@ TEST_CASE("panel: 09_decomposition prints the composed M and the recovered R") {
   check_decomposition_numbers(frame);
 }
 
+TEST_CASE("panel: 09_decomposition names a left-handed frame where a step mirrors") {
+  // Issue 22: the mirror variant's steps drew a left-handed frame and did not say so.
+  const hg::json::Value mirror = panel_of("09_decomposition", {"--s", "1.2,-0.8,1"});
+  for (const char* heading : {"M, at once: left-handed", "1. S: left-handed",
+                              "2. R S: left-handed", "3. T R S = M: left-handed"})
+    CHECK_MESSAGE(has_text(mirror, heading), heading);
+  CHECK_FALSE(has_text(panel_of("09_decomposition"), "left-handed"));
+}
+
 TEST_CASE("panel: 09_decomposition with shear prints M, R and H = S⁻¹ Rᵀ M̄") {
   const hg::json::Value frame = panel_of("09_decomposition", {"--shear", "yx", "--h", "0.7"});
   check_matrices(
@@ -332,6 +385,9 @@ TEST_CASE("panel: 09_decomposition with shear prints M, R and H = S⁻¹ Rᵀ M�
 
 TEST_CASE("panel: 10_axis_angle prints M, X = Mᵀ Rx(α) M and Goldman's R") {
   const hg::json::Value frame = panel_of("10_axis_angle");
+  // The formula line says X = R, not M = R (issue 22).
+  CHECK(text_of(frame, "formula") ==
+        "X = Mᵀ Rx(α) M = R(r, φ) (Goldman), α = φ;   M = (rᵀ; sᵀ; tᵀ)");
   // The JSON calls X = Mᵀ Rx(α) M "R" (docs/LESSON_CONTRACT.md); the panel prints the
   // slide's name X beside Goldman's R.
   check_matrices(frame, {{"M = (rᵀ; sᵀ; tᵀ) =", "M"},
@@ -354,15 +410,29 @@ TEST_CASE("panel: 11_quaternion prints M^q of q, and q, q⁻¹ and p′") {
   const hg::json::Value& values = frame.at("values");
   const slide::Quat q = quat(values.at("q"));
   CHECK(close(value(frame, "M_q"), slide::to_matrix(q), 1e-12));
-  CHECK(line_starting(frame, "φ = ") == "φ = " + degrees(number(frame, "phi"), 1));
-  CHECK(line_starting(frame, "q = ") ==
-        "q = " + hg::format_quat(q) + ",  n(q) = " + hg::format_entry(slide::n(q)));
-  CHECK(line_starting(frame, "q⁻¹ = ") ==
-        "q⁻¹ = q* = " + hg::format_quat(quat(values.at("q_inv"))));
+  // The slide's φ, half the turn θ = 2φ that --phi gives (issue 22: as in lesson 13).
+  CHECK(text_of(frame, "formula") ==
+        "p̂′ = q̂ p̂ q̂⁻¹,   q̂ = (sin φ u, cos φ),   θ = 2φ,   n(q̂) = 1");
+  CHECK(number(frame, "theta") == 2 * number(frame, "phi"));
+  CHECK(line_starting(frame, "θ = ") ==
+        "θ = 2φ = " + degrees(number(frame, "theta"), 1) +
+            " (--phi),  φ = " + degrees(number(frame, "phi"), 1));
+  CHECK(line_starting(frame, "q̂ = ") ==
+        "q̂ = " + hg::format_quat(q) + ",  n(q̂) = " + hg::format_entry(slide::n(q)));
+  CHECK(line_starting(frame, "q̂⁻¹ = ") ==
+        "q̂⁻¹ = q̂* = " + hg::format_quat(quat(values.at("q_inv"))));
   CHECK(line_starting(frame, "p′ = ") ==
-        "p′ = q p q⁻¹ = " + hg::format_point(vec3(values.at("p_rotated"))));
+        "p′ = q̂ p̂ q̂⁻¹ = " + hg::format_point(vec3(values.at("p_rotated"))));
+  CHECK(line_starting(frame, "p ∥ u").empty());
   CHECK(line_starting(frame, "M^q p = ") ==
         "M^q p = " + hg::format_point(vec3(values.at("M_q_p"))));
+}
+
+TEST_CASE("panel: 11_quaternion with p along u says p is unchanged, one arrow") {
+  const hg::json::Value frame = panel_of("11_quaternion", {"--p", "0.5,2,0.7"});
+  CHECK(line_starting(frame, "p ∥ u") == "p ∥ u: unchanged, p′ = p");
+  CHECK_FALSE(has_object(frame, "p"));  // p′ = p: the arrows would lie on each other
+  CHECK(has_object(frame, "p′"));
 }
 
 namespace {
@@ -397,6 +467,8 @@ TEST_CASE("panel: 12_slerp against Euler angles prints M(q) beside E of the mixe
 
 TEST_CASE("panel: 13_rotate_to prints R(s, t) = M^q, and e, u and q") {
   const hg::json::Value frame = panel_of("13_rotate_to");
+  CHECK(text_of(frame, "formula") ==
+        "q̂ = ((s × t)/√(2(1+e)), √(2(1+e))/2),   e = s·t = cos 2φ = cos θ");
   check_matrices(frame, {{"R(s, t) =", "R"}});
   const hg::json::Value& values = frame.at("values");
   const slide::Quat q = quat(values.at("q"));
@@ -407,11 +479,38 @@ TEST_CASE("panel: 13_rotate_to prints R(s, t) = M^q, and e, u and q") {
   CHECK(line_starting(frame, "s = ") == "s = " + hg::format_point(s));
   CHECK(line_starting(frame, "t = ") == "t = " + hg::format_point(t));
   CHECK(line_starting(frame, "e = ") ==
-        "e = s·t = cos 2φ = " + hg::format_entry(number(frame, "e")) +
-            ",  2φ = " + degrees(number(frame, "angle"), 1));
+        "e = s·t = cos 2φ = " + hg::format_entry(number(frame, "e")));
+  CHECK(line_starting(frame, "θ = ") == "θ = 2φ = " + degrees(number(frame, "theta"), 1));
   CHECK(line_starting(frame, "u = ") ==
         "u = (s × t)/‖s × t‖ = " + hg::format_point(vec3(values.at("u"))));
-  CHECK(line_starting(frame, "q = ") == "q = " + hg::format_quat(q));
+  CHECK(line_starting(frame, "q̂ = ") == "q̂ = " + hg::format_quat(q));
+  // A plain number where one fits (issue 22): 0.896, not 8.96e-01.
+  const double one_plus_e = 1 + number(frame, "e");
+  CHECK(line_starting(frame, "here 1 + e") ==
+        "here 1 + e = ‖s + t‖²/2 = " + hg::format_number(one_plus_e));
+  CHECK(hg::format_number(one_plus_e).find('e') == std::string::npos);
+}
+
+TEST_CASE("panel: 13_rotate_to nearly opposite prints the digits that tell it from opposite") {
+  const hg::json::Value frame = panel_of("13_rotate_to", {"--s", "1,0,0", "--t", "-1,3e-7,0"});
+  const double e = number(frame, "e");
+  CHECK(line_starting(frame, "t = ") == "t = (-1.00, 3.0e-07, 0.00)");
+  CHECK(line_starting(frame, "e = ") == "e = s·t = cos 2φ = −1 + " + hg::format_small(1 + e));
+  CHECK(line_starting(frame, "e = ") == "e = s·t = cos 2φ = −1 + 4.5e-14");
+  CHECK(line_starting(frame, "θ = ") ==
+        "θ = 2φ = 180° − " + hg::format_small(180 - number(frame, "theta")) + "°");
+}
+
+TEST_CASE("panel: 13_rotate_to with t along s says no rotation, not a u of 0/0") {
+  const hg::json::Value frame = panel_of("13_rotate_to", {"--s", "1,0,0", "--t", "2,0,0"});
+  CHECK(frame.at("values").at("same").get<bool>());
+  CHECK(line_starting(frame, "s = t") == "s = t: no rotation");
+  CHECK(line_starting(frame, "q̂ = ") == "q̂ = [0.00, 0.00, 0.00, 1.00]");
+  CHECK(line_starting(frame, "u = ").empty());  // (s × t)/‖s × t‖ is 0/0 here
+  // The t arrow is not hidden under s: it alone is drawn, named for both.
+  CHECK(has_object(frame, "t"));
+  CHECK_FALSE(has_object(frame, "s"));
+  CHECK(has_text(frame, "s = t = R(s, t) s"));
 }
 
 TEST_CASE("panel: 14_skinning prints B₁, B₁ M₁⁻¹ and their blend with the identity") {
