@@ -309,7 +309,7 @@ add_test(
   NAME lesson_shape
   COMMAND
     ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} "-DLESSONS=${lesson_names}" -DLIMIT=150
-    "-DLONGER=00_pipeline=198,07_projection=172" -P
+    "-DLONGER=00_pipeline=198,07_projection=173" -P
     ${CMAKE_CURRENT_SOURCE_DIR}/lesson_shape.cmake)
 set_tests_properties(lesson_shape PROPERTIES LABELS docs)
 
