@@ -398,7 +398,7 @@ PanelDrawing lay_out_panel(Painter& paint, const std::vector<PanelItem>& items, 
   for (const PanelItem& item : items) {
     // How far this item reaches below its first baseline: a line's descenders, or a
     // matrix's four rows and brackets.
-    const int reach = item.is_matrix ? 5 * line - paint.px(20) : paint.px(6);
+    const int reach = item.is_matrix ? (item.size + 1) * line - paint.px(20) : paint.px(6);
     if (y + reach > panel.bottom() && y > panel.y + paint.px(48) && column + 1 < columns)
       ++column, y = panel.y + paint.px(48);
     const int left = panel.x + column * column_width + paint.px(22);
@@ -423,8 +423,8 @@ PanelDrawing lay_out_panel(Painter& paint, const std::vector<PanelItem>& items, 
     }
     if (item.is_matrix) {
       const int top = y - paint.px(22), column_step = paint.px(84), gap = paint.px(8);
-      for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j) {
+      for (int i = 0; i < item.size; ++i) {
+        for (int j = 0; j < item.size; ++j) {
           // Right-aligned numbers: m_ij is row i, column j (GLM stores it at [j][i]); one
           // wider than its column is drawn smaller.
           const std::string entry = format_entry(item.matrix[j][i]);
@@ -437,7 +437,7 @@ PanelDrawing lay_out_panel(Painter& paint, const std::vector<PanelItem>& items, 
         y += line;
       }
       piece.brackets = true;
-      piece.left = left, piece.right = left + paint.px(18) + 4 * column_step;
+      piece.left = left, piece.right = left + paint.px(18) + item.size * column_step;
       piece.top = top, piece.bottom = y - paint.px(20);
       y += paint.px(22);
     }

@@ -12,12 +12,13 @@
 
 namespace hg {
 
-// One entry of the panel on the right: a labelled 4x4 matrix or a line of text.
+// One entry of the panel on the right: a labelled matrix or a line of text.
 struct PanelItem {
   std::string label;
   bool is_matrix = false;
   glm::dmat4 matrix{1.0};
   glm::vec3 colour;
+  int size = 4;  // a matrix's rows and columns: 4, or 3 (its upper-left 3×3)
 };
 
 // Text near a pixel (top-left origin), e.g. an axis name at its arrow tip. A label goes

@@ -20,6 +20,12 @@ Value rows(const glm::dmat4& m) {
   return result;
 }
 
+Value rows(const glm::dmat3& m) {
+  Value result = Value::array();
+  for (int i = 0; i < 3; ++i) result.push_back({m[0][i], m[1][i], m[2][i]});
+  return result;
+}
+
 Value vec(const glm::dvec3& v) { return Value::array({v.x, v.y, v.z}); }
 Value vec(const glm::dvec4& v) { return Value::array({v.x, v.y, v.z, v.w}); }
 

@@ -25,6 +25,7 @@ struct ParseError : std::runtime_error {
 
 // Matrices as the slides write them: a list of 4 rows, m_ij = row i, column j.
 Value rows(const glm::dmat4& m);
+Value rows(const glm::dmat3& m);                  // 3 rows of 3
 Value quat(const slide::Quat& q);                 // [x, y, z, w], the vector part first
 Value quats(const std::vector<slide::Quat>& qs);  // a list of them: keys, control points
 Value vec(const glm::dvec3& v);

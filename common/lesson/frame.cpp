@@ -30,6 +30,11 @@ void Frame::matrix(const std::string& key, const Text& label, const glm::dmat4& 
   value(key, json::rows(m));
 }
 
+void Frame::matrix(const std::string& key, const Text& label, const glm::dmat3& m) {
+  panel_.push_back({translate(label), true, glm::dmat4(m), color::text, 3});
+  value(key, json::rows(m));
+}
+
 void Frame::value(const std::string& key, json::Value v) { values_[key] = std::move(v); }
 
 void Frame::values(const json::Value& object) {

@@ -45,6 +45,7 @@ class Frame : private detail::FrameCanvas, public View {
 
   // The panel (skipped with --plain) and the JSON "values", in the order given.
   void matrix(const std::string& key, const Text& label, const glm::dmat4& m);
+  void matrix(const std::string& key, const Text& label, const glm::dmat3& m);  // 3 rows
   void value(const std::string& key, json::Value v);
   void values(const json::Value& object);  // several at once: {{"near", N}, {"far", F}}
   // A quaternion: "label (x, y, z, w)" on the panel (format_quat), [x, y, z, w] in the JSON.

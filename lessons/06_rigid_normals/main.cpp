@@ -126,16 +126,8 @@ int main(int argc, char** argv) {
         hg::Text{"adjoint method: max |difference| = ", "adjungált módszer: max |eltérés| = "} +
         hg::format_entry(slide::max_abs_diff(X_inv, X_inv_rigid)));
     frame.matrix("M", "M = T(t) Ry(φ) S(s)" + (h != 0 ? " H_" + shear + "(h)" : "") + " =", M);
-    frame.matrix("N", {"N = (M̄⁻¹)ᵀ, M̄ = 3×3 of M:", "N = (M̄⁻¹)ᵀ, M̄ = M 3×3-as része:"},
-                 slide::to_mat4(N));
-    // The panel frames N as a 4×4 (its 3×3 in the corner); the JSON gets its 3 rows.
-    auto rows3 = [](const glm::dmat3& A) {
-      hg::json::Value rows = hg::json::Value::array();
-      for (const auto& row : slide::rows(A)) rows.push_back(row);
-      return rows;
-    };
-    frame.value("N", rows3(N));
-    frame.value("N_wrong", rows3(N_wrong));
+    frame.matrix("N", {"N = (M̄⁻¹)ᵀ, M̄ = 3×3 of M:", "N = (M̄⁻¹)ᵀ, M̄ = M 3×3-as része:"}, N);
+    frame.value("N_wrong", hg::json::rows(N_wrong));
     frame.value("det", det);
     frame.value("similarity", similar);
     frame.note("adj(M̄)ᵀ = det(M̄) N,  det M̄ = " + hg::format_entry(det));

@@ -55,8 +55,10 @@ void check_matrices(const hg::json::Value& frame, const std::vector<Shown>& show
     INFO("panel \"" << s.label << "\" against values." << s.key);
     const std::vector<std::string> entries = entries_after(frame, s.label);
     const glm::dmat4 m = shown_value(frame, s.key);
-    for (int k = 0; k < 16; ++k)
-      CHECK_MESSAGE(entries[k] == hg::format_entry(m[k % 4][k / 4]), "m_" << k / 4 << k % 4);
+    const int n = int(frame.at("values").at(s.key).size());  // 4 rows, or 3 (06's N)
+    REQUIRE(entries.size() == size_t(n * n));  // a 3×3 is printed as one, not in a 4×4
+    for (int k = 0; k < n * n; ++k)
+      CHECK_MESSAGE(entries[k] == hg::format_entry(m[k % n][k / n]), "m_" << k / n << k % n);
   }
   for (const std::string& label : matrix_labels(frame)) {
     bool known = false;

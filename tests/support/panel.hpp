@@ -23,7 +23,8 @@ inline std::vector<hg::TextBox> boxes(const hg::json::Value& frame) {
   return out;
 }
 
-// The 16 entries that follow the panel line `label`, row by row; FAILs when there are none.
+// The entries that follow the panel line `label`, row by row: 16, or 9 for a 3×3; FAILs
+// when there are none.
 inline std::vector<std::string> entries_after(const hg::json::Value& frame,
                                               const std::string& label) {
   const std::vector<hg::TextBox> text = boxes(frame);
@@ -32,7 +33,7 @@ inline std::vector<std::string> entries_after(const hg::json::Value& frame,
       std::vector<std::string> entries;
       for (size_t k = i + 1; k < text.size() && text[k].kind == "entry"; ++k)
         entries.push_back(text[k].text);
-      REQUIRE(entries.size() == 16);
+      REQUIRE((entries.size() == 16 || entries.size() == 9));
       return entries;
     }
   FAIL("no panel line " << label);
