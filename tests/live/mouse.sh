@@ -10,13 +10,7 @@ set -eu
 lessons=$1 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
 lesson=$lessons/01_translation
-fail() {
-  echo "FAIL: $*" >&2
-  exit 1
-}
-rm -rf "$work"
-mkdir -p "$work/out"
-cd "$work"
+. "$here/common.sh"
 "$lesson" --out default.png || fail "the still failed"
 
 . "$here/xvfb.sh"
@@ -51,21 +45,12 @@ point() {
   xdotool mousemove --window "$wid" "$1" "$2"
   sleep 0.3
 }
-# save N: presses s, waits for the Nth "saved" line; checks that the file is the still of
-# the printed command and differs from the default still; sets $command.
-save() {
+# save_changed N: saves, and the file is the still of the printed command and not the
+# default still.
+save_changed() {
   sleep 0.5  # ImGui settles in a frame or two after an input (ocornut/imgui#1206)
-  xdotool key --window "$wid" s
-  i=0
-  while [ "$(grep -c '^saved ' stdout.txt)" -lt "$1" ] && [ $i -lt 100 ]; do
-    sleep 0.1
-    i=$((i + 1))
-  done
-  saved=$(sed -n 's/^saved //p' stdout.txt | sed -n "${1}p")
-  command=$(sed -n 's/^  the same picture: //p' stdout.txt | sed -n "${1}p")
-  [ -n "$saved" ] && [ -f "$saved" ] || fail "s saved nothing: $(cat stdout.txt stderr.txt)"
-  eval "$command --out still-$1.png" || fail "the printed command failed: $command"
-  cmp -s "$saved" "still-$1.png" || fail "$saved is not the still of: $command"
+  save "$1"
+  same_as_still "$1"
   cmp -s "$saved" default.png && fail "the mouse changed nothing in the picture: $command"
   return 0
 }
@@ -74,7 +59,7 @@ save() {
 place --plain
 point $((x + w / 2)) $((y + h / 2))
 xdotool click 1
-save 1
+save_changed 1
 case "$command" in *" --plain"*) ;; *) fail "a click on the box gave no --plain: $command" ;; esac
 xdotool click 1 # off again
 # A drag of 60 pixels to the right across the first field of --t (0.01 a pixel).
@@ -87,7 +72,7 @@ sleep 0.3
 xdotool mousemove_relative 30 0
 sleep 0.3
 xdotool mouseup 1
-save 2
+save_changed 2
 case "$command" in
   *" --plain"*) fail "a second click left --plain on: $command" ;;
   *" --t 2."*",1,-1.5"*) ;;
@@ -97,7 +82,7 @@ esac
 place --progress
 point $((x + w / 4)) $((y + h / 2))
 xdotool click 1
-save 3
+save_changed 3
 case "$command" in
   *" --progress 0.2"[0-9][0-9]" "*) ;; # the slider's three decimals
   *) fail "a click a quarter along the progress slider gave: $command" ;;

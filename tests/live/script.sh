@@ -10,13 +10,7 @@ set -eu
 lessons=$1 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
 lesson=$lessons/01_translation
-fail() {
-  echo "FAIL: $*" >&2
-  exit 1
-}
-rm -rf "$work"
-mkdir -p "$work/out"
-cd "$work"
+. "$here/common.sh"
 
 # refused EXPECTED ARGS...: exit 2, one line on stderr holding EXPECTED, nothing written.
 refused() {
