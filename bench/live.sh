@@ -16,7 +16,7 @@ err=$(mktemp)
 for lesson in "$@"; do
   HOMOGEN_LIVE_STATS=1 "$dir/$lesson" --live --size 1280x720 --samples 4 >/dev/null 2>"$err" &
   app=$!
-  wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$lesson " | head -n 1)
+  wid=$(find_window "$lesson")
   sleep 1
   t0=$(ticks)
   sleep 3

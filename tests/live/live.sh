@@ -35,8 +35,7 @@ start() {
   shift
   "$program" --live "$@" >stdout.txt 2>stderr.txt &
   app=$!
-  wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^$(basename "$program") " |
-    head -n 1) || true
+  wid=$(find_window "$(basename "$program")") || true
   [ -n "$wid" ] || fail "$(basename "$program"): no window appeared: $(cat stderr.txt)"
 }
 # finish: the lesson's exit code in $rc once it ends (at most 10 s, else it is killed).
@@ -59,15 +58,7 @@ start "$lesson" --t 1,0.5,0
 [ "$(xdotool getwindowname "$wid")" = "01_translation — Translation" ] ||
   fail "the title is \"$(xdotool getwindowname "$wid")\""
 # Settled: the first picture drawn (however loaded the machine), no CPU for half a second.
-i=0
-before=$(ticks)
-while [ $i -lt 40 ]; do
-  sleep 0.5
-  now=$(ticks)
-  [ "$now" -eq "$before" ] && break
-  before=$now
-  i=$((i + 1))
-done
+settle
 sleep 2
 idle=$(($(ticks) - before))
 [ $idle -le 10 ] || fail "idle for 2 s, the window used $idle clock ticks of CPU (at most 10)"
@@ -117,11 +108,11 @@ leftover=$(ls -A out | grep -v '^01_translation-live-[123]\.png$' || true)
 # PageUp goes back.
 start "$lessons/14_skinning"
 xdotool key --window "$wid" Next 2>/dev/null || true  # a release to the window gone
-wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^00_pipeline " | head -n 1) ||
+wid=$(find_window 00_pipeline) ||
   fail "PageDown on 14_skinning opened no 00_pipeline: $(cat stderr.txt)"
 kill -0 $app 2>/dev/null || fail "PageDown: the lesson ended instead of opening the next"
 xdotool key --window "$wid" Prior 2>/dev/null || true  # a release to the window gone
-wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^14_skinning " | head -n 1) ||
+wid=$(find_window 14_skinning) ||
   fail "PageUp on 00_pipeline opened no 14_skinning: $(cat stderr.txt)"
 xdotool key --window "$wid" q 2>/dev/null || true
 finish

@@ -16,22 +16,13 @@ lesson=$lessons/01_translation
 . "$here/xvfb.sh"
 HOMOGEN_LIVE_LAYOUT=1 "$lesson" --live >stdout.txt 2>stderr.txt &
 app=$!
-wid=$(timeout 30 xdotool search --sync --onlyvisible --name "^01_translation " | head -n 1) ||
-  true
+wid=$(find_window 01_translation) || true
 [ -n "$wid" ] || fail "no window appeared: $(cat stderr.txt)"
 
 # place NAME: where the window last put control NAME, once it has settled (used no CPU
 # for half a second: its first frames size the controls' window): $x $y (top left), $w $h.
 place() {
-  i=0
-  before=$(ticks)
-  while [ $i -lt 40 ]; do
-    sleep 0.5
-    now=$(ticks)
-    [ "$now" -eq "$before" ] && break
-    before=$now
-    i=$((i + 1))
-  done
+  settle
   line=$(grep "^live: control $1 at " stderr.txt | tail -n 1)
   [ -n "$line" ] || fail "the window gave no place for $1: $(cat stderr.txt)"
   set -- $(echo "${line#*at }" | tr ',x' '  ')

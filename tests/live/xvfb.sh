@@ -1,6 +1,7 @@
-# Sourced by tests/live/live.sh and bench/live.sh: a private X server for a live window.
+# Sourced by the live tests and bench/live.sh: a private X server for a live window.
 # Sets DISPLAY, $xvfb (its pid), $app (the lesson's, set by the caller) and a trap that
-# ends both; ticks() is the CPU time $app has used, in clock ticks.
+# ends both; ticks() is the CPU time $app has used, in clock ticks, and settle() waits
+# until it uses none.
 n=70
 while [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ]; do n=$((n + 1)); done
 Xvfb :$n -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
@@ -15,3 +16,29 @@ while [ ! -e /tmp/.X11-unix/X$n ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1));
   exit 1
 }
 ticks() { awk '{print $14 + $15}' /proc/$app/stat; }
+# settle: waits until $app has used no CPU for half a second (at most 20 s), however
+# loaded the machine; $before is then its ticks.
+settle() {
+  i=0
+  before=$(ticks)
+  while [ $i -lt 40 ]; do
+    sleep 0.5
+    now=$(ticks)
+    [ "$now" -eq "$before" ] && break
+    before=$now
+    i=$((i + 1))
+  done
+}
+# find_window NAME: the id of the visible window whose title starts with "NAME " (waits
+# up to 30 s). xdotool ends a search that meets a window as it closes (BadWindow: the
+# lesson before it, replaced): such a search is tried again.
+find_window() {
+  i=0
+  while [ $i -lt 60 ]; do
+    found=$(xdotool search --onlyvisible --name "^$1 " 2>/dev/null | head -n 1) || true
+    [ -n "$found" ] && echo "$found" && return 0
+    sleep 0.5
+    i=$((i + 1))
+  done
+  return 1
+}
