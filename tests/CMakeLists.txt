@@ -80,13 +80,6 @@ if(HOMOGEN_SANITIZE)
     set_tests_properties(lessons.captions.${lesson} PROPERTIES LABELS "lessons;gl" ENVIRONMENT
                                                                HOMOGEN_LESSON=${lesson})
   endforeach()
-  # 09's captioned still: in a fresh Debian 12 chroot LeakSanitizer's own tracer crashes
-  # at the lesson's exit, every run, at the same place ("Tracer caught signal 11:
-  # addr=0x3670"), a fault of the sanitizer that leaves no report; ASan and UBSan still
-  # check this test, the leak check is off for it alone (the last detect_leaks wins).
-  set_tests_properties(
-    lessons.captions.09_decomposition PROPERTIES ENVIRONMENT_MODIFICATION
-                                                 "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
 # The Hungarian images have no English caption: each lesson's still, its animation's first
 # frame and its variants (HOMOGEN_VARIANTS: each variant's options, "|" between variants).
