@@ -225,10 +225,15 @@ std::string control_label(std::string_view name, std::string_view help,
 
 namespace {
 
-std::string exact_list(const double* x, size_t count) {
+// Numbers as the command line takes a list of them, comma-separated, each as `format`
+// writes it: exact_text (what reads back as the same double) or number_text (for --help).
+std::string list_text(const double* x, size_t count, std::string (*format)(double)) {
   std::string text;
-  for (size_t i = 0; i < count; ++i) text += (i ? "," : "") + exact_text(x[i]);
+  for (size_t i = 0; i < count; ++i) text += (i ? "," : "") + format(x[i]);
   return text;
+}
+std::string exact_list(const double* x, size_t count) {
+  return list_text(x, count, exact_text);
 }
 
 }  // namespace
@@ -279,20 +284,18 @@ void CommandLine::option(const char* name, const char* metavar, const char* help
 
 void CommandLine::option(const char* name, const char* metavar, const char* help,
                          glm::dvec3& value, Range range) {
-  controlled(
-      add(name, metavar,
-          std::string(help) + " (default " + number_text(value.x) + "," + number_text(value.y) +
-              "," + number_text(value.z) + ", each in " + range_text(range) + ")",
-          [&value, name, range](std::string_view text) {
-            value = parse_vec3(text, name, range);
-          }),
-      Control::vector, range, [&value] { return exact_list(&value.x, 3); });
+  controlled(add(name, metavar,
+                 std::string(help) + " (default " + list_text(&value.x, 3, number_text) +
+                     ", each in " + range_text(range) + ")",
+                 [&value, name, range](std::string_view text) {
+                   value = parse_vec3(text, name, range);
+                 }),
+             Control::vector, range, [&value] { return exact_list(&value.x, 3); });
 }
 
 void CommandLine::option(const char* name, const char* metavar, const char* help,
                          std::vector<double>& value, Range range) {
-  std::string defaults;
-  for (double x : value) defaults += (defaults.empty() ? "" : ",") + number_text(x);
+  const std::string defaults = list_text(value.data(), value.size(), number_text);
   controlled(
       add(name, metavar,
           std::string(help) + " (default " + defaults + ", each in " + range_text(range) + ")",
@@ -317,9 +320,8 @@ std::string direction_rule() {
 void CommandLine::direction(const char* name, const char* help, glm::dvec3& value,
                             Range range) {
   controlled(add(name, "X,Y,Z",
-                 std::string(help) + " (default " + number_text(value.x) + "," +
-                     number_text(value.y) + "," + number_text(value.z) + ", each in " +
-                     range_text(range) + "; " + direction_rule() + ")",
+                 std::string(help) + " (default " + list_text(&value.x, 3, number_text) +
+                     ", each in " + range_text(range) + "; " + direction_rule() + ")",
                  [&value, name, range](std::string_view text) {
                    value = parse_direction(text, name, range);
                  }),
@@ -337,11 +339,9 @@ void CommandLine::direction(const char* name, const char* help,
 }
 
 void CommandLine::rotation(const char* name, const char* help, AxisAngle& value, Range range) {
-  const double* numbers[] = {&value.axis.x, &value.axis.y, &value.axis.z, &value.degrees};
-  auto text = [numbers](auto format) {
-    std::string list;
-    for (const double* x : numbers) list += (list.empty() ? "" : ",") + format(*x);
-    return list;
+  auto text = [&value](std::string (*format)(double)) {  // X,Y,Z,DEG as it is now
+    const double numbers[] = {value.axis.x, value.axis.y, value.axis.z, value.degrees};
+    return list_text(numbers, 4, format);
   };
   controlled(add(name, "X,Y,Z,DEG",
                  std::string(help) + " (default " + text(number_text) + ", each in " +

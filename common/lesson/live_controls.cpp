@@ -1,6 +1,8 @@
 // live_controls.cpp: a live window's controls, built from the option declarations.
 #include "lesson/live_controls.hpp"
 
+#include "base/split.hpp"
+
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
@@ -42,11 +44,8 @@ void label(const char* text, const std::string& name) {
 // The numbers of a vector or a list as the command line gives them: "1,0.5,0".
 std::vector<double> numbers_of(const std::string& text) {
   std::vector<double> values;
-  for (size_t start = 0; start <= text.size();) {
-    const size_t comma = std::min(text.find(',', start), text.size());
-    values.push_back(std::strtod(text.substr(start, comma - start).c_str(), nullptr));
-    start = comma + 1;
-  }
+  for (std::string_view part : split(text, ','))
+    values.push_back(std::strtod(std::string(part).c_str(), nullptr));
   return values;
 }
 
