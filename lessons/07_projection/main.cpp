@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   lesson.option("--fovy", "DEG", "vertical field of view φ", fovy, {1, 179});
   lesson.option("--near", "N", "near plane distance N > 0 (n = −N)", N, {0.01, 50});
   lesson.option("--far", "F", "far plane distance F > N (f = −F)", F, {0.02, 100});
-  lesson.option("--frustum", "L,R,B,T", "an asymmetric frustum at the near plane, not --fovy's",
+  lesson.option("--frustum", "L,R,B,T", "asymmetric frustum at the near plane; none: --fovy's",
                 frustum, 4, {-50, 50});
   lesson.option("--separation", "E", "stereo: eye separation", separation, {0, 4});
   lesson.option("--convergence", "D", "stereo: distance of the shared screen", convergence,

@@ -38,9 +38,9 @@ int main(int argc, char** argv) {
   lesson.rotation("--from", "key q0: rotation by DEG about the axis X,Y,Z", from, {-720, 720});
   lesson.rotation("--to", "key q1 (DEG + 360: -q1, the same orientation)", to, {-720, 720});
   lesson.option("--t", "T", "slerp's t of a still (--keys: how far along the keys)", t, {0, 1});
-  lesson.option("--naive", "beside slerp: matrix (1-t)M0 + tM1, or euler: E(h, p, r) mixed",
+  lesson.option("--naive", "interpolation beside slerp: (1-t)M0 + tM1, or E(h, p, r) mixed",
                 naive, {"matrix", "euler"});
-  lesson.rotations("--keys", "instead of --from/--to: squad, T over the keys in equal shares",
+  lesson.rotations("--keys", "keys for squad, not --from/--to; T runs through them evenly",
                    keys, {-720, 720}, 3);
 
   return lesson.run(argc, argv, [&](hg::Frame& frame) {
