@@ -14,7 +14,8 @@
 // renders on each backend, refuses (exit 1, the golden untouched) when they disagree
 // beyond the limits, else says whether and how much the golden changes, writes
 // WORK_DIR/NAME.update.png (old | new | difference × 4) where it does, and writes the
-// golden and NAME.txt (the renderer, the font and FreeType it was made with).
+// golden and NAME.txt (the renderer, the font and FreeType it was made with). A golden
+// whose pixels stay but whose bytes the lessons now write otherwise takes the new bytes.
 //
 // Two files of the same bytes hold the same pixels, and are passed without decoding;
 // otherwise homogen-compare (HOMOGEN_COMPARE) measures them, as in another project's CI.
@@ -178,7 +179,10 @@ int update(const std::string& name, const std::string& lesson, const std::string
     const Verdict v =
         compare(golden, fresh, Limits{0, 0, ""}, {"--side-by-side", shown.string()});
     if (v.exit_code == 0) {
-      std::cout << name << ": unchanged pixels\n";  // another encoding of the same picture
+      // Another encoding of the same picture: the golden takes the lessons' bytes, so that
+      // the check passes it without decoding (a run of homogen-compare saved).
+      std::cout << name << ": unchanged pixels, re-encoded as the lessons write them\n";
+      fs::copy_file(fresh, golden, fs::copy_options::overwrite_existing);
       return 0;
     }
     std::cout << name << ": changed: " << v.said << "; old | new | diff: " << shown << "\n";
