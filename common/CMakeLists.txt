@@ -70,6 +70,7 @@ homogen_layer(
           json.cpp
           output.cpp
           png_check.cpp
+          png_process.cpp
           signals.cpp
           stamp.cpp
   LINKS homogen_math nlohmann_json::nlohmann_json
@@ -184,6 +185,14 @@ set_target_properties(
 target_link_libraries(homogen-encoders PRIVATE homogen_encoding homogen_warnings)
 install(TARGETS homogen-encoders LIBRARY DESTINATION lib/homogen)
 add_dependencies(programs homogen-encoders)
+# homogen-png, beside the module: a still's PNG encoder, in a process of its own
+# (io/png_process.hpp).
+add_executable(homogen-png io/png_process_main.cpp)
+set_target_properties(homogen-png PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                             ${PROJECT_BINARY_DIR}/lib/homogen)
+target_link_libraries(homogen-png PRIVATE homogen_encoding homogen_warnings)
+install(TARGETS homogen-png RUNTIME DESTINATION lib/homogen)
+add_dependencies(programs homogen-png)
 
 # Two images compared as the golden tests do (homogen-compare, tests/golden), on OpenImageIO.
 add_library(homogen_compare STATIC io/compare.cpp)

@@ -22,7 +22,7 @@ set(HOMOGEN_LESSONS
 function(homogen_add_lesson name)
   add_executable(${name} ${name}/main.cpp)
   target_link_libraries(${name} PRIVATE homogen_lesson homogen_warnings)
-  add_dependencies(${name} homogen-encoders) # opened at run time (encoders.hpp)
+  add_dependencies(${name} homogen-encoders homogen-png) # run-time parts (encoders.hpp)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                            ${PROJECT_BINARY_DIR}/lessons)
   homogen_install(${name}) # into bin/: shaders and fonts need no files beside it, the

@@ -101,11 +101,14 @@ endif()
 run(/ ${bin}/homogen-compare ${PREFIX}/cwd/out/02_rotation.png
     ${PREFIX}/cwd/out/02_rotation.png)
 
-# The encoders are a module at ../lib/homogen/ from bin/ (common/io/encoders.hpp): the prefix
-# moves as a whole, and an animation (GIF and MP4) renders from the moved one.
-if(NOT EXISTS ${PREFIX}/lib/homogen/homogen-encoders.so)
-  message(FATAL_ERROR "cmake --install put no homogen-encoders.so into ${PREFIX}/lib/homogen")
-endif()
+# The encoders are a module and a still's PNG encoder at ../lib/homogen/ from bin/
+# (common/io/encoders.hpp, png_process.hpp): the prefix moves as a whole, and an animation
+# (GIF and MP4) and a still render from the moved one.
+foreach(part homogen-encoders.so homogen-png)
+  if(NOT EXISTS ${PREFIX}/lib/homogen/${part})
+    message(FATAL_ERROR "cmake --install put no ${part} into ${PREFIX}/lib/homogen")
+  endif()
+endforeach()
 file(REMOVE_RECURSE ${PREFIX}.moved)
 file(RENAME ${PREFIX} ${PREFIX}.moved)
 file(MAKE_DIRECTORY ${PREFIX}.moved/anim)
@@ -124,4 +127,8 @@ foreach(file s.gif s.mp4 s/frame_0001.png)
     message(FATAL_ERROR "03_scaling from the moved prefix wrote no ${file}")
   endif()
 endforeach()
+run(/ ${PREFIX}.moved/bin/03_scaling --size 640x360 --out ${PREFIX}.moved/anim/still.png)
+if(NOT EXISTS ${PREFIX}.moved/anim/still.png)
+  message(FATAL_ERROR "03_scaling from the moved prefix wrote no still")
+endif()
 file(REMOVE_RECURSE ${PREFIX}.moved)

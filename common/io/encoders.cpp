@@ -22,16 +22,8 @@ struct Loaded {
   std::string error;  // why not, when encoders is null
 };
 
-// ../lib/homogen/homogen-encoders.so from the folder of the running program.
-std::filesystem::path module_path() {
-  std::error_code error;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
-  const std::filesystem::path folder = error ? std::filesystem::path(".") : self.parent_path();
-  return (folder / ".." / "lib" / "homogen" / "homogen-encoders.so").lexically_normal();
-}
-
 Loaded load() {
-  const std::string path = module_path().string();
+  const std::string path = encoder_file("homogen-encoders.so").string();
   // The module is never closed: its encoders live as long as the program.
   void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!module) return {nullptr, one_line("the encoder module: " + std::string(dlerror()))};
@@ -60,6 +52,13 @@ Loader& loader() {
 std::once_flag started;
 
 }  // namespace
+
+std::filesystem::path encoder_file(std::string_view name) {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  const std::filesystem::path folder = error ? std::filesystem::path(".") : self.parent_path();
+  return (folder / ".." / "lib" / "homogen" / name).lexically_normal();
+}
 
 void preload_encoders() {
   std::call_once(started, [] {

@@ -9,11 +9,13 @@
 //
 // The module lies at ../lib/homogen/homogen-encoders.so from the program's own folder:
 // in the build tree as where it is installed, so a lesson moved with its module runs.
+// A still's one PNG is encoded by homogen-png beside it instead (png_process.hpp).
 #pragma once
 
 #include "base/image.hpp"
 #include "base/sink.hpp"
 
+#include <filesystem>
 #include <memory>
 #include <string_view>
 
@@ -40,6 +42,9 @@ class Encoders {
  protected:
   ~Encoders() = default;
 };
+
+// The file NAME of the encoders' folder, ../lib/homogen/ from the program's own.
+std::filesystem::path encoder_file(std::string_view name);
 
 // Starts loading the module on a thread of its own; later calls do nothing.
 void preload_encoders();

@@ -4,6 +4,7 @@
 #include "base/error.hpp"
 #include "io/checked_file.hpp"   // CheckedFile, fail, why, check_file
 #include "io/frames_folder.hpp"  // check_frames, is_frame_name, animation_files, remove_frames
+#include "io/png_process.hpp"
 #include "io/signals.hpp"
 #include "io/stamp.hpp"
 
@@ -68,9 +69,16 @@ int sync_directory(const fs::path& dir) {
 }
 
 void encode_png(const Image& image, CheckedFile& file) {
-  const Encoders& png = encoders();  // a module that will not load is no write error
+  // A still's encoder process, else the module: one that will not start, load or answer
+  // is no write error, but its own (exit 4).
+  const Encoders* module = png_process_started() ? nullptr : &encoders();
   try {
-    png.write_png(image, file);
+    if (module)
+      module->write_png(image, file);
+    else
+      encode_png_in_process(image, file);
+  } catch (const Error&) {
+    throw;
   } catch (const std::runtime_error& error) {
     file.check();  // a write error is the better account
     fail(file.shown(), error.what());

@@ -8,6 +8,7 @@
 #include "io/encoders.hpp"
 #include "io/frame_writer.hpp"
 #include "io/output.hpp"
+#include "io/png_process.hpp"
 #include "io/signals.hpp"
 
 #include <algorithm>
@@ -90,7 +91,7 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
   Offscreen target(options.width, options.height, samples);
   // Once the target is made (a size or sample count it refuses needs no encoder), while
   // the first frame is drawn (encoders.hpp).
-  if (options.picture) preload_encoders();
+  if (options.picture && !png_process_started()) preload_encoders();
   Renderer renderer;
   const bool animated = options.frames >= 2;
   std::vector<Outputs::Animation> animations;
@@ -175,6 +176,8 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     // touches nothing; a failure later removes what was reserved.
     const OutputPlan plan = plan_outputs(options);
     Outputs outputs(plan);
+    // A still's PNG encoder loads beside the context and the drawing (png_process.hpp).
+    if (options.picture && !plan.frames) start_png_process();
 
     GLContext context(options.backend, options.device);
     const int samples =

@@ -343,7 +343,9 @@ std::string libraries_loaded(const std::vector<std::string>& args, const TempDir
 
 }  // namespace
 
-TEST_CASE("common contract: words load no image library; a render loads the encoder module") {
+TEST_CASE(
+    "common contract: words and a still load no image library; an animation loads the "
+    "encoder module") {
   TempDir dir;
   for (const std::vector<std::string>& words :
        std::vector<std::vector<std::string>>{{"--help"},
@@ -364,10 +366,18 @@ TEST_CASE("common contract: words load no image library; a render loads the enco
     if (words[0] != "--diagnose" && !driver_preloaded)
       CHECK(loaded.find("libLLVM") == std::string::npos);
   }
-  const std::string loaded = libraries_loaded({"--plain", "--size", "64x64"}, dir);
-  CHECK(loaded.find("homogen-encoders.so") != std::string::npos);
-  CHECK(loaded.find("libOpenImageIO") != std::string::npos);
+  // A still's PNG is homogen-png's to encode (io/png_process.hpp); the frames of an
+  // animation are the module's, in the lesson's own process.
+  const std::string still = libraries_loaded({"--plain", "--size", "64x64"}, dir);
+  CHECK(still.find("file=") != std::string::npos);
+  for (const char* heavy : {"libOpenImageIO", "libavcodec", "homogen-encoders"})
+    CHECK_MESSAGE(still.find(heavy) == std::string::npos, heavy << " was loaded by a still");
   CHECK(std::filesystem::exists(dir.path / "out" / (first_lesson() + ".png")));
+  const std::string animation = libraries_loaded(
+      {"--plain", "--size", "64x64", "--frames", "2", "--anim", "gif", "--out", "a.png"}, dir);
+  CHECK(animation.find("homogen-encoders.so") != std::string::npos);
+  CHECK(animation.find("libOpenImageIO") != std::string::npos);
+  CHECK(std::filesystem::exists(dir.path / "a.gif"));
 }
 
 TEST_CASE("common contract: a lesson without its encoder module exits 4, one line, no file") {
@@ -388,6 +398,49 @@ TEST_CASE("common contract: a lesson without its encoder module exits 4, one lin
   for (const auto& item : std::filesystem::directory_iterator(dir.path))
     left.push_back(item.path().filename().string());
   CHECK(left == std::vector<std::string>{"bin"});  // no x.png, x/, x.gif, x.mp4, temporary
+}
+
+namespace {
+
+// The names below dir, to see that a failed run left nothing.
+std::vector<std::string> names_in(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& item : std::filesystem::recursive_directory_iterator(dir))
+    names.push_back(std::filesystem::relative(item.path(), dir).string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("common contract: a still whose PNG encoder is missing or fails exits 4, one line") {
+  TempDir dir;
+  std::filesystem::create_directory(dir.path / "bin");
+  const std::filesystem::path copy = dir.path / "bin" / first_lesson();
+  std::filesystem::copy_file(lesson(first_lesson()), copy);
+  const std::filesystem::path encoder = dir.path / "lib" / "homogen" / "homogen-png";
+  const std::vector<std::string> still = {copy.string(), "--out", (dir.path / "x.png").string(),
+                                          "--size",      "64x36", "--plain"};
+  SUBCASE("missing") {
+    const Run r = run(still);
+    CHECK(r.exit_code == 4);
+    CHECK(r.err == first_lesson() + ": the PNG encoder " + encoder.string() +
+                       ": No such file or directory\n");
+    CHECK(names_in(dir.path) == std::vector<std::string>{"bin", "bin/" + first_lesson()});
+  }
+  SUBCASE("ends without an answer") {  // e.g. a library of its own missing
+    std::filesystem::create_directories(encoder.parent_path());
+    std::ofstream(encoder)
+        << "#!/bin/sh\necho 'cannot start: no libOpenImageIO' >&2\nexit 127\n";
+    std::filesystem::permissions(encoder, std::filesystem::perms::owner_all);
+    const Run r = run(still);
+    CHECK(r.exit_code == 4);
+    CHECK(r.err == first_lesson() + ": the PNG encoder " + encoder.string() +
+                       " exited with 127: cannot start: no libOpenImageIO\n");
+    CHECK(names_in(dir.path) == std::vector<std::string>{"bin", "bin/" + first_lesson(), "lib",
+                                                         "lib/homogen",
+                                                         "lib/homogen/homogen-png"});
+  }
 }
 
 TEST_CASE("common contract: --out none writes only the --json, the same numbers and text") {
