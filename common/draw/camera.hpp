@@ -44,5 +44,9 @@ Camera fit(const std::vector<glm::dvec3>& points, Viewport viewport, int top_mar
 
 // The eight corners of the box from lo to hi: what fit() needs to keep a box in view.
 std::vector<glm::dvec3> corners(glm::dvec3 lo, glm::dvec3 hi);
+// Those of the cube [−half, half]³ about the origin.
+inline std::vector<glm::dvec3> corners(double half) {
+  return corners(glm::dvec3(-half), glm::dvec3(half));
+}
 
 }  // namespace hg

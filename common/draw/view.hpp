@@ -78,6 +78,10 @@ class View {
   std::array<View, N> rows() const {
     return first<N>(rows(N));
   }
+  template <int Rows, int Columns>  // auto [a, b, c, d] = frame.grid<2, 2>();
+  std::array<View, Rows * Columns> grid() const {
+    return first<Rows * Columns>(grid(Rows, Columns));
+  }
 
   // The camera at `eye` looking at `center`, with vertical field fovy, its subject below
   // the caption band and the heading.
@@ -96,9 +100,10 @@ class View {
   void ground(double half_extent = 4);
   void axes(double length = 1.6);
 
-  // A lesson object, lit; recorded in the JSON with its matrices, viewport and bounds.
-  void draw(const std::string& name, const Mesh& mesh, const glm::dmat4& model,
-            glm::vec3 colour = color::object);
+  // A lesson object, lit; recorded in the JSON with its matrices, viewport and bounds. The
+  // default model: the mesh where it was built (a mesh built in world space).
+  void draw(const std::string& name, const Mesh& mesh,
+            const glm::dmat4& model = glm::dmat4(1.0), glm::vec3 colour = color::object);
   // The same with a lesson's own program; `uniforms` sets its extra uniforms just before
   // the draw (objects are drawn after the lesson's draw function returns: capture by
   // value). Where the program moves the vertices (skinning), `bounds` gives the min and
