@@ -47,6 +47,18 @@ void Frame::quat(const std::string& key, const Text& label, const slide::Quat& q
   value(key, json::quat(q));
 }
 
+void Frame::point(const std::string& key, const Text& label, const glm::dvec3& p,
+                  glm::vec3 colour) {
+  note(label + format_vector(slide::point(p)), colour);
+  value(key, json::vec(p));
+}
+
+void Frame::vector(const std::string& key, const Text& label, const glm::dvec4& v,
+                   glm::vec3 colour) {
+  note(label + format_vector(v), colour);
+  value(key, json::vec(v));
+}
+
 void Frame::note(const Text& text, glm::vec3 colour) {
   panel_.push_back({translate(text), false, glm::dmat4(1.0), colour});
 }

@@ -51,6 +51,13 @@ class Frame : private detail::FrameCanvas, public View {
   // A quaternion: "label (x, y, z, w)" on the panel (format_quat), [x, y, z, w] in the JSON.
   void quat(const std::string& key, const Text& label, const slide::Quat& q,
             glm::vec3 colour = color::text);
+  // A point p of space: "label (x, y, z, 1)" on the panel (format_vector), [x, y, z] in
+  // the JSON; a vector of homogeneous coordinates (a point before the divide, a direction
+  // with w = 0): "label (x, y, z, w)" on the panel, [x, y, z, w] in the JSON.
+  void point(const std::string& key, const Text& label, const glm::dvec3& p,
+             glm::vec3 colour = color::text);
+  void vector(const std::string& key, const Text& label, const glm::dvec4& v,
+              glm::vec3 colour = color::text);
   void note(const Text& text, glm::vec3 colour = color::text);
 
   // What the lesson does with the frame once its draw function returned.
