@@ -128,7 +128,6 @@ homogen_layer(
           scene_camera.cpp
           scene_dot.cpp
           scene_mapped.cpp
-          scene_pixel.cpp
           scene_rectangle.cpp
           scene_sphere.cpp
           shape_letter_f.cpp
@@ -138,6 +137,7 @@ homogen_layer(
           shape_colonnade.cpp
           camera_views.cpp
           scene_clip_volume.cpp
+          space_cell.cpp
           ghosts_steps.cpp
           ghosts_step.cpp
   LINKS homogen_gl

@@ -193,6 +193,12 @@ std::string format_point(const glm::dvec3& p) {
   return "(" + format_entry(p.x) + ", " + format_entry(p.y) + ", " + format_entry(p.z) + ")";
 }
 
+std::string format_pixel(glm::dvec2 p) {
+  char text[64];
+  std::snprintf(text, sizeof text, "(%.0f, %.0f)", p.x, p.y);
+  return text;
+}
+
 std::string format_vector(const glm::dvec4& v) {
   return "(" + format_entry(v.x) + ", " + format_entry(v.y) + ", " + format_entry(v.z) + ", " +
          format_entry(v.w) + ")";

@@ -72,6 +72,8 @@ std::vector<TextBox> draw_caption(Image& image, const Caption& caption,
 std::string format_entry(double value, double noise = 1e-12);
 // A point as the panel prints it: "(2.50, 1.50, -1.00)".
 std::string format_point(const glm::dvec3& p);
+// A window position in whole pixels (printf's %.0f): "(412, 305)".
+std::string format_pixel(glm::dvec2 p);
 // A homogeneous vector, w included: "(0.00, 1.00, 0.00, 0.00)".
 std::string format_vector(const glm::dvec4& v);
 // A quaternion as the JSON writes it, vector part first: "[0.20, 0.80, 0.28, 0.50]".

@@ -5,9 +5,11 @@
 //   hg::volume_labels(view, V, P);                               // "near", "far"
 #pragma once
 
+#include "base/text.hpp"
 #include "draw/view.hpp"
 
 #include <string>
+#include <vector>
 
 namespace hg {
 
@@ -16,6 +18,17 @@ namespace hg {
 // objects "near plane: NAME" and "far plane: NAME".
 void volume(View& view, const glm::dmat4& V, const glm::dmat4& P, glm::vec3 colour,
             const std::string& name = "");
+
+// What a view needs to keep the volume in sight (View::fit): its edges' ends (as View::lines
+// draws them), after `also`, e.g. the camera's body.
+std::vector<glm::dvec3> volume_framing(const glm::dmat4& V, const glm::dmat4& P,
+                                       const std::vector<glm::dvec3>& also = {});
+
+// The camera itself in the world, its volume hanging from it: its body (mesh::camera_body),
+// a grey lesson object `name` at V⁻¹, its volume's edges in `colour`, and `label` beside
+// the body (skipped with --plain, like View::label).
+void camera_in_world(View& view, const std::string& name, const glm::dmat4& V,
+                     const glm::dmat4& P, glm::vec3 colour, const Text& label);
 
 // "near" and "far" beside the middle of the top edge of its near and far planes (skipped
 // with --plain, like View::label).
