@@ -304,12 +304,10 @@ add_test(NAME layers
 set_tests_properties(layers PROPERTIES LABELS docs)
 
 # Every lesson at most 150 lines and every label placed by the library, not by a literal
-# offset. 07 is longer still, held to its length now.
-add_test(
-  NAME lesson_shape
-  COMMAND
-    ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} "-DLESSONS=${lesson_names}" -DLIMIT=150
-    "-DLONGER=07_projection=173" -P ${CMAKE_CURRENT_SOURCE_DIR}/lesson_shape.cmake)
+# offset.
+add_test(NAME lesson_shape
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} "-DLESSONS=${lesson_names}"
+                 -DLIMIT=150 -P ${CMAKE_CURRENT_SOURCE_DIR}/lesson_shape.cmake)
 set_tests_properties(lesson_shape PROPERTIES LABELS docs)
 
 # homogen-compare's verdicts and exit codes, on two goldens, a truncated copy of one and

@@ -4,12 +4,17 @@
 // bottom row), e.g.
 //   const hg::CameraViews views = hg::outside_and_through(
 //       frame, {{"perspective", V, P_p, hg::color::accent, {"the frustum"}, {"through P_p"}}},
-//       {.seen = {.from = {1, 0.6, 0.45}}, .around = {eye + 1.2, eye - 1.2}, .aspect = 4.0 / 3},
+//       {.around = {eye + 1.2, eye - 1.2}, .aspect = 4.0 / 3},
 //       hg::colonnade);
+// A stereo pair is two eyes E apart on the x axis of the camera V between them, looking
+// down −z along parallel axes, each through an asymmetric frustum onto the one screen they
+// share at distance D (slide::stereo_frustum): stereo_eye makes each a camera to show,
+// stereo_views shows the pair.
 #pragma once
 
 #include "base/text.hpp"
 #include "draw/camera.hpp"  // Fit
+#include "draw/mesh.hpp"
 #include "draw/view.hpp"
 
 #include <functional>
@@ -26,10 +31,11 @@ struct ShownCamera {
 };
 
 struct CameraShow {
-  Fit seen;                        // where the views from outside look from
+  // Where the views from outside look from: from the right, above and behind the cameras.
+  Fit seen{.from = {1, 0.6, 0.45}, .fovy_degrees = 30};
   std::vector<glm::dvec3> around;  // kept in those views besides the volumes (the bodies)
   double aspect;                   // width/height of the cameras' screens
-  std::string together;  // not empty: one view from outside for all, so named ("stereo")
+  std::string together{};  // not empty: one view from outside for all, so named (stereo)
 };
 
 struct CameraViews {
@@ -49,5 +55,25 @@ CameraViews outside_and_through(View& frame, const std::vector<ShownCamera>& cam
 // the eyes of a stereo pair is their parallax.
 void parallax(CameraViews& views, const std::vector<ShownCamera>& cameras, double aspect,
               const std::string& name, const Mesh& mesh);
+
+struct SharedScreen {
+  glm::dmat4 V;   // the view between the eyes (each eye's: T(∓E/2, 0, 0) V)
+  double D;       // its distance in front of the eyes (the convergence)
+  double phi;     // the vertical field of view it spans: D tan(φ/2) above and below
+  double aspect;  // its width/height
+};
+
+// The eye on `side` (−1 the left, +1 the right) with its view V_e and projection P_e:
+// "left eye" in x's red or "right eye" in z's blue, its heading naming the other's grey.
+ShownCamera stereo_eye(int side, const glm::dmat4& V_e, const glm::dmat4& P_e);
+
+// outside_and_through with the eyes in one view from outside ("stereo"), which looks down
+// from above them (screen.V's up) with their forward to the right, at how.seen's field of
+// view; in it the screen they share, "shared screen"; and in each eye's view `mesh` as the
+// other eye sees it (parallax, objects named after `name`).
+CameraViews stereo_views(View& frame, const std::vector<ShownCamera>& eyes,
+                         const SharedScreen& screen, const CameraShow& how,
+                         const std::function<void(View&, const std::string&)>& scene,
+                         const std::string& name, const Mesh& mesh);
 
 }  // namespace hg

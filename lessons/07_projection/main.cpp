@@ -17,8 +17,7 @@
 // cross-section at the scene's middle (distance d). --mode stereo: two off-axis frusta
 // sharing the screen at --convergence. Animation: the view widens from 1/3 to full size.
 // Left out on purpose: clipping itself, the viewport and depth-range step, the simple P_O.
-#include "draw/camera_views.hpp"     // hg::outside_and_through: volumes from outside, through
-#include "draw/scene_rectangle.hpp"  // hg::rectangle: the screen the eyes share
+#include "draw/camera_views.hpp"     // hg::outside_and_through, stereo_views: two ways
 #include "draw/shape_colonnade.hpp"  // hg::colonnade: two rows of columns, parallel lines
 #include "lesson/lesson.hpp"         // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"  // slide::P_o, P_p, P_p_printed, fov, stereo_frustum, view_volume
@@ -67,7 +66,7 @@ int main(int argc, char** argv) {
     const bool perspective = mode == "perspective" || mode == "both";
     // The camera being projected, above the floor and looking down the rows (−z in eye).
     const glm::dvec3 eye{0, 7, 2}, middle{0, 0.4, -6};
-    const glm::dmat4 V = glm::lookAt(eye, middle, {0, 1, 0}), V_inv = slide::rigid_inverse(V);
+    const glm::dmat4 V = glm::lookAt(eye, middle, {0, 1, 0});
     const double d = glm::length(middle - eye);         // distance of the scene's middle
     const double widen = (1 + 2 * frame.progress) / 3;  // the animation widens the view
     const double phi = widen * fovy * deg, aspect = 4.0 / 3.0;  // this φ; the screen's w/h
@@ -76,8 +75,7 @@ int main(int argc, char** argv) {
                                      : slide::frustum_from_fovy(phi, aspect, N);
     // Signed planes n = −N, f = −F (erratum 5); drawn as is: it equals glm::frustum.
     const glm::dmat4 P_p = slide::minus_P_p(p.l, p.r, p.b, p.t, -N, -F);  // POI slide: P_p
-    const double k = d / N;  // the box has the frustum's cross-section at distance d
-    const slide::Frustum o = k * p;
+    const slide::Frustum o = (d / N) * p;  // the box: the frustum's cross-section at distance d
     const glm::dmat4 P_o = slide::P_o(o.l, o.r, o.b, o.t, -N, -F);  // POI slide: P_o
 
     // The cameras shown: the box, the frustum, or the two eyes of a stereo pair.
@@ -95,42 +93,21 @@ int main(int argc, char** argv) {
       const slide::Frustum e = slide::stereo_frustum(phi, aspect, N, convergence, offset);
       const glm::dmat4 V_e = slide::T(-offset, 0, 0) * V;  // POI slide: the eye moved by offset
       cameras.push_back(
-          {side < 0 ? "left eye" : "right eye", V_e,
-           slide::minus_P_p(e.l, e.r, e.b, e.t, -N, -F), side < 0 ? hg::color::x : hg::color::z,
-           hg::Text("stereo: two asymmetric frusta", "sztereó: két aszimmetrikus csonka gúla"),
-           side < 0
-               ? hg::Text("left eye (grey: the right eye's)", "bal szem (szürke: a jobb szemé)")
-               : hg::Text("right eye (grey: the left eye's)",
-                          "jobb szem (szürke: a bal szemé)")});
+          hg::stereo_eye(side, V_e, slide::minus_P_p(e.l, e.r, e.b, e.t, -N, -F)));
     }
 
-    // From outside on top, one framing for every volume, so their sizes compare (stereo:
-    // one view, from above the eyes, forward to the right); through each camera below.
-    hg::Fit seen{.from = {1, 0.6, 0.45}, .fovy_degrees = 30};
-    if (stereo)
-      seen = {.from = slide::transform_direction(V_inv, {0, 1, 0}),
-              .up = {-1, 0, 0},
-              .fovy_degrees = 30};
+    // From outside on top, volumes and bodies framed alike, so sizes compare; through each below.
     const double screen = (p.r - p.l) / (p.t - p.b);  // the cameras' screens' width/height
-    const hg::CameraShow how{.seen = seen,
-                             .around = {eye + 1.2, eye - 1.2},
-                             .aspect = screen,
-                             .together = stereo ? "stereo" : ""};
-    hg::CameraViews views = hg::outside_and_through(frame, cameras, how, hg::colonnade);
-    if (stereo) {  // the screen both eyes share, at distance D, and the parallax
-      const double h = convergence * std::tan(phi / 2), a = aspect * h;
-      hg::rectangle(views.outside[0], V_inv, -a, a, -h, h, -convergence, hg::color::accent,
-                    {"shared screen", "közös ernyő"});
-      hg::parallax(views, cameras, screen, "columns", hg::mesh::colonnade());
-    }
+    const hg::CameraShow how{.around = {eye + 1.2, eye - 1.2}, .aspect = screen};
+    if (stereo)  // both eyes in one view from outside, the screen they share at distance D
+      hg::stereo_views(frame, cameras, {V, convergence, phi, aspect}, how, hg::colonnade,
+                       "columns", hg::mesh::colonnade());
+    else
+      hg::outside_and_through(frame, cameras, how, hg::colonnade);
 
     // The panel: the matrices drawn with, and where the slide's printed form differs.
-    const double fovy_now = (std::atan(p.t / N) - std::atan(p.b / N)) / deg;  // top to bottom
-    frame.values({{"fovy", fovy_now},
-                  {"near", N},
-                  {"far", F},
-                  {"d", d},
-                  {"frustum", {p.l, p.r, p.b, p.t}}});
+    frame.value("fovy", (std::atan(p.t / N) - std::atan(p.b / N)) / deg);  // top to bottom
+    frame.values({{"near", N}, {"far", F}, {"d", d}, {"frustum", {p.l, p.r, p.b, p.t}}});
     if (mode == "ortho") {  // the two factors of P_o, signed planes n = −N, f = −F
       const glm::dvec3 t{-(o.r + o.l) / 2, -(o.t + o.b) / 2, (N + F) / 2};  // −box centre
       frame.matrix("T", {"T(t), t = −box centre:", "T(t), t = −a doboz közepe:"}, slide::T(t));
@@ -160,8 +137,8 @@ int main(int argc, char** argv) {
       frame.note(
           {"eye views: T(±E/2, 0, 0) V, left +", "szemek nézete: T(±E/2, 0, 0) V, bal +"});
     }
-    const double w = k * (p.r - p.l), h = k * (p.t - p.b);  // the screen seen at d
-    if (!frustum && mode != "ortho") {  // POI slide: φ = 2 arctan(w/(2d)), both ways
+    const double w = o.r - o.l, h = o.t - o.b;  // the screen seen at d: the box's
+    if (!frustum && mode != "ortho") {          // POI slide: φ = 2 arctan(w/(2d)), both ways
       frame.note(
           {"fields of view, φ = 2 arctan(w/(2d)):", "látószögek, φ = 2 arctan(w/(2d)):"});
       frame.note(
