@@ -129,7 +129,6 @@ homogen_layer(
           scene_camera.cpp
           scene_dot.cpp
           scene_mapped.cpp
-          scene_pixel.cpp
           scene_rectangle.cpp
           scene_sphere.cpp
           shape_letter_f.cpp
@@ -139,6 +138,7 @@ homogen_layer(
           shape_colonnade.cpp
           camera_views.cpp
           scene_clip_volume.cpp
+          space_cell.cpp
           ghosts_steps.cpp
           ghosts_step.cpp
   LINKS homogen_gl
