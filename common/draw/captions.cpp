@@ -265,12 +265,13 @@ class CoverageSums {
 // away, then further out in steps of `step`, up to `reach`, in 16 directions; among places
 // about as near, the side facing away from its view's centre first. "Free": inside the
 // views' area, clear of the caption band, of every box placed before it and of the drawn
-// objects, `gap` in from the views' edges. A label with no free place goes where it covers
+// objects, `gap` in from the views' edges, and `apart` from every other label (two labels
+// side by side read as one: "S" beside "p" as "S p"). A label with no free place goes where it covers
 // the fewest object pixels
 // without covering text, or, without such a place either, right of its point.
 void place_labels(std::vector<TextBox>& placed, const std::vector<TextBox>& labels,
-                  const std::vector<Label>& of, Area views, int band, int gap, int step,
-                  int reach, const Coverage& objects) {
+                  const std::vector<Label>& of, Area views, int band, int gap, int apart,
+                  int step, int reach, const Coverage& objects) {
   if (labels.empty()) return;  // no summed-area table to build
   const TextBox band_box{"band", "", 0, 0, views.right(), band};
   const CoverageSums covered(objects);
@@ -309,8 +310,16 @@ void place_labels(std::vector<TextBox>& placed, const std::vector<TextBox>& labe
       const bool inside = box.x >= views.x + gap && box.x + box.width <= views.right() - gap &&
                           box.y >= 0 && box.y + box.height <= views.bottom() - gap;
       return inside && !box.overlaps(band_box) &&
-             std::none_of(placed.begin(), placed.end(),
-                          [&](const TextBox& other) { return box.overlaps(other); });
+             std::none_of(placed.begin(), placed.end(), [&](const TextBox& other) {
+               if (other.kind != "label") return box.overlaps(other);
+               const TextBox around{"",
+                                    "",
+                                    other.x - apart,
+                                    other.y - apart,
+                                    other.width + 2 * apart,
+                                    other.height + 2 * apart};
+               return box.overlaps(around);
+             });
     };
     TextBox chosen = box_at({0, {1, 0}, double(gap)});
     int fewest = -1;
@@ -490,8 +499,8 @@ std::vector<TextBox> draw_caption(Image& image, const Caption& caption,
       colours.push_back(label.colour);
       sizes.push_back(20);
     }
-  place_labels(placed, labels, label_of, views, layout.band(), paint.px(6), paint.px(6),
-               paint.px(120), objects);
+  place_labels(placed, labels, label_of, views, layout.band(), paint.px(6), paint.px(12),
+               paint.px(6), paint.px(120), objects);
 
   paint.text(layout.margin(), layout.title_baseline(), caption.title, bold, title_size,
              color::text);

@@ -1,6 +1,7 @@
 // Labels never collide: for option sets that once put text on text, every piece of text a
 // frame draws (title, formula, headings, labels, the panel's lines and entries: the JSON's
-// "text" boxes) is clear of every other, no label reaches into the caption band, and no
+// "text" boxes) is clear of every other, two labels keep a gap that reads as two (not "S"
+// beside "p" read as "S p"), no label reaches into the caption band, and no
 // label lies on a drawn object (the JSON's "on_objects": the label's pixels that the
 // renderer's stencil marks as an object's). The
 // same at every shape of image ("sizes: ..."), and the panel's entries are the matrices'.
@@ -8,6 +9,7 @@
 #include "../support/panel.hpp"  // boxes, entries_after, captioned
 #include "draw/captions.hpp"     // hg::TextBox, hg::format_entry
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -32,6 +34,14 @@ std::vector<std::string> text_faults(const hg::json::Value& frame, int width, in
   return faults;
 }
 
+// How far apart two boxes are: the wider of the gaps between them across and down (0 where
+// they touch or overlap).
+int gap(const hg::TextBox& a, const hg::TextBox& b) {
+  const int across = std::max(b.x - (a.x + a.width), a.x - (b.x + b.width));
+  const int down = std::max(b.y - (a.y + a.height), a.y - (b.y + b.height));
+  return std::max({across, down, 0});
+}
+
 }  // namespace
 
 TEST_CASE(
@@ -39,6 +49,7 @@ TEST_CASE(
     "object") {
   const int width = 640, height = 360;
   const int band = int(std::lround(110.0 * height / 720));  // common/draw/layout.cpp
+  const int apart = int(std::lround(12.0 * height / 720));  // common/draw/captions.cpp
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
       {"00_pipeline", {"--lang", "hu"}},
       {"00_pipeline", {"--point", "-1,-1,1", "--frames", "5"}},
@@ -54,6 +65,7 @@ TEST_CASE(
       {"04_shear", {"--shear", "yx", "--lang", "hu"}},
       {"04_shear", {"--shear", "zy", "--s", "3"}},
       {"04_shear", {"--t", "0.5", "--lang", "hu"}},
+      {"05_composition", {}},
       {"05_composition", {"--lang", "hu", "--frames", "4"}},
       {"05_composition", {"--order", "SRT,RST", "--t", "0,0,0.5", "--phi", "-40"}},
       {"05_composition", {"--order", "TRS,TSR", "--s", "1.5,1.5,1.5", "--lang", "hu"}},
@@ -101,10 +113,16 @@ TEST_CASE(
         if (text[i].kind == "label")
           CHECK_MESSAGE(text[i].y >= band, "frame " << frame.at("index").get<int>() << ": \""
                                                     << text[i].text << "\" in the band");
-        for (size_t j = i + 1; j < text.size(); ++j)
+        for (size_t j = i + 1; j < text.size(); ++j) {
           CHECK_MESSAGE(!text[i].overlaps(text[j]),
                         "frame " << frame.at("index").get<int>() << ": \"" << text[i].text
                                  << "\" overlaps \"" << text[j].text << "\"");
+          if (text[i].kind == "label" && text[j].kind == "label")
+            CHECK_MESSAGE(gap(text[i], text[j]) >= apart,
+                          "frame " << frame.at("index").get<int>() << ": \"" << text[i].text
+                                   << "\" and \"" << text[j].text << "\" "
+                                   << gap(text[i], text[j]) << " px apart");
+        }
       }
     }
   }
