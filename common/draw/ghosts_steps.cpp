@@ -21,19 +21,18 @@ Mesh step_path(const Steps& steps, glm::dvec3 point) {
 }
 
 void draw_steps(View& view, const std::string& name, const Mesh& mesh, const Steps& steps,
-                const std::string& suffix) {
+                glm::dvec3 point, const std::string& suffix) {
   const int n = int(steps.factors.size());
-  const glm::dvec3 centre = 0.5 * (mesh.aabb_min + mesh.aabb_max);  // what a label names
   for (int k = 1; k < n && k <= steps.done; ++k) {
     const glm::dmat4 M_k = steps.product(k);
     const std::string so_far = slide::product_text(steps.factors.substr(n - k));
     view.ghost(so_far + suffix, mesh, M_k);
-    view.label(slide::transform_point(M_k, centre), so_far);
+    view.label(slide::transform_point(M_k, point), so_far);
   }
   const glm::dmat4 M = steps.product(steps.done);
   view.draw(name + suffix, mesh, M, color::white);
   if (steps.done >= n)
-    view.label(slide::transform_point(M, centre), slide::product_text(steps.factors));
+    view.label(slide::transform_point(M, point), slide::product_text(steps.factors));
 }
 
 }  // namespace hg

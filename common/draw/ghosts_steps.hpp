@@ -2,7 +2,9 @@
 // factor after another (T R S: S first, then R, then T). A grey ghost of the object after
 // each finished step but the last, labelled with the product so far (S, R S); the object
 // with the product up to now, labelled with the whole product once every step is done;
-// and the path of one of its points through the steps, in orange.
+// and the path of one of its points through the steps, in orange. Each label names the
+// place that point has reached: ghosts that share a centre (S and R S, both about the
+// origin) are told apart by where their traced points lie.
 #pragma once
 
 #include "draw/view.hpp"
@@ -25,8 +27,9 @@ struct Steps {
 Mesh step_path(const Steps& steps, glm::dvec3 point);
 
 // The ghosts and the object: ghost k is named with the product after k steps and
-// `suffix` ("R S (TRS)"), the object `name` + suffix.
+// `suffix` ("R S (TRS)"), the object `name` + suffix; each labelled at `point` (object
+// space, the point step_path traces) as that step has moved it.
 void draw_steps(View& view, const std::string& name, const Mesh& mesh, const Steps& steps,
-                const std::string& suffix = "");
+                glm::dvec3 point, const std::string& suffix = "");
 
 }  // namespace hg

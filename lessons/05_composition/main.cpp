@@ -5,10 +5,10 @@
 //     T R S p = T(R(S p))      S first, then R, then T.
 //   Here T = T(t), R = Ry(φ) (or Rx, Rz with --axis), S = S(s), each as on its own slide.
 // The picture: the same T, R, S in two orders side by side (--order; default T R S beside
-// R T S: T R against R T). The airplane after each step is a grey ghost labelled with the
-// product so far (S, R S, T R S), blue after the last; the orange path is its nose: straight
-// for S and T, an arc about the axis through the ORIGIN for R. R after T swings the moved
-// airplane round the origin, R before T turns it in place. The animation: a step a third.
+// R T S: T R against R T). The airplane after each step is a grey ghost, its nose labelled
+// with the product so far (S, R S, T R S), blue after the last; the orange path is its
+// nose: straight for S and T, an arc about the axis through the ORIGIN for R. R after T
+// swings it round the origin, R before T turns it in place. The animation: a step a third.
 // Erratum 2: the slide's "NM ≠ MN for any N, M" holds only in general; the panel shows two
 // rotations about the same axis commuting, Ry(φ) Ry(30°) = Ry(30°) Ry(φ), beside T R ≠ R T.
 // Left out on purpose: rotation about a point (lesson 02), taking a product apart (09).
@@ -45,7 +45,7 @@ std::array<std::string, 2> parse_order(std::string_view text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  glm::dvec3 t{2.2, 0, 0};                             // translation vector t, scene units
+  glm::dvec3 t{2.2, 0, 1.2};                           // translation vector t, off the x axis
   double phi = 90;                                     // rotation angle φ, degrees
   std::string axis = "y";                              // the axis R turns about
   glm::dvec3 s{1.5, 1, 0.7};                           // scale factors s_x, s_y, s_z
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
       view.draw("nose path" + which, frame.mesh(hg::step_path(M, nose)), glm::dmat4(1.0),
                 hg::color::white);
       view.label(nose, "p", hg::color::accent);
-      hg::draw_steps(view, "airplane", hg::mesh::airplane(), M, which);
+      hg::draw_steps(view, "airplane", hg::mesh::airplane(), M, nose, which);
     }
     frame.value("T", hg::json::rows(T));
     frame.value("R", hg::json::rows(R));

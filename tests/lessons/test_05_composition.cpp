@@ -6,6 +6,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::translate, rotate, scale: the reference
 
+#include <cmath>
+
 using namespace hg::test;
 
 TEST_CASE("05_composition: by default T R S beside R T S, products of the slide's T, R, S") {
@@ -13,8 +15,8 @@ TEST_CASE("05_composition: by default T R S beside R T S, products of the slide'
   const hg::json::Value doc = lesson_json("05_composition", dir, {});
   const hg::json::Value& frame = doc.at("frames").at(0);
   const hg::json::Value& values = frame.at("values");
-  // Defaults: t = (2.2, 0, 0), φ = 90° about y, s = (1.5, 1, 0.7).
-  const glm::dvec3 t(2.2, 0, 0), s(1.5, 1, 0.7);
+  // Defaults: t = (2.2, 0, 1.2), φ = 90° about y, s = (1.5, 1, 0.7).
+  const glm::dvec3 t(2.2, 0, 1.2), s(1.5, 1, 0.7);
   const double phi = glm::radians(90.0);
   CHECK(value(frame, "T") == slide::T(t));
   CHECK(value(frame, "R") == slide::Ry(phi));
@@ -25,10 +27,11 @@ TEST_CASE("05_composition: by default T R S beside R T S, products of the slide'
                    S = glm::scale(I, s);
   CHECK(slide::max_abs_diff(value(frame, "TRS"), T * R * S) < 1e-15);
   CHECK(slide::max_abs_diff(value(frame, "RTS"), R * T * S) < 1e-15);
-  // T R S puts the centre at t; R T S swings it about y: Ry(90°) (2.2, 0, 0) = (0, 0, −2.2).
+  // T R S puts the centre at t; R T S swings it about y: Ry(90°) (2.2, 0, 1.2) = (1.2, 0, −2.2).
   CHECK(slide::max_abs_diff(slide::translation_of(value(frame, "TRS")), t) < 1e-15);
-  CHECK(slide::max_abs_diff(slide::translation_of(value(frame, "RTS")), {0, 0, -2.2}) < 1e-15);
-  CHECK(values.at("TR_RT_max_diff").get<double>() == doctest::Approx(2.2));  // |t − R t|
+  CHECK(slide::max_abs_diff(slide::translation_of(value(frame, "RTS")), {1.2, 0, -2.2}) <
+        1e-15);
+  CHECK(values.at("TR_RT_max_diff").get<double>() == doctest::Approx(3.4));  // |t − R t|, z
   // Erratum 2: Ry(φ) Ry(30°) = Ry(30°) Ry(φ) (exactly, up to rounding).
   CHECK(values.at("same_axis_max_diff").get<double>() < 1e-15);
   // The airplane is drawn with each order's M, its ghosts with the products so far.
@@ -61,7 +64,7 @@ TEST_CASE("05_composition: --order names the two products, --axis picks R") {
 TEST_CASE("05_composition: the animation applies the factors one after another") {
   TempDir dir;
   const hg::json::Value doc = lesson_json("05_composition", dir, {"--frames", "3"});
-  const glm::dvec3 t(2.2, 0, 0), s(1.5, 1, 0.7);
+  const glm::dvec3 t(2.2, 0, 1.2), s(1.5, 1, 0.7);
   const double phi = glm::radians(90.0);
   // Frame k of N = 3 is 3k/2 steps along: 0, 1.5 (S done, the second factor half way), 3.
   const hg::json::Value& first = doc.at("frames").at(0);
@@ -80,4 +83,21 @@ TEST_CASE("05_composition: bad --order and --s exit 2 and touch no file") {
   check_rejected("05_composition", {"--order", "TRS,TRS"}, 2);
   check_rejected("05_composition", {"--order", "TRX,RTS"}, 2);
   check_rejected("05_composition", {"--s", "1,0,1"}, 2);
+}
+
+TEST_CASE("05_composition: the nose's way through the T step keeps off the x axis") {
+  // After R S (Ry(90°)) the nose (0, 0, −0.9) points along −x; a t along x would drag its
+  // way under the red x axis (drawn 1.6 long) for its whole length.
+  TempDir dir;
+  const hg::json::Value frame = lesson_json("05_composition", dir, {}).at("frames").at(0);
+  const glm::dvec3 nose{0, 0, -0.9};  // the lesson's traced point
+  const glm::dvec3 from = slide::transform_point(model_of(frame, "R S (TRS)"), nose);
+  const glm::dvec3 to = slide::transform_point(model_of(frame, "airplane (TRS)"), nose);
+  double under = 0;  // the length of the way within 0.15 of the axis' arrow
+  for (int k = 0; k < 100; ++k) {
+    const glm::dvec3 p = glm::mix(from, to, (k + 0.5) / 100);
+    if (p.x > 0 && p.x < 1.6 && std::hypot(p.y, p.z) < 0.15)
+      under += glm::length(to - from) / 100;
+  }
+  CHECK(under < 0.3);  // crossing the axis, not running along it
 }
