@@ -9,6 +9,7 @@ add_executable(
   unit/test_captions.cpp
   unit/test_cli.cpp
   unit/test_json.cpp
+  unit/test_meshes.cpp
   unit/test_output.cpp
   unit/test_readback.cpp
   unit/test_soak.cpp

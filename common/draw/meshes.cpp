@@ -33,7 +33,8 @@ const Mesh& arrow() {
 const Mesh& airplane() {
   static const Mesh m = [] {
     const glm::vec3 body{0.33f, 0.55f, 0.78f}, wing{0.92f, 0.92f, 0.90f};
-    const glm::vec3 fin = color::accent, nose{0.84f, 0.23f, 0.20f};
+    // The fin slate, not orange: the accent draws the ways the airplane goes beside it.
+    const glm::vec3 fin{0.30f, 0.34f, 0.42f}, nose{0.84f, 0.23f, 0.20f};
     Mesh plane;
     plane.add_box({0, 0, 0.05f}, {0.14f, 0.14f, 0.75f}, body);       // fuselage along z
     plane.add_box({0, 0, -0.82f}, {0.09f, 0.09f, 0.08f}, nose);      // red nose at -z
