@@ -11,11 +11,11 @@
 //   tr(R̄) = 1 + 2 cos φ (R̄ the 3×3; the 4×4's is 2 + 2 cos φ), R⁻¹ = Rᵀ = R(−φ), |R| = 1.
 //   About the axis through p parallel to z:  X = T(p) Rz(φ) T(−p)  (here for x and y too).
 // The picture: an airplane (nose −z, wings x, fin +y) turned by R about --axis: Rx pitches
-// the nose up, Ry turns it left, Rz lifts the right wing; the grey ghost is where it starts.
-// The orange arc follows the nose (the wing tip for z) from 0 to φ; small arcs on the axes
-// show the positive sense. With --pivot p ≠ 0 two views: left R alone, which swings the
-// airplane at p about the ORIGIN; right the slide's X = T(p) R T(−p): T(−p) takes p to the
-// origin, R turns, T(p) takes it back: it turns in place. φ runs from 0 to --phi.
+// the nose up, Ry turns it left, Rz lifts the right wing; the grey ghost is where it starts,
+// off the axes (`home`): R swings it about the origin. The orange arc follows the nose (the
+// wing tip for z) from 0 to φ; small arcs on the axes show the positive sense. With --pivot
+// p ≠ 0 two views: left R alone, which swings the airplane at p about the ORIGIN; right the
+// slide's X = T(p) R T(−p): T(−p) takes p to the origin, R turns, T(p) back: in place.
 // Left out on purpose: an arbitrary axis (lesson 10), Euler angles (08). No erratum applies.
 #include "draw/arcs.hpp"      // hg::Arc, hg::stroke: an arc swept by a rotation, its head
 #include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   std::string axis = "y";       // the axis of R_i(φ): x, y or z
   double phi_deg = 60;          // the angle φ, degrees, counter-clockwise (right-hand rule)
   glm::dvec3 p{0.0, 0.0, 0.0};  // the pivot p the axis goes through; the origin: X = R
-  constexpr double airplane = 1.25;  // the airplane's scale, scene units
+  constexpr double airplane = 1.25;           // the airplane's scale, scene units
+  constexpr glm::dvec3 home{1.7, 0.6, -1.4};  // its start without --pivot: clear of each axis
   constexpr double axes = 2.4;       // the world axes' length: longer than the airplane
   constexpr double axis_half = 1.8;  // half the length of the axis line through p
 
@@ -63,12 +64,12 @@ int main(int argc, char** argv) {
     const double trace = slide::trace(slide::upper3x3(R));  // slide: tr = 1 + 2 cos φ (3×3)
     const bool pivot = glm::length(p) > 0;
     const glm::dmat4 I(1.0);  // the arcs and the axis line are drawn in world space
-    const glm::dmat4 start = slide::T(p) * slide::S(airplane, airplane, airplane);  // at p
+    const glm::dmat4 start = slide::T(pivot ? p : home) * slide::S(glm::dvec3(airplane));
     const glm::dmat3 unit(1.0);                  // its columns: the axes' unit vectors
     const glm::dvec3 e = unit[slide::index(i)];  // the axis of R
     const bool wing = i == slide::Axis::z;       // Rz spins the nose: follow the right wing tip
     const bool on_axis = glm::length(glm::cross(p, e)) < 1e-12;  // p on R's axis: X = R
-    const glm::dvec3 q = p + airplane * (wing ? 0.95 * unit[0] : -0.9 * unit[2]);
+    const glm::dvec3 q = slide::transform_point(start, wing ? 0.95 * unit[0] : -0.9 * unit[2]);
     const glm::vec3 colours[3] = {hg::color::x, hg::color::y, hg::color::z};
     // Each view: the axis through c, the ghost at the start, M_of(φ) = T(c) R T(−c), the arc.
     const hg::Mesh& plane = hg::mesh::airplane();
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
       for (int k = 0; k <= 8; ++k)
         for (const glm::dvec3& corner : hg::corners(plane.aabb_min, plane.aabb_max))
           seen.push_back(slide::transform_point(M_of(phi_end * k / 8) * start, corner));
-      view.fit(seen, {.from = {4.6, 2.9, 7.6}, .fill = 0.92});
+      view.fit(seen, {.from = {6.2, 5.5, 6.2}, .fill = 0.92});
       view.ground();
       view.axes(axes);
       // The positive sense of R about an axis k at `at`: 270° from at + 0.2 × the next axis.
@@ -94,9 +95,7 @@ int main(int argc, char** argv) {
       if (c != glm::dvec3(0)) {  // the axis through p, parallel to the world axis
         sense(slide::index(i), c + (axis_half - 0.2) * e);
         const std::vector<glm::vec3> ends{c - axis_half * e, c + axis_half * e};
-        view.draw("axis through p" + which,
-                  frame.mesh(hg::stroke(ends, {0.018f, colours[slide::index(i)]})), I,
-                  hg::color::white);
+        view.path("axis through p" + which, ends, {0.018f, colours[slide::index(i)]});
         view.label(c, "p");
       }
       view.ghost("airplane (start)" + which, plane, start);
@@ -105,8 +104,7 @@ int main(int argc, char** argv) {
       if (std::abs(phi) > 1e-9) {
         const hg::Arc way{c, e, q, phi};
         const hg::Stroke how{0.02f, hg::color::accent, .16, .07};  // its head at φ
-        view.on_top().draw("arc of φ" + which, frame.mesh(hg::stroke(way.points(64), how)), I,
-                           hg::color::white);
+        view.on_top().path("arc of φ" + which, way.points(64), how);
         view.label(way.middle(), "φ = " + hg::format_degrees(phi, 0), hg::color::accent);
       }
     };

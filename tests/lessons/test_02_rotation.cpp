@@ -2,6 +2,8 @@
 // R⁻¹ = Rᵀ, |R| = 1 and tr = 1 + 2 cos φ of the 3×3; X = T(p) R T(−p) keeps p fixed and is
 // R when p is the origin; φ runs from 0 to --phi along the animation.
 #include "../support/lesson.hpp"
+#include "../support/panel.hpp"  // captioned
+#include "draw/camera.hpp"       // hg::corners
 #include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::rotate, glm::translate: the references
@@ -76,6 +78,40 @@ TEST_CASE("02_rotation: X about a pivot on the x axis, --axis x, is T(p) Rx(φ) 
                                glm::rotate(glm::dmat4(1.0), phi, {1, 0, 0}) *
                                glm::translate(glm::dmat4(1.0), -p);
   CHECK(slide::max_abs_diff(X, reference) < 1e-14);
+}
+
+TEST_CASE("02_rotation: by default the airplane is clear of the world axes, the arc large") {
+  // The axes x, y, z are drawn 2.4 long from the origin (the lesson's `axes`); none may
+  // run through the airplane's box (object space) at its start or at φ.
+  TempDir dir;
+  const hg::json::Value frame = lesson_json("02_rotation", dir, {}).at("frames").at(0);
+  for (const std::string name : {"airplane", "airplane (start)"}) {
+    const hg::json::Value& o = object(frame, name);
+    const glm::dmat4 to_object = slide::inverse(hg::json::to_mat4(o.at("model")));
+    const glm::dvec3 lo = vec3(o.at("aabb").at(0)), hi = vec3(o.at("aabb").at(1));
+    for (int i = 0; i < 3; ++i) {
+      int pierced = 0;  // of 241 points along the axis
+      for (int k = 0; k <= 240; ++k) {
+        glm::dvec3 on_axis(0);
+        on_axis[i] = 2.4 * k / 240;
+        const glm::dvec3 p = slide::transform_point(to_object, on_axis);
+        pierced += glm::all(glm::greaterThan(p, lo)) && glm::all(glm::lessThan(p, hi));
+      }
+      INFO(name << ", axis " << std::string(1, "xyz"[i]));
+      CHECK(pierced == 0);
+    }
+  }
+  // The arc of φ, seen on the 1280x720 still: at least 250 pixels corner to corner (it
+  // was 150, hard to read from the back of a lecture hall).
+  const hg::json::Value still = captioned("02_rotation", "1280x720").at("frames").at(0);
+  const hg::json::Value& arc = object(still, "arc of φ");
+  glm::dvec2 lo(1e9), hi(-1e9);
+  for (const glm::dvec3& c :
+       hg::corners(vec3(arc.at("aabb").at(0)), vec3(arc.at("aabb").at(1)))) {
+    const glm::dvec2 p = pixel_of(still, "arc of φ", c, 720);
+    lo = glm::min(lo, p), hi = glm::max(hi, p);
+  }
+  CHECK(glm::distance(lo, hi) >= 250);
 }
 
 TEST_CASE("02_rotation: a bad --axis, --phi or --pivot exits 2 and touches no file") {

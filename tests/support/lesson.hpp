@@ -48,6 +48,23 @@ inline json::Value lesson_json(const std::string& name, const TempDir& dir,
   return json::parse(slurp(dir.path / "x.json"));
 }
 
+// Runs `name` captioned at 1280x720 with `args`, its still dir/x.png and its JSON dir/x.json;
+// returns the JSON (the picture is for read_png).
+inline json::Value captioned_still(const std::string& name, const TempDir& dir,
+                                   std::vector<std::string> args) {
+  std::vector<std::string> command = {lesson(name),
+                                      "--size",
+                                      "1280x720",
+                                      "--out",
+                                      (dir.path / "x.png").string(),
+                                      "--json",
+                                      (dir.path / "x.json").string()};
+  command.insert(command.end(), args.begin(), args.end());
+  const Run r = run(command);
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  return json::parse(slurp(dir.path / "x.json"));
+}
+
 // Frame 0 of lesson_json(name, args), run once per test program for each lesson and
 // option set: for the cases that read only the numbers, several of which ask for the same
 // run (each run costs most of a second, mostly loading shared libraries).
@@ -143,6 +160,21 @@ inline glm::dvec3 vec3(const json::Value& v) {
 // A quaternion from JSON [x, y, z, w], w the scalar part.
 inline slide::Quat quat(const json::Value& v) {
   return slide::Quat{vec3(v), v.at(3).get<double>()};
+}
+
+// Where world point `p` lies on an image `height` pixels tall, through the camera of the
+// object called `name` (its view, projection and GL viewport): pixels from the top-left
+// corner, as the JSON's text boxes are.
+inline glm::dvec2 pixel_of(const json::Value& frame, const std::string& name, glm::dvec3 p,
+                           int height) {
+  const json::Value& o = object(frame, name);
+  const glm::dvec4 clip =
+      json::to_mat4(o.at("projection")) * json::to_mat4(o.at("view")) * glm::dvec4(p, 1.0);
+  const glm::dvec2 ndc = glm::dvec2(clip) / clip.w;
+  const json::Value& v = o.at("viewport");  // [x, y, w, h], origin bottom-left
+  const double x = v.at(0).get<double>() + (ndc.x + 1) * v.at(2).get<double>() / 2;
+  const double y = v.at(1).get<double>() + (ndc.y + 1) * v.at(3).get<double>() / 2;
+  return {x, height - y};
 }
 
 }  // namespace hg::test
