@@ -12,13 +12,11 @@
 //   uniform matrices are not equal: they give the same point only after the homogeneous
 //   divide; with a uniform --s the panel shows both and a corner through each.
 // The picture: a letter F (blue, its front face painted cream with a counter-clockwise
-// arrow, its back face grey), its grey ghost where it starts, and the F drawn with S(s):
-// S scales positions, so the F also moves away from (or through) the origin. Under a
+// arrow, its back face grey), its see-through ghost where it starts, and the F drawn with
+// S(s): S scales positions, so the F also moves away from (or through) the origin. Under a
 // mirror the F reads backwards and the arrow turns clockwise, or the grey back face comes
-// to the front: the winding of every triangle flips. With --frame u the F is scaled along
-// f^x = u/|u| (f^y, f^z complete it by the slide's orthonormal basis, lesson 10), by
-// X = F S(s) Fᵀ; the orange and grey arrows are f^x, f^y, f^z. The animation runs s from
-// (1, 1, 1) to --s; a negative factor passes through 0, where the F is flat (S singular).
+// to the front: the winding of every triangle flips. --frame u scales along f^x = u/|u|
+// by X = F S(s) Fᵀ (f^y, f^z by the slide's basis, lesson 10): orange f^x, grey f^y, f^z.
 // Left out on purpose: scaling about a point other than the origin (T S T⁻¹, lesson 05)
 // and normals under scaling (lesson 06).
 #include "base/error.hpp"           // hg::UsageError: a zero scale factor names its option
@@ -26,6 +24,7 @@
 #include "lesson/lesson.hpp"        // hg::Lesson, hg::Frame: options, drawing, images, JSON
 #include "math/slides.hpp"          // slide::S, S_w, scale_along, R_half_turn, det4
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -83,15 +82,17 @@ int main(int argc, char** argv) {
     }
     frame.fit(seen, {.from = {2.4, 1.9, 5.2}, .fill = 0.85});
     frame.ground();
-    frame.axes();
-    frame.ghost("F (object space)", F_letter, glm::dmat4(1.0));
+    frame.on_top().axes();  // the axes and the ghost over the F: a larger one holds them
+    frame.on_top().ghost("F (object space)", F_letter, glm::dmat4(1.0));
     frame.draw("F", F_letter, M, hg::color::white);
     if (u) {  // the frame F S(s) Fᵀ scales along: f^x orange, f^y and f^z grey
       const char* names[3] = {"fˣ", "fʸ", "fᶻ"};
-      for (int k = 0; k < 3; ++k) {  // arrows 1.4 long: clear of the letter
-        const glm::dvec3 tip = 1.4 * F[k];
-        frame.arrow(std::string("f") + "xyz"[k], glm::dvec3(0), tip,
-                    k == 0 ? hg::color::accent : hg::color::muted);
+      for (int k = 0; k < 3; ++k) {  // each arrow over the letter, past it at every s
+        double length = 1.4;
+        for (const glm::dvec3& q : seen) length = std::max(length, glm::dot(q, F[k]) + 0.3);
+        const glm::dvec3 tip = length * F[k];
+        frame.on_top().arrow(std::string("f") + "xyz"[k], glm::dvec3(0), tip,
+                             k == 0 ? hg::color::accent : hg::color::muted);
         frame.label(tip, names[k], k == 0 ? hg::color::accent : hg::color::muted);
       }
     }

@@ -94,19 +94,20 @@ int main(int argc, char** argv) {
       if (k == 3)  // X against the untouched airplane
         view.ghost("airplane (object space)", hg::mesh::airplane(),
                    slide::S(glm::dvec3(airplane)));
-      // r with the line of the axis through the origin; s and t where they show the basis.
+      // r with the line of the axis through the origin; s and t where they show the basis,
+      // over the airplane and over a world axis they may lie on (--axis 1,0,0: s on z).
       const glm::dvec3 r_k = slide::transform_direction(stage[k], r);
       view.lines({glm::vec3(-1.6 * r_k), glm::vec3(1.6 * r_k)}, glm::vec4(hg::color::muted, 1));
-      view.arrow("r" + n, {0, 0, 0}, basis * r_k, hg::color::accent);
+      view.on_top().arrow("r" + n, {0, 0, 0}, basis * r_k, hg::color::accent);
       view.label(basis * r_k, "r", hg::color::accent);
       // s (named for what it is in each stage), and t in stages 0 and 1.
       const std::array<const char*, 4> s_name = {"s", "s", "Rx(α) y", "X s"};
       const glm::dvec3 s_k = slide::transform_direction(stage[k], s);
-      view.arrow("s" + n, {0, 0, 0}, basis * s_k, hg::color::muted);
+      view.on_top().arrow("s" + n, {0, 0, 0}, basis * s_k, hg::color::muted);
       view.label(basis * s_k, s_name[k], hg::color::muted);
       if (k >= 2) continue;
       const glm::dvec3 t_k = slide::transform_direction(stage[k], t);
-      view.arrow("t" + n, {0, 0, 0}, basis * t_k, hg::color::muted);
+      view.on_top().arrow("t" + n, {0, 0, 0}, basis * t_k, hg::color::muted);
       view.label(basis * t_k, "t", hg::color::muted);
     }
     // The way of s's tip by α: about x in stage 2 (from M s = y), about r in stage 3.

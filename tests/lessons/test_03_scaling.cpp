@@ -3,6 +3,7 @@
 // the uniform S and diag(1, 1, 1, 1/s) agree only after the divide (erratum 19), and
 // F S(s) Fᵀ stretches along f^x; s runs from (1, 1, 1) to --s along the animation.
 #include "../support/lesson.hpp"
+#include "../support/png.hpp"  // read_png, colour_at
 #include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::scale, glm::rotate: the references
@@ -86,4 +87,31 @@ TEST_CASE("03_scaling: a --frame however short has its direction: 1e-300,0,0 is 
   const glm::dmat3 F =
       slide::upper3x3(value(still("03_scaling", {"--frame", "1e-300,0,0"}), "F"));
   CHECK(F[0] == glm::dvec3(1, 0, 0));
+}
+
+TEST_CASE("03_scaling: the frame's fˣ and the world's y show over the F that holds them") {
+  // The frame variant (lessons/variants.cmake): fˣ = (1, 1, 0)/√2 runs into the F; with
+  // --s 2,2,2 the F is drawn round the y axis. Each shaft, near its tip, shows its colour.
+  {
+    TempDir dir;
+    const hg::json::Value frame =
+        captioned_still("03_scaling", dir, {"--s", "1.8,1,1", "--frame", "1,1,0"})
+            .at("frames")
+            .at(0);
+    const hg::Image image = read_png(dir.path / "x.png");
+    const hg::json::Value& fx = object(frame, "fx");
+    const glm::dmat4 model = hg::json::to_mat4(fx.at("model"));  // the arrow mesh runs along y
+    const glm::dvec3 near_tip = slide::transform_point(model, {0, 0.7, 0});
+    const glm::dvec3 c = colour_at(image, pixel_of(frame, "fx", near_tip, 720));
+    CHECK(c.r - c.b > 0.35);  // the accent orange, not the F's cream (r − b 0.15)
+  }
+  {
+    TempDir dir;
+    const hg::json::Value frame =
+        captioned_still("03_scaling", dir, {"--s", "2,2,2"}).at("frames").at(0);
+    const hg::Image image = read_png(dir.path / "x.png");
+    const glm::dvec3 c = colour_at(image, pixel_of(frame, "F", {0, 1.1, 0}, 720));
+    INFO("rgb " << c.r << " " << c.g << " " << c.b);
+    CHECK((c.g - c.r > 0.04 && c.g - c.b > 0.04));  // green under the ghost; the F: r > g
+  }
 }

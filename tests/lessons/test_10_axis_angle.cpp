@@ -2,10 +2,12 @@
 // X = Mᵀ Rx(α) M and Goldman's R are the slide's, equal glm::rotate, and grow with the
 // animation; a zero axis or an angle out of range exits 2.
 #include "../support/lesson.hpp"
+#include "../support/png.hpp"  // read_png, colour_at
 #include "math/slides.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>  // glm::rotate, the independent reference
 
+#include <algorithm>
 #include <cmath>
 
 using namespace hg::test;
@@ -89,4 +91,25 @@ TEST_CASE("10_axis_angle: the zero axis's error quotes it as typed and states th
   // --help states the same rule.
   CHECK(run({lesson("10_axis_angle"), "--help"}).out.find("at least 2.22507e-308") !=
         std::string::npos);
+}
+
+TEST_CASE("10_axis_angle: with r on x, the basis arrows show over the world axes they lie on") {
+  // --axis 1,0,0: r = x, s = z (stage 0), M t = z (stage 1). A basis arrow drawn inside the
+  // thicker world axis was hidden: its shaft, 0.7 along it, must show its own colour.
+  TempDir dir;
+  const hg::json::Value frame =
+      captioned_still("10_axis_angle", dir, {"--axis", "1,0,0"}).at("frames").at(0);
+  const hg::Image image = read_png(dir.path / "x.png");
+  const glm::dvec3 s = vec3(frame.at("values").at("s"));
+  const double basis = 1.25;  // the lesson's arrow length
+  auto colour = [&](const std::string& arrow, glm::dvec3 along) {
+    return colour_at(image, pixel_of(frame, arrow, 0.7 * basis * along, 720));
+  };
+  auto grey = [](glm::dvec3 c) {  // the muted grey of s and t, not the axis' blue
+    return std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b}) < 0.12;
+  };
+  CHECK(grey(colour("s (0)", s)));
+  CHECK(grey(colour("t (1)", {0, 0, 1})));
+  const glm::dvec3 r = colour("r (0)", {1, 0, 0});
+  CHECK(r.g > 0.45 * r.r);  // the accent orange, not the x axis' red (g/r 0.27)
 }

@@ -6,6 +6,7 @@
 #include "base/image.hpp"
 
 #include <png.h>
+#include <glm/glm.hpp>
 
 #include <filesystem>
 #include <stdexcept>
@@ -23,6 +24,12 @@ inline Image read_png(const std::filesystem::path& path) {
   if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr))
     throw std::runtime_error("cannot read " + path.string() + ": " + png.message);
   return image;
+}
+
+// The colour of the pixel at `p` (top-left origin, as pixel_of gives), channels in [0, 1].
+inline glm::dvec3 colour_at(const Image& image, glm::dvec2 p) {
+  const unsigned char* rgb = image.at(int(p.x), int(p.y));
+  return glm::dvec3(rgb[0], rgb[1], rgb[2]) / 255.0;
 }
 
 }  // namespace hg::test
