@@ -1,4 +1,6 @@
-// Subscript digits, as the slides write indices: subscript(12) is "₁₂" (q₁₂, a₀).
+// Subscript digits, as the slides write indices: subscript(12) is "₁₂" (q₁₂, a₀); and a
+// raised letter, as the slides write M^q: the captions draw superscript('q') ("^q") as a q
+// raised and smaller (DejaVu has no superscript q glyph).
 #pragma once
 
 #include <cstddef>
@@ -12,5 +14,7 @@ inline std::string subscript(size_t i) {
   for (i /= 10; i > 0; i /= 10) text = digits[i % 10] + text;
   return text;
 }
+
+inline std::string superscript(char c) { return std::string("^") + c; }
 
 }  // namespace hg

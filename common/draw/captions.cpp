@@ -100,11 +100,36 @@ Fonts& fonts() {
   return instance;
 }
 
+// A character of a caption as drawn: "^q" (hg::superscript) is one q, raised and smaller,
+// the slides' M^q; DejaVu has no superscript q to write it with.
+struct Character {
+  char32_t c;
+  bool raised;
+};
+
+std::vector<Character> characters(const std::string& text) {
+  const std::u32string codes = decode_utf8(text);
+  std::vector<Character> out;
+  for (size_t i = 0; i < codes.size(); ++i) {
+    const bool raised = codes[i] == U'^' && i + 1 < codes.size() && codes[i + 1] != U' ';
+    out.push_back({codes[i + (raised ? 1 : 0)], raised});
+    i += raised ? 1 : 0;
+  }
+  return out;
+}
+
+constexpr double raised_size = 0.7;    // of the text's size
+constexpr double raised_above = 0.38;  // the raised baseline over the text's, of its size
+
 struct Painter {
   Image& image;
   double scale;  // of the 1280x720 design (Layout::scale), 1 there
 
   int px(double size) const { return int(std::lround(size * scale)); }
+  // The pixel size a character is drawn at: smaller where raised.
+  int px(double size, const Character& d) const {
+    return px(d.raised ? size * raised_size : size);
+  }
 
   // How far the face reaches above its baseline, in pixels.
   int ascender(const std::string& font, double size) {
@@ -122,8 +147,8 @@ struct Painter {
   // Pen advance of `s` in pixels, to right-align numbers.
   int width(const std::string& s, const std::string& font, double size) {
     long advance = 0;
-    for (char32_t c : decode_utf8(s))
-      if (const Glyph& g = fonts().glyph(font, px(size), c); g.found) advance += g.advance;
+    for (const Character& d : characters(s))
+      if (const Glyph& g = fonts().glyph(font, px(size, d), d.c); g.found) advance += g.advance;
     return int(advance >> 6);
   }
 
@@ -132,10 +157,11 @@ struct Painter {
             glm::vec3 colour, bool right_aligned = false) {
     if (right_aligned) x -= width(s, font, size);
     long pen = long(x) << 6;  // 26.6 fixed point
-    for (char32_t c : decode_utf8(s)) {
-      const Glyph& g = fonts().glyph(font, px(size), c);
+    for (const Character& d : characters(s)) {
+      const Glyph& g = fonts().glyph(font, px(size, d), d.c);
       if (!g.found) continue;
-      const int left = int(pen >> 6) + g.left, top = y - g.top;
+      const int baseline = d.raised ? y - px(size * raised_above) : y;
+      const int left = int(pen >> 6) + g.left, top = baseline - g.top;
       for (unsigned row = 0; row < g.rows; ++row)
         for (unsigned col = 0; col < g.width; ++col) {
           const int px_x = left + int(col), px_y = top + int(row);

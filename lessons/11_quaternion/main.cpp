@@ -21,9 +21,10 @@
 // applies both, and equals slide::to_matrix (any length) for this unit q.
 // Left out on purpose: products of two rotations (c = r q, shown by lesson 12's keys),
 // matrix → quaternion (slides.hpp has both methods), exp, log and powers.
-#include "draw/arcs.hpp"      // hg::Arc, hg::stroke: p's tip turned about u, as a path
-#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "math/slides.hpp"    // slide::Quat, quat_from_axis_angle, inverse, to_matrix_unit
+#include "base/subscript.hpp"  // hg::superscript: M^q with a raised q
+#include "draw/arcs.hpp"       // hg::Arc, hg::stroke: p's tip turned about u, as a path
+#include "lesson/lesson.hpp"   // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"     // slide::Quat, quat_from_axis_angle, inverse, to_matrix_unit
 
 #include <algorithm>
 #include <cmath>
@@ -98,14 +99,15 @@ int main(int argc, char** argv) {
     left.arrow("p′", {0, 0, 0}, p_rotated, hg::color::accent);
     left.label(p_rotated, on_axis ? "p′ = p" : "p̂′ = q̂ p̂ q̂⁻¹", hg::color::accent);
 
-    right.heading({"M^q turns every point", "M^q minden pontot forgat"});
+    const std::string Mq = "M" + hg::superscript('q');  // as the slide writes it
+    right.heading({Mq + " turns every point", Mq + " minden pontot forgat"});
     right.fit(seen, from);
     draw_axis(right);
     const slide::mat4 scale = slide::S(airplane, airplane, airplane);
     right.ghost("airplane (object space)", hg::mesh::airplane(), scale);
     right.draw("airplane", hg::mesh::airplane(), M_q * scale, hg::color::white);
     right.arrow("M^q p", {0, 0, 0}, M_q_p, hg::color::accent);
-    right.label(M_q_p, "M^q p = p′", hg::color::accent);
+    right.label(M_q_p, Mq + " p = p′", hg::color::accent);
 
     frame.value("phi", glm::degrees(theta_now / 2));  // the slide's φ
     frame.value("theta", glm::degrees(theta_now));    // the full turn θ = 2φ
@@ -130,8 +132,8 @@ int main(int argc, char** argv) {
                         "(−q̂) p̂ (−q̂)⁻¹ = p̂′: ugyanaz a forgatás"});
     frame.note(hg::Text{"q̂⁻¹ p̂′ q̂ = p̂: q̂⁻¹ turns back (erratum 12)",
                         "q̂⁻¹ p̂′ q̂ = p̂: q̂⁻¹ visszaforgat (12. hiba)"});
-    frame.matrix("M_q", "M^q =", M_q);
-    frame.note("M^q p = " + hg::format_point(M_q_p), hg::color::accent);
+    frame.matrix("M_q", Mq + " =", M_q);
+    frame.note(Mq + " p = " + hg::format_point(M_q_p), hg::color::accent);
     frame.note(hg::Text{"s = 2/n(q̂)² = 2 (errata 13, 15)", "s = 2/n(q̂)² = 2 (13., 15. hiba)"});
   });
 }

@@ -8,9 +8,8 @@
 //     R(s, t) = | h v_x v_y + v_z   e + h v_y²        h v_y v_z − v_x   0 |,  v = s × t,
 //              | h v_x v_z − v_y   h v_y v_z + v_x   e + h v_z²        0 |   h = 1/(1 + e)
 //              | 0                 0                 0                 1 |
-// The picture: the unit sphere (grey), s (grey), t (blue), the orange arc from s to t on
-// their great circle fanned in to the centre, and the axis u (dark). The animation runs t
-// along the arc from s to --t (t = q^k s q^−k); --s and --t are normalised first.
+// The picture: the unit sphere (grey), s (grey), t (blue), the orange arc from s to t fanned
+// in to the centre, the axis u (dark); the animation runs t along it to --t (q^k s q^−k).
 // Numerics, as slides.hpp does them (slide::rotation_between, slide::R_between):
 //   - e → −1 (s, t nearly opposite): 1 + e from e = s·t keeps few digits (about δ²/2 at
 //     π − δ), so the printed q is not a unit quaternion; the lesson takes √(2(1 + e)) as
@@ -20,9 +19,10 @@
 //     perpendicular to s will do; here u = s̄/‖s̄‖ of lesson 10's stable basis
 //     (slide::orthonormal_basis(s).s): q = (u, 0), a half turn, and R = 2uuᵀ − I.
 // Left out on purpose: other rotations taking s to t (this is the shortest arc); look-at.
-#include "draw/arcs.hpp"      // hg::Arc, hg::stroke: s turned about u, as a path
-#include "lesson/lesson.hpp"  // hg::Lesson, hg::Frame: options, drawing, images, JSON
-#include "math/slides.hpp"    // slide::rotation_between, R_between, to_matrix_unit, pow_q
+#include "base/subscript.hpp"  // hg::superscript: M^q with a raised q
+#include "draw/arcs.hpp"       // hg::Arc, hg::stroke: s turned about u, as a path
+#include "lesson/lesson.hpp"   // hg::Lesson, hg::Frame: options, drawing, images, JSON
+#include "math/slides.hpp"     // slide::rotation_between, R_between, to_matrix_unit, pow_q
 
 #include <cmath>
 
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     if (!same) frame.note((opposite ? "u = " : "u = (s × t)/‖s × t‖ = ") + hg::format_point(u));
     frame.note("q̂ = " + hg::format_quat(q));
     frame.matrix("R", "R(s, t) =", R);
-    frame.note("|M^q − R(s, t)| = " +
+    frame.note("|M" + hg::superscript('q') + " − R(s, t)| = " +
                hg::format_small(slide::max_abs_diff(slide::to_matrix_unit(q), R)) +
                ",  |R s − t| = " + hg::format_small(error));
     const glm::vec3 warn = e < -0.999 ? hg::color::accent : hg::color::muted;

@@ -1,4 +1,5 @@
 // Captions: panel number format, UTF-8 text (the Hungarian letters), captions in two languages.
+#include "base/subscript.hpp"
 #include "base/text.hpp"
 #include "draw/captions.hpp"
 
@@ -73,4 +74,15 @@ TEST_CASE("text: one string is both languages; + joins language by language") {
   CHECK(ring.in("hu") == "külső gyűrű: r = 30°");
   const hg::Text det = "det = 0.50" + hg::Text{": no rotation", ": nem forgatás"};
   CHECK(det.in("hu") == "det = 0.50: nem forgatás");
+}
+
+TEST_CASE("captions: superscript('q') draws M^q with a raised, smaller q, no caret") {
+  // DejaVu has no superscript q: "^q" is drawn as a q at 0.7 of the size, raised.
+  CHECK("M" + hg::superscript('q') == "M^q");
+  auto title_width = [](const std::string& title) {
+    hg::Image image(1280, 720);
+    return hg::draw_caption(image, {title, "", {}, {}}).front().width;
+  };
+  CHECK(title_width("M^q") < title_width("Mq"));  // a caret drawn would make it wider
+  CHECK(title_width("M^q") > title_width("M"));
 }
