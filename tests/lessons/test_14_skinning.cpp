@@ -50,19 +50,9 @@ struct Render {
   hg::json::Value frame;
 };
 Render render(const TempDir& dir, std::vector<std::string> args) {
-  std::vector<std::string> command = {lesson("14_skinning"),
-                                      "--plain",
-                                      "--size",
-                                      "480x270",
-                                      "--out",
-                                      (dir.path / "r.png").string(),
-                                      "--json",
-                                      (dir.path / "r.json").string()};
-  command.insert(command.end(), args.begin(), args.end());
-  const Run r = run(command);
-  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-  return {read_png(dir.path / "r.png"),
-          hg::json::parse(slurp(dir.path / "r.json")).at("frames").at(0)};
+  args.insert(args.begin(), {"--plain", "--size", "480x270"});
+  const hg::json::Value doc = picture_and_json("14_skinning", dir, args);
+  return {read_png(dir.path / "x.png"), doc.at("frames").at(0)};
 }
 
 }  // namespace

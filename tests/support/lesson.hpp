@@ -48,21 +48,23 @@ inline json::Value lesson_json(const std::string& name, const TempDir& dir,
   return json::parse(slurp(dir.path / "x.json"));
 }
 
-// Runs `name` captioned at 1280x720 with `args`, its still dir/x.png and its JSON dir/x.json;
-// returns the JSON (the picture is for read_png).
-inline json::Value captioned_still(const std::string& name, const TempDir& dir,
-                                   std::vector<std::string> args) {
-  std::vector<std::string> command = {lesson(name),
-                                      "--size",
-                                      "1280x720",
-                                      "--out",
-                                      (dir.path / "x.png").string(),
-                                      "--json",
-                                      (dir.path / "x.json").string()};
+// Runs `name` with `args`, its picture dir/x.png and its JSON dir/x.json; returns the JSON
+// (the picture is for read_png).
+inline json::Value picture_and_json(const std::string& name, const TempDir& dir,
+                                    const std::vector<std::string>& args) {
+  std::vector<std::string> command = {lesson(name), "--out", (dir.path / "x.png").string(),
+                                      "--json", (dir.path / "x.json").string()};
   command.insert(command.end(), args.begin(), args.end());
   const Run r = run(command);
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   return json::parse(slurp(dir.path / "x.json"));
+}
+
+// The same, captioned at 1280x720.
+inline json::Value captioned_still(const std::string& name, const TempDir& dir,
+                                   std::vector<std::string> args) {
+  args.insert(args.begin(), {"--size", "1280x720"});
+  return picture_and_json(name, dir, args);
 }
 
 // Frame 0 of lesson_json(name, args), run once per test program for each lesson and
