@@ -148,6 +148,7 @@ homogen_layer(
 homogen_layer(
   lesson
   SOURCES cli.cpp
+          control_words.cpp
           frame.cpp
           lesson.cpp
           live.cpp

@@ -4,6 +4,7 @@
 #include "base/error.hpp"
 #include "base/split.hpp"
 #include "draw/layout.hpp"  // hg::captions_refused: the sizes captions can be laid out at
+#include "lesson/control_words.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -244,7 +245,7 @@ CommandLine::Binding& CommandLine::add(const char* name, const char* metavar, st
   Binding& binding = *bindings_.emplace_back(std::make_unique<Binding>());
   binding.name = name;
   binding.metavar = is_flag ? "" : metavar;
-  binding.label = control_label(name, help);
+  binding.label = in_both(control_label(name, help));
   binding.help = std::move(help);
   binding.assign = std::move(assign);
   // A text option keeps what was given last: its parser's variable is the lesson's own.
@@ -373,7 +374,7 @@ void CommandLine::option(const char* name, const char* help, std::string& value,
                            value = parse_choice(text, name, choices);
                          });
   binding.choices = choices;
-  binding.label = control_label(name, help, choices);
+  binding.label = in_both(control_label(name, help, choices));
   controlled(binding, Control::choice, {0, 0}, [&value] { return value; });
 }
 

@@ -4,6 +4,7 @@
 // UsageErrors that name the option, so a typo never turns into a silent default.
 #pragma once
 
+#include "base/text.hpp"
 #include "gl/backend.hpp"
 #include "gl/diagnose.hpp"      // DiagnoseFormat
 #include "math/quaternion.hpp"  // slide::Quat: AxisAngle::quat
@@ -159,7 +160,7 @@ class CommandLine {
     std::string name;     // "--t"
     std::string metavar;  // "X,Y,Z"; a flag has none
     std::string help;
-    std::string label;  // a live control's: "rotation angle φ" (control_label)
+    Text label;  // a live control's: "rotation angle φ", "elforgatási szög φ" (control_label)
     std::function<void(std::string_view)> assign;  // parses and stores, or throws
     std::optional<std::string> given;              // the text after the option, if given
     int times = 0;                                 // how often it was given

@@ -130,14 +130,19 @@ json::Value document(const LessonInfo& info, const CommonOptions& options,
 }
 
 // --about=json: what a gallery or a script needs to name the lesson.
-json::Value about(const LessonInfo& info) {
+json::Value about(const LessonInfo& info, const std::vector<CommandLine::Binding*>& options) {
   const auto both = [](const Text& text) {
     return json::Value::object({{"en", text.en}, {"hu", text.hu}});
   };
+  json::Value controls = json::Value::array();  // the live window's, one per lesson option
+  for (const CommandLine::Binding* option : options)
+    controls.push_back(
+        json::Value::object({{"name", option->name}, {"label", both(option->label)}}));
   return json::Value::object({{"id", info.id},
                               {"title", both(info.title)},
                               {"formula", both(info.formula)},
-                              {"summary", both(info.summary)}});
+                              {"summary", both(info.summary)},
+                              {"options", std::move(controls)}});
 }
 
 }  // namespace
@@ -161,7 +166,7 @@ int Lesson::run(int argc, char** argv, const std::function<void(Frame&)>& draw) 
     }
     if (options.about) {
       if (options.about_json)
-        std::cout << json::dump(about(info_));
+        std::cout << json::dump(about(info_, lesson_options()));
       else
         std::cout << info_.id << "  " << info_.title.in("hu") << " (" << info_.title.in("en")
                   << "): " << info_.summary.en << "\n";

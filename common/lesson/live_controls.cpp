@@ -165,7 +165,7 @@ void draw_controls(LiveState& state, const std::string& title,
     ImGui::PushID(option);
     ImGui::BeginGroup();
     control(state, *option);
-    label(option->label.c_str(), option->name);
+    label(option->label.in(hu ? "hu" : "en").c_str(), option->name);
     ImGui::EndGroup();
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("%s %s: %s", option->name.c_str(), option->metavar.c_str(),

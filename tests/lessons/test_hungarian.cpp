@@ -92,3 +92,22 @@ TEST_CASE("hungarian: no caption of a Hungarian image is the English text") {
     }
   }
 }
+
+TEST_CASE("hungarian: the live window's control of every option has a Hungarian label") {
+  // --about=json names each lesson option's control in both languages (the live window
+  // shows the one of the captions' language): the Hungarian is not the English, unless the
+  // English is language-free ("s_x, s_y, s_z"; a symbol and an option are).
+  const char* name = std::getenv("HOMOGEN_LESSON");
+  REQUIRE_MESSAGE(name, "HOMOGEN_LESSON names the lesson");
+  const Run r = run({lesson(name), "--about=json"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const hg::json::Value options = hg::json::parse(r.out).at("options");
+  CHECK_FALSE(options.empty());
+  for (const hg::json::Value& option : options) {
+    const std::string en = option.at("label").at("en").get<std::string>();
+    const std::string hu = option.at("label").at("hu").get<std::string>();
+    INFO(name << " " << option.at("name").get<std::string>() << ": \"" << en << "\"");
+    CHECK_FALSE(hu.empty());
+    if (hu == en) CHECK_MESSAGE(words_of(en).empty(), "no Hungarian label (control_words.cpp)");
+  }
+}
