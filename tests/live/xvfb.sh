@@ -2,19 +2,22 @@
 # Sets DISPLAY, $xvfb (its pid), $app (the lesson's, set by the caller) and a trap that
 # ends both; ticks() is the CPU time $app has used, in clock ticks, and settle() waits
 # until it uses none.
-n=70
-while [ -e /tmp/.X11-unix/X$n ] || [ -e /tmp/.X$n-lock ]; do n=$((n + 1)); done
-Xvfb :$n -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
+# The server chooses a free display itself and names it once it is ready (-displayfd):
+# two tests that each looked for a free number could pick the same one, and the first to
+# end took the other's display with it.
+displayed=$(mktemp)
+Xvfb -displayfd 3 -screen 0 1600x1000x24 -nolisten tcp 3>"$displayed" >/dev/null 2>&1 &
 xvfb=$!
 app=""
-trap 'kill $app $xvfb 2>/dev/null || true' EXIT
-export DISPLAY=:$n
+trap 'kill $app $xvfb 2>/dev/null || true; rm -f "$displayed"' EXIT
 i=0
-while [ ! -e /tmp/.X11-unix/X$n ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
-[ -e /tmp/.X11-unix/X$n ] || {
-  echo "Xvfb :$n did not start (apt-get install xvfb)" >&2
+while [ ! -s "$displayed" ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
+n=$(head -n 1 "$displayed")
+[ -n "$n" ] || {
+  echo "Xvfb did not start (apt-get install xvfb)" >&2
   exit 1
 }
+export DISPLAY=:$n
 ticks() { awk '{print $14 + $15}' /proc/$app/stat; }
 # settle: waits until $app has used no CPU for half a second (at most 20 s), however
 # loaded the machine; $before is then its ticks.
