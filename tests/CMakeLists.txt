@@ -159,7 +159,8 @@ set_tests_properties(live live.mouse live.script PROPERTIES LABELS "live;gl")
 
 # Golden images: each lesson at 320x180 --plain, on every backend, against one golden.
 add_executable(golden golden/golden.cpp)
-target_link_libraries(golden PRIVATE homogen_lesson Freetype::Freetype homogen_warnings)
+target_link_libraries(golden PRIVATE homogen_lesson Freetype::Freetype PNG::PNG
+                                     homogen_warnings)
 target_compile_definitions(golden PRIVATE HOMOGEN_COMPARE="$<TARGET_FILE:homogen-compare>")
 add_dependencies(golden homogen-compare)
 set(golden_backends egl-device egl-surfaceless)

@@ -17,11 +17,16 @@
 // golden and NAME.txt (the renderer, the font and FreeType it was made with). A golden
 // whose pixels stay but whose bytes the lessons now write otherwise takes the new bytes.
 //
-// Two files of the same bytes hold the same pixels, and are passed without decoding;
-// otherwise homogen-compare (HOMOGEN_COMPARE) measures them, as in another project's CI.
-// So this program loads no image library: the check costs the lesson's run alone.
+// The check first renders with --out none: the --json's "picture" digest (FNV-1a of the
+// pixels as drawn) equal to the golden's pixels' (decoded with libpng) is identical
+// pixels, passed without writing a PNG. Otherwise, or where the limits allow a difference,
+// the lesson writes its PNG: two files of the same bytes hold the same pixels, and else
+// homogen-compare (HOMOGEN_COMPARE) measures them, as in another project's CI. So this
+// program loads no OpenImageIO, and a pass costs a lesson's run that encodes nothing.
+#include "../support/png.hpp"
 #include "../support/run.hpp"
 #include "../support/skip.hpp"
+#include "base/fnv1a.hpp"
 #include "io/json.hpp"
 
 #include <ft2build.h>
@@ -59,6 +64,7 @@ Limits limits_of(const fs::path& info) {
 struct Render {
   fs::path image;
   std::string made_with;  // "llvmpipe (...) | 4.5 (Core Profile) Mesa 22.3.6"
+  std::string pixels;     // the FNV-1a of the pixels drawn (--json's picture)
   int exit_code = 0;
   std::string err;
 };
@@ -69,12 +75,16 @@ std::vector<std::string> fixed_args(bool captioned) {
   return {"--plain", "--size", "320x180"};
 }
 
+// Renders NAME on BACKEND into WORK_DIR/NAME.BACKEND.png, or with `image` false into
+// no image but the --json, whose picture digest `pixels` then gives.
 Render render(const std::string& name, const std::string& lesson, const std::string& backend,
-              const fs::path& work_dir, bool captioned, const std::vector<std::string>& extra) {
-  Render r{work_dir / (name + "." + backend + ".png"), "", 0, ""};
+              const fs::path& work_dir, bool captioned, const std::vector<std::string>& extra,
+              bool image = true) {
+  Render r{work_dir / (name + "." + backend + ".png"), "", "", 0, ""};
   const fs::path json_file = work_dir / (name + "." + backend + ".json");
-  std::vector<std::string> command = {lesson,           "--backend", backend,           "--out",
-                                      r.image.string(), "--json",    json_file.string()};
+  std::vector<std::string> command = {
+      lesson,   "--backend",       backend, "--out", image ? r.image.string() : "none",
+      "--json", json_file.string()};
   for (const std::string& a : fixed_args(captioned)) command.push_back(a);
   command.insert(command.end(), extra.begin(), extra.end());
   const hg::test::Run run = hg::test::run(command);
@@ -83,8 +93,22 @@ Render render(const std::string& name, const std::string& lesson, const std::str
     const hg::json::Value renderer = hg::json::parse(hg::test::slurp(json_file)).at("renderer");
     r.made_with = renderer.at("gl_renderer").get<std::string>() + " | " +
                   renderer.at("gl_version").get<std::string>();
+    r.pixels = hg::json::parse(hg::test::slurp(json_file))
+                   .at("frames")
+                   .at(0)
+                   .at("picture")
+                   .at("fnv1a64")
+                   .get<std::string>();
   }
   return r;
+}
+
+// The FNV-1a of a PNG's pixels, 8-bit RGB rows from the top, as --json's picture writes it.
+std::string pixels_of(const fs::path& png) {
+  const hg::Image image = hg::test::read_png(png);
+  hg::Fnv1a64 hash;
+  hash.add(image.pixels.data(), image.pixels.size());
+  return hash.hex();
 }
 
 bool same_bytes(const fs::path& a, const fs::path& b) {
@@ -230,7 +254,17 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  const Render run = render(name, lesson, backend, work_dir, captioned, extra);
+  const fs::path golden = golden_dir / (name + ".png");
+  const fs::path info = golden_dir / (name + ".txt");
+  const Limits limits = limits_of(info);
+  Render run = render(name, lesson, backend, work_dir, captioned, extra, false);
+  if (run.exit_code == 0 && fs::exists(golden) && run.pixels == pixels_of(golden)) {
+    std::cout << name << " on " << backend << ": the golden's pixels (FNV-1a " << run.pixels
+              << "; limits max " << limits.max << ", mean " << limits.mean << ": "
+              << limits.reason << ")\n";
+    return 0;
+  }
+  if (run.exit_code == 0) run = render(name, lesson, backend, work_dir, captioned, extra);
   if (run.exit_code == 5) {
     const std::string why = "backend " + backend + " is not available here: " + run.err;
     if (const std::string refused = hg::test::refuse_skip("backend-" + backend, why);
@@ -245,14 +279,11 @@ int main(int argc, char** argv) {
     std::cerr << "FAIL: " << lesson << " exited with " << run.exit_code << ": " << run.err;
     return 1;
   }
-  const fs::path golden = golden_dir / (name + ".png");
-  const fs::path info = golden_dir / (name + ".txt");
   if (!fs::exists(golden)) {
     std::cerr << "FAIL: no golden " << golden
               << " (make one with: cmake --build --preset debug --target update-goldens)\n";
     return 1;
   }
-  const Limits limits = limits_of(info);
   if (same_bytes(run.image, golden)) {
     std::cout << name << " on " << backend << ": the golden's bytes, so its pixels (limits max "
               << limits.max << ", mean " << limits.mean << ": " << limits.reason << ")\n";

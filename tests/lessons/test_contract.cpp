@@ -1,6 +1,8 @@
 // The contract every lesson keeps (docs/LESSON_CONTRACT.md): common options, exit codes,
 // one-line errors and untouched files. Run for each lesson of the list.
 #include "../support/lesson.hpp"
+#include "../support/png.hpp"
+#include "base/fnv1a.hpp"
 
 #include "gl/context.hpp"
 
@@ -457,8 +459,16 @@ TEST_CASE("common contract: --out none writes only the --json, the same numbers 
                                 "--json", (dir.path / "p.json").string()});
   REQUIRE(with_picture.exit_code == 0);
   CHECK(hg::json::parse(slurp(dir.path / "p.json")).at("frames") ==
-        hg::json::parse(slurp(json)).at("frames"));  // values, objects, text boxes
+        hg::json::parse(slurp(json)).at("frames"));  // values, objects, text boxes, picture
   CHECK(numbers.at("frames").size() == 1);
+  // The picture's digest is that of the PNG's pixels as a decoder reads them.
+  const hg::Image written_png = hg::test::read_png(dir.path / "p.png");
+  hg::Fnv1a64 pixels;
+  pixels.add(written_png.pixels.data(), written_png.pixels.size());
+  const hg::json::Value picture = hg::json::parse(slurp(json)).at("frames").at(0).at("picture");
+  CHECK(picture.at("fnv1a64").get<std::string>() == pixels.hex());
+  CHECK(picture.at("width").get<int>() == written_png.width);
+  CHECK(picture.at("height").get<int>() == written_png.height);
   // Nothing to write at all, or an animation's files without a picture: exit 2.
   check_rejected(first_lesson(), {"--out", "none"}, 2);
   check_rejected(first_lesson(),
