@@ -111,7 +111,9 @@ json::Value render_frames(const LessonInfo& info, const CommonOptions& options, 
   }
   json::Value frames = json::Value::array();
   for (int k = 0; k < options.frames; ++k) {
-    Drawn drawn = draw_picture(info, options, k, animated, renderer, target, draw);
+    // The numbers (and the picture's digest) only for a --json that will hold them.
+    Drawn drawn = draw_picture(info, options, k, animated, renderer, target, draw, true,
+                               options.json.has_value());
     if (writer)
       writer->add(k, std::move(drawn.image));
     else if (options.picture)
