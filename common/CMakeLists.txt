@@ -69,6 +69,7 @@ homogen_layer(
           frames_folder.cpp
           json.cpp
           output.cpp
+          picture_digest.cpp
           png_check.cpp
           png_process.cpp
           signals.cpp

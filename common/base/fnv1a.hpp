@@ -1,6 +1,5 @@
 // fnv1a.hpp: FNV-1a, 64 bits, written as 16 hex digits: not a defence against forgery, a
-// check that bytes are the ones written (a frames folder's stamp, io/stamp.hpp) or that a
-// picture is the one drawn (--json's "picture", docs/LESSON_CONTRACT.md).
+// check that bytes are the ones written (a frames folder's stamp, io/stamp.hpp).
 #pragma once
 
 #include <cstddef>

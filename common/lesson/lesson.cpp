@@ -2,13 +2,13 @@
 #include "lesson/lesson.hpp"
 
 #include "base/error.hpp"
-#include "base/fnv1a.hpp"
 #include "gl/context.hpp"
 #include "gl/diagnose.hpp"
 #include "gl/offscreen.hpp"
 #include "io/encoders.hpp"
 #include "io/frame_writer.hpp"
 #include "io/output.hpp"
+#include "io/picture_digest.hpp"
 #include "io/png_process.hpp"
 #include "io/signals.hpp"
 
@@ -79,11 +79,10 @@ Drawn draw_picture(const LessonInfo& info, const CommonOptions& options, int k, 
   if (!numbers) return drawn;
   drawn.numbers = frame.to_json();
   drawn.numbers["text"] = std::move(text);
-  Fnv1a64 pixels;  // the picture as drawn, whether or not a file is written
-  pixels.add(drawn.image.pixels.data(), drawn.image.pixels.size());
-  drawn.numbers["picture"] = json::Value::object({{"width", drawn.image.width},
-                                                  {"height", drawn.image.height},
-                                                  {"fnv1a64", pixels.hex()}});
+  drawn.numbers["picture"] =  // the picture as drawn, whether or not a file is written
+      json::Value::object({{"width", drawn.image.width},
+                           {"height", drawn.image.height},
+                           {"crc32", picture_digest(drawn.image)}});
   return drawn;
 }
 

@@ -17,7 +17,7 @@
 // golden and NAME.txt (the renderer, the font and FreeType it was made with). A golden
 // whose pixels stay but whose bytes the lessons now write otherwise takes the new bytes.
 //
-// The check first renders with --out none: the --json's "picture" digest (FNV-1a of the
+// The check first renders with --out none: the --json's "picture" digest (CRC-32 of the
 // pixels as drawn) equal to the golden's pixels' (decoded with libpng) is identical
 // pixels, passed without writing a PNG. Otherwise, or where the limits allow a difference,
 // the lesson writes its PNG: two files of the same bytes hold the same pixels, and else
@@ -26,8 +26,8 @@
 #include "../support/png.hpp"
 #include "../support/run.hpp"
 #include "../support/skip.hpp"
-#include "base/fnv1a.hpp"
 #include "io/json.hpp"
+#include "io/picture_digest.hpp"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -64,7 +64,7 @@ Limits limits_of(const fs::path& info) {
 struct Render {
   fs::path image;
   std::string made_with;  // "llvmpipe (...) | 4.5 (Core Profile) Mesa 22.3.6"
-  std::string pixels;     // the FNV-1a of the pixels drawn (--json's picture)
+  std::string pixels;     // the digest of the pixels drawn (--json's picture)
   int exit_code = 0;
   std::string err;
 };
@@ -97,18 +97,15 @@ Render render(const std::string& name, const std::string& lesson, const std::str
                    .at("frames")
                    .at(0)
                    .at("picture")
-                   .at("fnv1a64")
+                   .at("crc32")
                    .get<std::string>();
   }
   return r;
 }
 
-// The FNV-1a of a PNG's pixels, 8-bit RGB rows from the top, as --json's picture writes it.
+// The digest of a PNG's pixels, as --json's picture gives a render's.
 std::string pixels_of(const fs::path& png) {
-  const hg::Image image = hg::test::read_png(png);
-  hg::Fnv1a64 hash;
-  hash.add(image.pixels.data(), image.pixels.size());
-  return hash.hex();
+  return hg::picture_digest(hg::test::read_png(png));
 }
 
 bool same_bytes(const fs::path& a, const fs::path& b) {
@@ -259,7 +256,7 @@ int main(int argc, char** argv) {
   const Limits limits = limits_of(info);
   Render run = render(name, lesson, backend, work_dir, captioned, extra, false);
   if (run.exit_code == 0 && fs::exists(golden) && run.pixels == pixels_of(golden)) {
-    std::cout << name << " on " << backend << ": the golden's pixels (FNV-1a " << run.pixels
+    std::cout << name << " on " << backend << ": the golden's pixels (CRC-32 " << run.pixels
               << "; limits max " << limits.max << ", mean " << limits.mean << ": "
               << limits.reason << ")\n";
     return 0;

@@ -2,7 +2,7 @@
 // one-line errors and untouched files. Run for each lesson of the list.
 #include "../support/lesson.hpp"
 #include "../support/png.hpp"
-#include "base/fnv1a.hpp"
+#include "io/picture_digest.hpp"
 
 #include "gl/context.hpp"
 
@@ -463,10 +463,8 @@ TEST_CASE("common contract: --out none writes only the --json, the same numbers 
   CHECK(numbers.at("frames").size() == 1);
   // The picture's digest is that of the PNG's pixels as a decoder reads them.
   const hg::Image written_png = hg::test::read_png(dir.path / "p.png");
-  hg::Fnv1a64 pixels;
-  pixels.add(written_png.pixels.data(), written_png.pixels.size());
   const hg::json::Value picture = hg::json::parse(slurp(json)).at("frames").at(0).at("picture");
-  CHECK(picture.at("fnv1a64").get<std::string>() == pixels.hex());
+  CHECK(picture.at("crc32").get<std::string>() == hg::picture_digest(written_png));
   CHECK(picture.at("width").get<int>() == written_png.width);
   CHECK(picture.at("height").get<int>() == written_png.height);
   // Nothing to write at all, or an animation's files without a picture: exit 2.
