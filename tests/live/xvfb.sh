@@ -3,10 +3,11 @@
 # ends both; ticks() is the CPU time $app has used, in clock ticks, and settle() waits
 # until it uses none.
 # The server chooses a free display itself and names it once it is ready (-displayfd):
-# two tests that each looked for a free number could pick the same one, and the first to
-# end took the other's display with it.
+# two tests that each looked for a free number could pick the same one. It never resets
+# (-noreset): by default it resets when its last client leaves, as a lesson does when
+# PageDown replaces it, and the next lesson opening the display then could be refused.
 displayed=$(mktemp)
-Xvfb -displayfd 3 -screen 0 1600x1000x24 -nolisten tcp 3>"$displayed" >/dev/null 2>&1 &
+Xvfb -displayfd 3 -screen 0 1600x1000x24 -nolisten tcp -noreset 3>"$displayed" >/dev/null 2>&1 &
 xvfb=$!
 app=""
 trap 'kill $app $xvfb 2>/dev/null || true; rm -f "$displayed"' EXIT
