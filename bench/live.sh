@@ -24,7 +24,7 @@ for lesson in "$@"; do
   xdotool key --window "$wid" space
   sleep 5
   t2=$(ticks)
-  xdotool key --window "$wid" q
+  last_key q
   wait $app || true
   app=""
   stats=$(grep '^live:' "$err")

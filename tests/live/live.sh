@@ -36,7 +36,11 @@ start() {
   "$program" --live "$@" >stdout.txt 2>stderr.txt &
   app=$!
   wid=$(find_window "$(basename "$program")") || true
-  [ -n "$wid" ] || fail "$(basename "$program"): no window appeared: $(cat stderr.txt)"
+  [ -n "$wid" ] && return
+  state="runs"
+  kill -0 $app 2>/dev/null || { rc=0; wait $app || rc=$?; state="ended with $rc"; }
+  fail "$(basename "$program"): no window appeared (the lesson $state; windows:" \
+    "$(xdotool search --name . getwindowname %@ 2>&1 | tr '\n' '|')): $(cat stderr.txt)"
 }
 # finish: the lesson's exit code in $rc once it ends (at most 10 s, else it is killed).
 finish() {
@@ -91,8 +95,7 @@ sleep 1
 [ "$(grep -c '^saved ' stdout.txt)" -eq 3 ] || fail "s while predicting saved a picture"
 xdotool key --window "$wid" p
 
-# (xdotool sends the key's release to a window that is gone by then: its error is no fault.)
-xdotool key --window "$wid" Escape 2>/dev/null || true
+last_key Escape
 finish
 [ "$rc" -eq 0 ] || fail "Escape: exit $rc, expected 0: $(cat stderr.txt)"
 
@@ -107,14 +110,14 @@ leftover=$(ls -A out | grep -v '^01_translation-live-[123]\.png$' || true)
 # PageDown on the last lesson opens the first in its place (the same process, exec'd);
 # PageUp goes back.
 start "$lessons/14_skinning"
-xdotool key --window "$wid" Next 2>/dev/null || true  # a release to the window gone
+last_key Next
 wid=$(find_window 00_pipeline) ||
   fail "PageDown on 14_skinning opened no 00_pipeline: $(cat stderr.txt)"
 kill -0 $app 2>/dev/null || fail "PageDown: the lesson ended instead of opening the next"
-xdotool key --window "$wid" Prior 2>/dev/null || true  # a release to the window gone
+last_key Prior
 wid=$(find_window 14_skinning) ||
   fail "PageUp on 00_pipeline opened no 14_skinning: $(cat stderr.txt)"
-xdotool key --window "$wid" q 2>/dev/null || true
+last_key q
 finish
 [ "$rc" -eq 0 ] || fail "after PageDown and PageUp, q: exit $rc: $(cat stderr.txt)"
 
@@ -124,7 +127,7 @@ for program in "$lessons"/[0-9][0-9]_*; do
   case "$program" in *.*) continue ;; esac
   [ -f "$program" ] && [ -x "$program" ] || continue
   start "$program"
-  xdotool key --window "$wid" q 2>/dev/null || true
+  last_key q
   finish
   [ "$rc" -eq 0 ] || fail "$(basename "$program") --live, q: exit $rc: $(cat stderr.txt)"
   count=$((count + 1))

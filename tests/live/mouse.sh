@@ -79,7 +79,7 @@ case "$command" in
   *) fail "a click a quarter along the progress slider gave: $command" ;;
 esac
 
-xdotool key --window "$wid" q 2>/dev/null || true
+last_key q
 i=0
 while kill -0 $app 2>/dev/null && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
 rc=0

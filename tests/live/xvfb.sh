@@ -46,3 +46,11 @@ find_window() {
   done
   return 1
 }
+# last_key KEY: KEY to the window $wid, when KEY ends it or replaces its lesson (q,
+# Escape, PageDown, PageUp). xdotool stops at its release, sent to a window gone by then
+# (BadWindow), and the key stays held in the server, which never resets (-noreset): it
+# would repeat into the next window, which would quit or page on. So it is released.
+last_key() {
+  xdotool key --window "$wid" "$1" 2>/dev/null || true
+  xdotool keyup "$1" 2>/dev/null || true
+}
