@@ -1,7 +1,6 @@
 // stamp.cpp: the stamp an animation leaves in its frames folder.
 #include "io/stamp.hpp"
 
-#include "base/fnv1a.hpp"
 #include "io/json.hpp"
 
 #include <cerrno>
@@ -16,19 +15,21 @@ namespace hg::stamp {
 
 namespace {
 
-// The file's FNV-1a: a check that its bytes are the ones written (not a user's edit, a
-// copy from elsewhere, a later run's).
+// FNV-1a, 64 bits: not a defence against forgery, a check that the bytes are the ones
+// written (a user's edit, a copy from elsewhere, a later run).
 std::string hash_of(const fs::path& path, std::uintmax_t& size) {
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"),
                                                            std::fclose);
   if (!in) throw std::runtime_error(path.string() + ": " + std::strerror(errno));
-  Fnv1a64 hash;
+  std::uint64_t hash = 0xcbf29ce484222325u;
   size = 0;
   unsigned char buffer[1 << 16];
   for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, in.get())) > 0; size += n)
-    hash.add(buffer, n);
+    for (size_t i = 0; i < n; ++i) hash = (hash ^ buffer[i]) * 0x100000001b3u;
   if (std::ferror(in.get())) throw std::runtime_error(path.string() + ": cannot be read");
-  return hash.hex();
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
 }
 
 json::Value to_json(const std::vector<File>& files) {

@@ -402,19 +402,6 @@ TEST_CASE("common contract: a lesson without its encoder module exits 4, one lin
   CHECK(left == std::vector<std::string>{"bin"});  // no x.png, x/, x.gif, x.mp4, temporary
 }
 
-namespace {
-
-// The names below dir, to see that a failed run left nothing.
-std::vector<std::string> names_in(const std::filesystem::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& item : std::filesystem::recursive_directory_iterator(dir))
-    names.push_back(std::filesystem::relative(item.path(), dir).string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-}  // namespace
-
 TEST_CASE("common contract: a still whose PNG encoder is missing or fails exits 4, one line") {
   TempDir dir;
   std::filesystem::create_directory(dir.path / "bin");
@@ -424,24 +411,24 @@ TEST_CASE("common contract: a still whose PNG encoder is missing or fails exits 
   const std::vector<std::string> still = {copy.string(), "--out", (dir.path / "x.png").string(),
                                           "--size",      "64x36", "--plain"};
   SUBCASE("missing") {
+    const auto before = snapshot(dir.path);  // a failed run leaves it as it was
     const Run r = run(still);
     CHECK(r.exit_code == 4);
     CHECK(r.err == first_lesson() + ": the PNG encoder " + encoder.string() +
                        ": No such file or directory\n");
-    CHECK(names_in(dir.path) == std::vector<std::string>{"bin", "bin/" + first_lesson()});
+    CHECK(snapshot(dir.path) == before);
   }
   SUBCASE("ends without an answer") {  // e.g. a library of its own missing
     std::filesystem::create_directories(encoder.parent_path());
     std::ofstream(encoder)
         << "#!/bin/sh\necho 'cannot start: no libOpenImageIO' >&2\nexit 127\n";
     std::filesystem::permissions(encoder, std::filesystem::perms::owner_all);
+    const auto before = snapshot(dir.path);
     const Run r = run(still);
     CHECK(r.exit_code == 4);
     CHECK(r.err == first_lesson() + ": the PNG encoder " + encoder.string() +
                        " exited with 127: cannot start: no libOpenImageIO\n");
-    CHECK(names_in(dir.path) == std::vector<std::string>{"bin", "bin/" + first_lesson(), "lib",
-                                                         "lib/homogen",
-                                                         "lib/homogen/homogen-png"});
+    CHECK(snapshot(dir.path) == before);
   }
 }
 
