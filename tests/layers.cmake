@@ -38,7 +38,7 @@ execute_process(
   ERROR_VARIABLE up_said)
 if(NOT up_failed)
   list(APPEND errors "tests/layers/up.cpp built: draw/ can include lesson/cli.hpp")
-elseif(NOT up_said MATCHES "lesson/cli\\.hpp: No such file")
+elseif(NOT up_said MATCHES "lesson/cli\\.hpp(: No such file|' file not found)") # gcc, clang
   list(APPEND errors
        "tests/layers/up.cpp failed for another reason than the include:\n${up_said}")
 endif()

@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
       return slide::S(glm::sign(s) * (glm::dvec3(1) + u * (glm::abs(s) - 1.0)));
     };
     const auto [i, j] = slide::shear_pair(shear);
-    auto M_at = [&](double u) { return X * S_at(u) * slide::H(i, j, u * h); };
+    auto M_at = [&, i = i, j = j](double u) { return X * S_at(u) * slide::H(i, j, u * h); };
     const glm::dmat4 M = M_at(frame.progress);
     const glm::dmat3 M_bar = slide::upper3x3(M);
     const glm::dmat3 N = slide::normal_matrix(M);  // POI slide: N = (M̄⁻¹)ᵀ

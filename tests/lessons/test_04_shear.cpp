@@ -16,7 +16,8 @@ TEST_CASE("04_shear: H in the JSON is H_ij(s) for --shear and --s") {
         lesson_json("04_shear", dir, {"--shear", ij, "--s", std::to_string(s)});
     const hg::json::Value& values = doc.at("frames").at(0).at("values");
     const auto [i, j] = slide::shear_pair(ij);
-    INFO("--shear " << ij << " --s " << s);
+    const std::string where = "--shear " + ij + " --s " + std::to_string(s);
+    INFO(where);
     CHECK(hg::json::to_mat4(values.at("H")) == slide::H(i, j, s));
     CHECK(hg::json::to_mat4(values.at("H_inv")) == slide::H(i, j, -s));  // H_ij(s)⁻¹ = H_ij(−s)
   }

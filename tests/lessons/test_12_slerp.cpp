@@ -55,7 +55,8 @@ TEST_CASE("12_slerp: q in the JSON is slide::slerp(q0, q1, t) for --t") {
       cases.push_back({double(k) / 4.0, frames.at(k).at("values")});
     for (const auto& [t, values] : cases) {
       const Quat expected = slide::slerp(quat(values.at("q0")), quat(values.at("q1")), t);
-      INFO("--to " << to << " t " << t);
+      const std::string where = std::string("--to ") + to + " t " + std::to_string(t);
+      INFO(where);
       CHECK(slide::test::close(quat(values.at("q")), expected, 1e-12));
       CHECK(slide::test::close(hg::json::to_mat4(values.at("M_q")),
                                slide::to_matrix_unit(expected), 1e-12));

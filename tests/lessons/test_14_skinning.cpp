@@ -66,7 +66,9 @@ TEST_CASE("14_skinning: bones in the JSON are B_i(t) and M_i⁻¹ for --bend and
         "14_skinning", dir, {"--bend", std::to_string(bend), "--twist", std::to_string(twist)});
     const hg::json::Value& bones = doc.at("frames").at(0).at("values").at("bones");
     const std::vector<slide::Bone> expected = slide_bones(bend, twist);
-    INFO("bend " << bend << ", twist " << twist);
+    const std::string pose =
+        "bend " + std::to_string(bend) + ", twist " + std::to_string(twist);
+    INFO(pose);
     REQUIRE(bones.size() == 2);
     CHECK(bones.at(0).at("name").get<std::string>() == "upper arm");
     CHECK(bones.at(1).at("name").get<std::string>() == "forearm");

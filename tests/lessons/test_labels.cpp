@@ -95,9 +95,9 @@ TEST_CASE(
       {"14_skinning", {"--bend", "150", "--twist", "180", "--frames", "3"}},
   };
   for (const auto& [lesson, args] : cases) {
-    std::string shown;
+    std::string shown = lesson;
     for (const std::string& a : args) shown += " " + a;
-    INFO(lesson << shown);
+    INFO(shown);
     const hg::json::Value doc =
         captioned(lesson, std::to_string(width) + "x" + std::to_string(height), args);
     for (const hg::json::Value& frame : doc.at("frames")) {

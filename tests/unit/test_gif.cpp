@@ -27,7 +27,7 @@ struct Shown {
   int loop_count = -1;
 };
 
-Shown decode(const std::vector<unsigned char>& bytes) {
+Shown shown_by_viewer(const std::vector<unsigned char>& bytes) {
   struct Reader {
     const std::vector<unsigned char>* bytes;
     size_t at = 0;
@@ -74,7 +74,7 @@ Shown decode(const std::vector<unsigned char>& bytes) {
   return shown;
 }
 
-std::vector<unsigned char> encode(const std::vector<int>& steps, double fps) {
+std::vector<unsigned char> gif_of(const std::vector<int>& steps, double fps) {
   std::vector<unsigned char> bytes;
   test_frames::MemorySink sink(bytes);
   hg::GifWriter gif(sink, W, H, fps);
@@ -87,7 +87,7 @@ std::vector<unsigned char> encode(const std::vector<int>& steps, double fps) {
 
 TEST_CASE("gif: every frame a viewer shows is within 24 levels of the frame given") {
   const std::vector<int> steps = {0, 1, 2, 3, 5, 8, 8, 13, 21, 34};
-  const Shown shown = decode(encode(steps, 30));
+  const Shown shown = shown_by_viewer(gif_of(steps, 30));
   REQUIRE(shown.frames.size() == steps.size());
   for (size_t k = 0; k < steps.size(); ++k) {
     INFO("frame " << k);
@@ -97,7 +97,7 @@ TEST_CASE("gif: every frame a viewer shows is within 24 levels of the frame give
 }
 
 TEST_CASE("gif: a frame stores only what changed") {
-  const Shown shown = decode(encode({0, 1, 1}, 30));
+  const Shown shown = shown_by_viewer(gif_of({0, 1, 1}, 30));
   CHECK(shown.widths[0] == W);
   CHECK(shown.widths[1] < 40);  // the square's two edges, not the picture
   CHECK(shown.widths[2] == 1);  // nothing changed: one transparent pixel
@@ -112,10 +112,10 @@ TEST_CASE("gif: delays keep the animation's length at any rate") {
   CHECK(hg::gif_delay_cs(1, 30) == 4);
   CHECK(hg::gif_delay_cs(0, 25) == 4);
   CHECK(hg::gif_delay_cs(7, 25) == 4);
-  const Shown shown = decode(encode({0, 1, 2}, 30));
+  const Shown shown = shown_by_viewer(gif_of({0, 1, 2}, 30));
   CHECK(shown.delays == std::vector<int>{3, 4, 3});
 }
 
 TEST_CASE("gif: the same frames give the same bytes") {
-  CHECK(encode({0, 4, 9}, 30) == encode({0, 4, 9}, 30));
+  CHECK(gif_of({0, 4, 9}, 30) == gif_of({0, 4, 9}, 30));
 }
