@@ -60,15 +60,28 @@ target_compile_options(homogen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # The sanitizers ride on the same target, so every homogen target gets them. The first
 # report ends the program (no recovery): a test cannot pass past a finding.
 # -fno-omit-frame-pointer keeps the fast unwinder's stacks readable through our code.
+# HOMOGEN_SANITIZED tells a test that its limits of time and memory do not hold.
 if(HOMOGEN_SANITIZE OR HOMOGEN_FUZZ)
   set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_compile_options(homogen_warnings INTERFACE ${sanitizers})
   target_link_options(homogen_warnings INTERFACE ${sanitizers})
+  target_compile_definitions(homogen_warnings INTERFACE HOMOGEN_SANITIZED)
 endif()
-# libFuzzer's coverage hooks in every library; only tests/fuzz links its main.
-if(HOMOGEN_FUZZ)
-  target_compile_options(homogen_warnings INTERFACE -fsanitize=fuzzer-no-link)
-endif()
+
+# The headers most of homogen's files include, compiled once per target that names
+# them: with clang-14 that halves the compile time of common/ (docs/performance.md).
+set(HOMOGEN_PRECOMPILED
+    <algorithm>
+    <cmath>
+    <filesystem>
+    <functional>
+    <memory>
+    <optional>
+    <string>
+    <string_view>
+    <vector>
+    <glm/glm.hpp>
+    <nlohmann/json.hpp>)
 
 set(HOMOGEN_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(HOMOGEN_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/golden")

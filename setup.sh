@@ -6,7 +6,9 @@
 set -eu
 cd "$(dirname "$0")"
 
-packages="cmake ninja-build g++ pkg-config
+# clang-14 builds homogen (every preset names it); g++ is the system's c++ for anything
+# built without a preset (the benchmark's reference program, docs/performance.md).
+packages="cmake ninja-build clang-14 g++ pkg-config
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libosmesa6-dev
   libglm-dev libopenimageio-dev libfreetype-dev fonts-dejavu-core doctest-dev"
 # nlohmann/json writes and parses the --json files (escaping, exact numbers, strictness).
@@ -22,10 +24,10 @@ packages="$packages zlib1g-dev"
 packages="$packages libglfw3-dev libimgui-dev libstb-dev xvfb xauth xdotool libx11-dev"
 # MP4 videos (--anim mp4): FFmpeg's libraries; Debian's libavcodec encodes with libx264.
 packages="$packages libavformat-dev libavcodec-dev libswscale-dev libavutil-dev"
-# The fuzz preset (CI): clang-14 builds the libFuzzer targets; libclang-rt-14-dev holds
-# their runtimes (libclang_rt.fuzzer, asan, ubsan), which clang-14 pulls in only as a
-# recommendation, skipped by --no-install-recommends. g++ brings gcc's for `asan`.
-packages="$packages clang-14 libclang-rt-14-dev"
+# The asan preset (CI): libclang-rt-14-dev holds clang's sanitizer and libFuzzer runtimes
+# (libclang_rt.asan, ubsan, fuzzer), which clang-14 pulls in only as a recommendation,
+# skipped by --no-install-recommends.
+packages="$packages libclang-rt-14-dev"
 # The `format` test: clang-format-14 and cmake-format over the files git tracks.
 packages="$packages clang-format-14 cmake-format git"
 # The `browser` test: headless Chromium opens the gallery (out/index.html) as a

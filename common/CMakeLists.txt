@@ -23,6 +23,7 @@ function(homogen_layer layer)
   if(layer_SOURCES)
     add_library(homogen_${layer} STATIC ${layer_SOURCES})
     target_include_directories(homogen_${layer} PUBLIC ${root})
+    target_precompile_headers(homogen_${layer} PRIVATE ${HOMOGEN_PRECOMPILED})
     target_link_libraries(
       homogen_${layer}
       PUBLIC ${layer_LINKS}
@@ -108,6 +109,9 @@ homogen_layer(
   LINKS homogen_io
   PRIVATE PkgConfig::EGL ${CMAKE_DL_LIBS})
 target_compile_definitions(homogen_gl PUBLIC $<$<CONFIG:Debug>:HOMOGEN_GL_CHECKS>)
+# <GL/osmesa.h> brings the system's <GL/gl.h>, whose prototypes clash with gl/gl.hpp's
+# function pointers: in a unity build (the asan preset) this file stays on its own.
+set_source_files_properties(gl/context_osmesa.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 if(OSMESA_FOUND)
   # Its header only: libOSMesa is opened when the backend is tried (gl/context_osmesa.cpp).
   target_compile_definitions(homogen_gl PRIVATE HOMOGEN_HAVE_OSMESA)
@@ -202,3 +206,13 @@ target_link_libraries(
   homogen_compare
   PUBLIC homogen_io PkgConfig::OIIO
   PRIVATE homogen_warnings)
+
+# libFuzzer's coverage hooks in the code tests/fuzz drives, and there only (elsewhere they
+# would slow every sanitized lesson for nothing): the command line and what it checks
+# sizes against (fuzz_cli), the JSON (fuzz_json). tests/fuzz links libFuzzer's main.
+# Clang refuses a precompiled header built without them, so these compile without one.
+if(HOMOGEN_FUZZ)
+  set_source_files_properties(
+    lesson/cli.cpp lesson/control_words.cpp draw/layout.cpp io/json.cpp
+    PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link SKIP_PRECOMPILE_HEADERS ON)
+endif()

@@ -200,7 +200,8 @@ foreach(lesson IN LISTS HOMOGEN_LESSONS)
   homogen_add_lesson(${lesson})
 endforeach()
 # Every lesson includes lesson.hpp (and slides.hpp), which is most of its compile time
-# (OpenImageIO's headers): compiled once, by the first lesson, for all of them.
+# (the headers of common/, glm's and nlohmann/json's): compiled once, by the first
+# lesson, for all of them.
 list(GET HOMOGEN_LESSONS 0 first_lesson)
 target_precompile_headers(
   ${first_lesson} PRIVATE ${PROJECT_SOURCE_DIR}/common/lesson/lesson.hpp

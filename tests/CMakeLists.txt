@@ -28,6 +28,7 @@ target_link_libraries(
           PkgConfig::OIIO
           homogen_warnings)
 add_dependencies(unit_tests homogen-encoders)
+target_precompile_headers(unit_tests PRIVATE ${HOMOGEN_PRECOMPILED})
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS "unit;gl")
 

@@ -226,7 +226,7 @@ TEST_CASE("reliability: 400 frames keep resident memory flat") {
   }
   INFO("peak resident memory: " << peak[0] << " kB for 40 frames, " << peak[1]
                                 << " kB for 400");
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(HOMOGEN_SANITIZED)
   // AddressSanitizer holds freed memory in quarantine (256 MB): peaks grow by design.
   MESSAGE("peak memory not compared under AddressSanitizer");
   return;

@@ -3,6 +3,7 @@
 # lesson's --about=json, pages.cpp the HTML, shell.cpp the commands as a shell reads them.
 add_executable(homogen_gallery gallery.cpp about.cpp manifest.cpp pages.cpp shell.cpp)
 target_link_libraries(homogen_gallery PRIVATE homogen_lesson homogen_warnings)
+target_precompile_headers(homogen_gallery PRIVATE ${HOMOGEN_PRECOMPILED})
 
 # homogen_gallery_pages(TARGET RENDERS): TARGET writes index.html, index.hu.html and
 # gallery.css beside the renders of homogen_renders(RENDERS ...), after all of them.
