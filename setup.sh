@@ -26,8 +26,9 @@ packages="$packages libglfw3-dev libimgui-dev libstb-dev xvfb xauth xdotool libx
 packages="$packages libavformat-dev libavcodec-dev libswscale-dev libavutil-dev"
 # The asan preset (CI): libclang-rt-14-dev holds clang's sanitizer and libFuzzer runtimes
 # (libclang_rt.asan, ubsan, fuzzer), which clang-14 pulls in only as a recommendation,
-# skipped by --no-install-recommends.
-packages="$packages libclang-rt-14-dev"
+# skipped by --no-install-recommends; llvm-14 has llvm-symbolizer-14, which names a
+# report's functions and lines, and without which the runtime warns on stderr.
+packages="$packages libclang-rt-14-dev llvm-14"
 # The `format` test: clang-format-14 and cmake-format over the files git tracks.
 packages="$packages clang-format-14 cmake-format git"
 # The `browser` test: headless Chromium opens the gallery (out/index.html) as a
