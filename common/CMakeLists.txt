@@ -171,6 +171,15 @@ homogen_layer(
 # homogen-encoders.so that a lesson opens (io/encoders.hpp), at ../lib/homogen/ from the
 # lessons' folder here as where they are installed.
 add_library(homogen_encoding STATIC io/gif.cpp io/png.cpp io/video.cpp)
+
+# The pixel loops, optimised in every build: at -O0 the encoders' frame differences, the
+# caption's label placement (its coverage sums) and the readback's row flip took a third
+# and more of a debug lesson's time, and of the tests'. (Clang refuses a precompiled
+# header built at another -O.)
+target_compile_options(homogen_encoding PRIVATE $<$<CONFIG:Debug>:-O2>)
+set_source_files_properties(
+  draw/captions.cpp gl/offscreen.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Debug>:-O2>
+                                                SKIP_PRECOMPILE_HEADERS ON)
 set_target_properties(
   homogen_encoding
   PROPERTIES POSITION_INDEPENDENT_CODE ON
