@@ -23,8 +23,9 @@ namespace wire = png_wire;
 
 namespace {
 
-// The running homogen-png: its end of the socket closed and its exit awaited when the
-// lesson ends (a process not yet asked is stopped first: it has nothing left to do).
+// The running homogen-png: the lesson's end of the socket closed once the PNG is back, its
+// exit awaited when the lesson ends (a process not yet asked is stopped first: it has
+// nothing left to do).
 struct Process {
   std::string path;
   pid_t pid = 0;
@@ -35,14 +36,14 @@ struct Process {
   ~Process() {
     if (pid <= 0) return;
     if (!asked) kill(pid, SIGTERM);
-    close(socket);
+    if (socket >= 0) close(socket);
     waitpid(pid, nullptr, 0);
     close(messages);
   }
 
   // Why it failed: how it ended, and the first line it printed.
   [[noreturn]] void failed() {
-    close(socket);
+    if (socket >= 0) close(socket);
     socket = -1;
     int status = 0;
     std::string how = "stopped answering";
@@ -118,6 +119,10 @@ void encode_png_in_process(const Image& image, Sink& sink) {
     p.failed();
   std::vector<unsigned char> bytes(length);
   if (!wire::receive(p.socket, bytes.data(), bytes.size())) p.failed();
+  // A still has one PNG: closed now, the process exits while the lesson writes the file
+  // and ends, instead of after it.
+  close(p.socket);
+  p.socket = -1;
   if (status != '+') throw std::runtime_error(std::string(bytes.begin(), bytes.end()));
   sink.write(bytes.data(), bytes.size());  // a failed write is the sink's to report
 }

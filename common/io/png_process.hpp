@@ -19,9 +19,10 @@ namespace hg {
 void start_png_process();
 bool png_process_started();
 
-// The picture as a PNG into `sink`, by the process: a ResourceError naming the program
-// and why if it failed (how it ended, the first line it printed), a std::runtime_error
-// with the encoder's own reason if the picture could not be encoded.
+// The picture as a PNG into `sink`, by the process, once (the process then ends): a
+// ResourceError naming the program and why if it failed (how it ended, the first line it
+// printed), a std::runtime_error with the encoder's own reason if the picture could not be
+// encoded.
 void encode_png_in_process(const Image& image, Sink& sink);
 
 }  // namespace hg
