@@ -90,15 +90,11 @@ Render render(const std::string& name, const std::string& lesson, const std::str
   const hg::test::Run run = hg::test::run(command);
   r.exit_code = run.exit_code, r.err = run.err;
   if (run.exit_code == 0) {
-    const hg::json::Value renderer = hg::json::parse(hg::test::slurp(json_file)).at("renderer");
+    const hg::json::Value doc = hg::json::parse(hg::test::slurp(json_file));
+    const hg::json::Value& renderer = doc.at("renderer");
     r.made_with = renderer.at("gl_renderer").get<std::string>() + " | " +
                   renderer.at("gl_version").get<std::string>();
-    r.pixels = hg::json::parse(hg::test::slurp(json_file))
-                   .at("frames")
-                   .at(0)
-                   .at("picture")
-                   .at("crc32")
-                   .get<std::string>();
+    r.pixels = doc.at("frames").at(0).at("picture").at("crc32").get<std::string>();
   }
   return r;
 }
